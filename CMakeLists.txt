@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(sasim VERSION 0.1.0 DESCRIPTION "Speed-advisory corridor simulator" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SASIM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(SASIM_BUILD_TOOLS "Build the sasim command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(SASIM_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+option(SASIM_BUILD_VALIDATION "Build the SUMO validation host when libsumo is found" ${PROJECT_IS_TOP_LEVEL})
+option(SASIM_WERROR "Treat warnings as errors" OFF)
+
+# Floating-point results must not depend on whether the compiler fuses a*b+c:
+# the bit-exact comparison with SUMO and the byte-identical outputs rely on it.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(SASIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+
+add_subdirectory(sim)
+add_subdirectory(predictor)
+add_subdirectory(sas)
+
+if(SASIM_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(SASIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SASIM_BUILD_VALIDATION)
+  add_subdirectory(validation)
+endif()

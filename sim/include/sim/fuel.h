@@ -1,0 +1,31 @@
+#pragma once
+// HBEFA3 emission model for the class PC_G_EU4 (gasoline passenger car, Euro 4), exactly as
+// SUMO 1.15 evaluates it (HelpersHBEFA3::compute): a cubic in speed plus acceleration terms,
+// cut to zero while the car decelerates harder than it would when coasting.
+
+namespace sasim::sim {
+
+/// Vehicle body data the coasting cut-off depends on (SUMO's defaults for a passenger car).
+struct BodyParams {
+  double mass_kg = 1500.0;
+  double width_m = 1.8;
+  double height_m = 1.5;
+};
+
+/// Pollutants of the HBEFA3 model, in SUMO's coefficient-table order.
+enum class Pollutant { co2, co, hc, fuel, nox, pmx };
+
+/// Deceleration of a coasting car at `speed_mps` on a road of `slope_deg` (a negative number, or 0).
+double coasting_decel_mps2(double speed_mps, double slope_deg = 0.0, const BodyParams& body = {});
+
+/// Emission rate of `what` in mg/s for speed `speed_mps` and acceleration `accel_mps2`
+/// (the acceleration over the step that ended at this speed).
+double hbefa3_pc_g_eu4_rate_mgps(Pollutant what, double speed_mps, double accel_mps2, double slope_deg = 0.0,
+                                 const BodyParams& body = {});
+
+/// Fuel rate in mg/s (SUMO's default, non-volumetric unit).
+inline double fuel_rate_mgps(double speed_mps, double accel_mps2, double slope_deg = 0.0, const BodyParams& body = {}) {
+  return hbefa3_pc_g_eu4_rate_mgps(Pollutant::fuel, speed_mps, accel_mps2, slope_deg, body);
+}
+
+}  // namespace sasim::sim
