@@ -19,7 +19,7 @@ const char* to_string(Termination t);
 
 /// Which instant ends the green once the chain of actuations is known. (reading)
 enum class GreenEndRule : std::uint8_t {
-  last_vehicle_clears,  ///< max(minDur, t_last + T_a-i): the last actuating vehicle reaches the stop line
+  last_vehicle_clears,  ///< max(minDur, t + T_a-i over the chain): every actuating vehicle reaches the stop line
   gap_timer,            ///< max(minDur, t_last + minGap): the green ends when the gap timer expires
 };
 
@@ -40,11 +40,14 @@ struct Actuation {
 
 /// Result of replaying the rule over a set of crossings.
 struct ChainOutcome {
-  /// Number of leading crossings (in time order) that pass in this green: everything before the
-  /// threshold plus the whole chain. Crossings at index >= pass_count wait.
+  /// Number of leading crossings (in time order) up to the end of the chain, or up to the first
+  /// actuation when no chain started. When all approaches share one T_a-i (and minGap >= 1 s),
+  /// exactly the crossings at index < pass_count pass; in general ask crossing_passes.
   std::size_t pass_count = 0;
   /// True if a chain started (a first actuation fell in [T_th, T_th + minGap]).
   bool chain_started = false;
+  /// Index of the crossing that started the chain (valid when chain_started).
+  std::size_t first_in_chain = 0;
   /// Index of the last crossing in the chain (valid when chain_started).
   std::size_t last_in_chain = 0;
   /// Green length before rounding to whole steps.
@@ -61,8 +64,15 @@ inline double actuation_threshold_s(const TimeGapParams& p, double actuator_to_s
 
 /// Replays the rule over crossings sorted by time (ties in any fixed order). Any crossing at or
 /// after its threshold counts as an actuation for the termination reason, even if the chain had
-/// already broken.
+/// already broken. Approaches may differ in T_a-i: each crossing is judged against its own
+/// threshold and maximum, and a crossing that cannot count (too late to start the chain, not yet
+/// enabled, or past its maximum) is skipped rather than ending the chain.
 ChainOutcome replay_time_gap_chain(std::span<const Actuation> sorted_crossings, const TimeGapParams& p);
+
+/// Whether crossing `index` of the replayed sequence gets through in this green: it actuated as
+/// part of the chain, or it reaches the stop line (time + T_a-i) no later than the green ends.
+bool crossing_passes(std::span<const Actuation> sorted_crossings, std::size_t index, const ChainOutcome& outcome,
+                     const TimeGapParams& p);
 
 /// Whole-second rounding used for green ends: the smallest integer >= x, robust to x being a
 /// hair above an integer because of floating-point noise.

@@ -1,0 +1,148 @@
+#include "predictor/algorithm_a.h"
+
+#include <algorithm>
+#include <set>
+#include <span>
+#include <stdexcept>
+
+namespace sasim::predictor {
+
+double actuator_to_stopline_s(const ApproachSpec& approach) {
+  // The shared whole-second rounding keeps e.g. 75 m at 12.5 m/s at 6 s despite division noise.
+  return sim::ceil_to_step_s(approach.actuator_to_stopline_m / approach.speed_limit_mps);
+}
+
+std::vector<std::string> validate(const PhaseSpec& spec) {
+  std::vector<std::string> errors;
+  const sim::TimeGapParams& g = spec.gap;
+  if (!(g.min_dur_s >= 0.0)) errors.push_back("gap.min_dur_s must be >= 0");
+  if (!(g.max_dur_s >= g.min_dur_s)) errors.push_back("gap.max_dur_s must be >= gap.min_dur_s");
+  if (!(g.min_gap_s > 0.0)) errors.push_back("gap.min_gap_s must be > 0");
+  if (!(spec.cycle_s >= g.max_dur_s)) errors.push_back("cycle_s must be >= gap.max_dur_s");
+  if (spec.approaches.empty()) errors.push_back("approaches must not be empty");
+  std::set<int> keys;
+  for (const ApproachSpec& a : spec.approaches) {
+    const std::string name = "approach " + std::to_string(a.approach);
+    if (!keys.insert(a.approach).second) errors.push_back(name + ": duplicate key");
+    if (!(a.counter_to_actuator_m >= 0.0)) errors.push_back(name + ": counter_to_actuator_m must be >= 0");
+    if (!(a.actuator_to_stopline_m >= 0.0)) errors.push_back(name + ": actuator_to_stopline_m must be >= 0");
+    if (!(a.speed_limit_mps > 0.0)) errors.push_back(name + ": speed_limit_mps must be > 0");
+  }
+  return errors;
+}
+
+AlgorithmA::AlgorithmA(PhaseSpec spec, AlgorithmAOptions options) : spec_(std::move(spec)), options_(options) {
+  const std::vector<std::string> errors = validate(spec_);
+  if (!errors.empty()) throw std::invalid_argument("AlgorithmA: " + errors.front());
+  green_estimate_s_ = sim::replay_time_gap_chain({}, spec_.gap).green_s;
+}
+
+const ApproachSpec& AlgorithmA::approach_spec(int approach) const {
+  for (const ApproachSpec& a : spec_.approaches) {
+    if (a.approach == approach) return a;
+  }
+  throw std::out_of_range("AlgorithmA: unknown approach " + std::to_string(approach));
+}
+
+void AlgorithmA::on_green_start(double time_s) { on_green_start(time_s, cycle_ + 1); }
+
+void AlgorithmA::on_green_start(double time_s, std::int64_t cycle) {
+  // Counter records live for one cycle only (paper, Sec. II-A).
+  stored_.clear();
+  cycle_ = cycle;
+  green_start_s_ = time_s;
+  in_green_ = true;
+  const sim::ChainOutcome empty = sim::replay_time_gap_chain({}, spec_.gap);
+  green_estimate_s_ = empty.green_s;
+  predicted_termination_ = empty.termination;
+}
+
+void AlgorithmA::on_green_end(double /*time_s*/) { in_green_ = false; }
+
+void AlgorithmA::on_counter(const CounterEvent& event) {
+  const ApproachSpec& a = approach_spec(event.approach);
+  if (!in_green_) return;  // outside the green the residual to the next green is known exactly
+  const double t_count_s = event.time_s - green_start_s_;
+  const double t_travel_s =
+      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.accel_mps2, options_.overspeed);
+  Stored s;
+  s.vehicle = event.vehicle;
+  s.approach = a.approach;
+  s.t_est_s = t_count_s + t_travel_s;
+  s.tai_s = actuator_to_stopline_s(a);
+  // A second crossing by the same vehicle in one green replaces the first estimate.
+  std::erase_if(stored_, [&](const Stored& x) { return x.vehicle == event.vehicle; });
+  const auto key_less = [](const Stored& x, const Stored& y) {
+    return x.t_est_s != y.t_est_s ? x.t_est_s < y.t_est_s : x.vehicle < y.vehicle;
+  };
+  stored_.insert(std::upper_bound(stored_.begin(), stored_.end(), s, key_less), s);
+  relabel(event.vehicle, event.time_s);
+}
+
+void AlgorithmA::relabel(std::uint64_t subject, double now_s) {
+  std::vector<Label> verdict(stored_.size(), Label::wait);
+  double green_s = 0.0;
+  sim::Termination termination = sim::Termination::omit;
+  // Replays the shared rule over the stored crossings at `indices` (already in time order).
+  const auto replay = [&](const std::vector<std::size_t>& indices) {
+    std::vector<sim::Actuation> xs;
+    xs.reserve(indices.size());
+    for (std::size_t k : indices) xs.push_back({stored_[k].t_est_s, stored_[k].tai_s});
+    const sim::ChainOutcome out = sim::replay_time_gap_chain(xs, spec_.gap);
+    for (std::size_t m = 0; m < indices.size(); ++m) {
+      verdict[indices[m]] = sim::crossing_passes(xs, m, out, spec_.gap) ? Label::pass : Label::wait;
+    }
+    return out;
+  };
+  if (options_.sort_scope == SortScope::phase) {
+    std::vector<std::size_t> all(stored_.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    const sim::ChainOutcome out = replay(all);
+    green_s = out.green_s;
+    termination = out.termination;
+  } else {
+    bool first = true;
+    for (const ApproachSpec& a : spec_.approaches) {
+      std::vector<std::size_t> mine;
+      for (std::size_t k = 0; k < stored_.size(); ++k) {
+        if (stored_[k].approach == a.approach) mine.push_back(k);
+      }
+      const sim::ChainOutcome out = replay(mine);
+      // The phase stays green while any approach holds it; a tie keeps the stronger termination.
+      if (first || out.green_s > green_s || (out.green_s == green_s && out.termination > termination)) {
+        green_s = out.green_s;
+        termination = out.termination;
+        first = false;
+      }
+    }
+  }
+  green_estimate_s_ = green_s;
+  predicted_termination_ = termination;
+  for (std::size_t k = 0; k < stored_.size(); ++k) {
+    Stored& s = stored_[k];
+    const bool is_subject = s.vehicle == subject;
+    if (!is_subject) {
+      if (!options_.relabel_stored) continue;
+      if (s.label == verdict[k] && s.green_estimate_s == green_s) continue;
+    }
+    s.label = verdict[k];
+    s.green_estimate_s = green_s;
+    history_.push_back({s.vehicle, s.approach, now_s, verdict[k], s.t_est_s, green_s, cycle_});
+  }
+}
+
+std::optional<Label> AlgorithmA::label(std::uint64_t vehicle) const {
+  for (const Stored& s : stored_) {
+    if (s.vehicle == vehicle) return s.label;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> AlgorithmA::t_est_s(std::uint64_t vehicle) const {
+  for (const Stored& s : stored_) {
+    if (s.vehicle == vehicle) return s.t_est_s;
+  }
+  return std::nullopt;
+}
+
+}  // namespace sasim::predictor

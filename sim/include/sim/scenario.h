@@ -1,0 +1,199 @@
+#pragma once
+// A scenario as plain data: network, signals, detectors, vehicle types, demand and run settings.
+// Loaders (sim_io) fill it from files; the simulator only reads it.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/fuel.h"
+#include "sim/krauss.h"
+#include "sim/time_gap_rule.h"
+
+namespace sasim::sim {
+
+/// Where an item was defined, so errors found later still name the file and line.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+};
+
+struct NodeSpec {
+  std::string id;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  SourceLocation where;
+};
+
+struct LinkSpec {
+  std::string id;
+  std::string from_node;
+  std::string to_node;
+  double length_m = 0.0;
+  double speed_limit_mps = 13.89;
+  int lanes = 1;
+  SourceLocation where;
+};
+
+/// A permitted movement from one lane to a lane of the next link, optionally signal-controlled.
+struct ConnectionSpec {
+  std::string from_link;
+  int from_lane = 0;
+  std::string to_link;
+  int to_lane = 0;
+  std::string signal;    ///< controlling signal id; empty for an uncontrolled movement
+  int signal_index = -1; ///< position of this movement in the signal's state string
+  char direction = 's';  ///< r, s, l or t (turn-around); informational
+  SourceLocation where;
+};
+
+enum class ControllerKind : std::uint8_t {
+  fixed_time,     ///< static program; phase at time t is (t - offset) mod cycle
+  time_gap,       ///< the paper's time-gap actuated rule with a fixed cycle
+  sumo_actuated,  ///< SUMO 1.15 type="actuated" (max-gap, detector-gap, passing-time)
+};
+
+enum class PhaseRole : std::uint8_t {
+  fixed,        ///< runs its duration
+  actuated,     ///< extends between min and max by its controller's rule
+  coordinated,  ///< absorbs what the other phases leave so the cycle length holds
+};
+
+struct PhaseSpec {
+  std::string state;        ///< one of r y g G s o O per controlled movement
+  double duration_s = 0.0;  ///< nominal duration (fixed phases; initial value elsewhere)
+  double min_dur_s = 0.0;
+  double max_dur_s = 0.0;
+  PhaseRole role = PhaseRole::fixed;
+  std::vector<std::string> actuators;  ///< detector ids that extend this phase (time_gap)
+  double earliest_end_s = -1.0;        ///< sumo_actuated coordination: -1 for unset
+  double latest_end_s = -1.0;
+  SourceLocation where;
+};
+
+/// Parameters of SUMO's actuated logic (sumo-internals §4.1).
+struct SumoActuatedParams {
+  double max_gap_s = 3.0;
+  double detector_gap_s = 2.0;
+  double passing_time_s = 1.9;
+  bool coordinated = false;
+};
+
+struct SignalSpec {
+  std::string id;
+  ControllerKind kind = ControllerKind::fixed_time;
+  double cycle_s = 0.0;   ///< 0: the sum of phase durations
+  double offset_s = 0.0;
+  std::vector<PhaseSpec> phases;
+  double min_gap_s = 3.0;  ///< time_gap: largest gap between actuations
+  GreenEndRule green_end_rule = GreenEndRule::last_vehicle_clears;
+  SumoActuatedParams sumo;
+  SourceLocation where;
+};
+
+enum class DetectorRole : std::uint8_t {
+  loop,      ///< plain induction loop (measurements only)
+  stop_bar,  ///< at the stop line
+  actuator,  ///< extends an actuated green
+  counter,   ///< upstream detector feeding the predictor
+};
+
+struct DetectorSpec {
+  std::string id;
+  std::string link;
+  int lane = 0;
+  double pos_m = 0.0;  ///< distance of the loop from the link's start
+  DetectorRole role = DetectorRole::loop;
+  std::string signal;  ///< the signal an actuator or counter serves
+  std::string note;    ///< e.g. why it sits on the upstream link
+  SourceLocation where;
+};
+
+/// Maximum acceleration of the vehicles of a type: fixed, or drawn per vehicle from a range.
+struct AccelSpec {
+  double min_mps2 = 2.6;
+  double max_mps2 = 2.6;  ///< equal to min: fixed
+  bool is_fixed() const { return min_mps2 == max_mps2; }
+};
+
+struct VehicleTypeSpec {
+  std::string id;
+  KraussParams krauss;
+  AccelSpec accel;  ///< overrides krauss.accel_mps2 per vehicle when it is a range
+  double length_m = 5.0;
+  double min_gap_m = 2.5;
+  double speed_factor_mean = 1.0;
+  double speed_factor_dev = 0.1;
+  double speed_factor_min = 0.2;
+  double speed_factor_max = 2.0;
+  BodyParams body;
+  SourceLocation where;
+};
+
+struct RouteSpec {
+  std::string id;
+  std::vector<std::string> links;
+  SourceLocation where;
+};
+
+/// Turning fractions at the downstream end of a link.
+struct TurnSpec {
+  std::string at_link;
+  std::vector<std::pair<std::string, double>> to;  ///< (next link, fraction), fractions sum to 1
+  SourceLocation where;
+};
+
+enum class FlowMode : std::uint8_t { period, probability };
+
+struct FlowSpec {
+  std::string id;
+  std::string type;
+  std::string from_link;            ///< entry link (first link of every route of the flow)
+  FlowMode mode = FlowMode::probability;
+  double period_s = 0.0;            ///< period mode: headway between departures
+  double probability_per_s = 0.0;   ///< probability mode: chance of a departure each second
+  double begin_s = 0.0;
+  double end_s = std::numeric_limits<double>::infinity();
+  std::optional<std::int64_t> number;  ///< period mode: stop after this many vehicles
+  std::vector<std::pair<std::string, double>> routes;  ///< (route id, weight); empty: draw by turning fractions
+  SourceLocation where;
+};
+
+struct RunSpec {
+  double duration_s = 3600.0;
+  std::uint64_t seed = 42;
+  double step_s = 1.0;  ///< the simulator is built for 1 s; other values are rejected
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_file;
+  std::vector<NodeSpec> nodes;
+  std::vector<LinkSpec> links;
+  std::vector<ConnectionSpec> connections;
+  std::vector<SignalSpec> signals;
+  std::vector<DetectorSpec> detectors;
+  std::vector<VehicleTypeSpec> vehicle_types;
+  std::vector<RouteSpec> routes;
+  std::vector<TurnSpec> turns;
+  std::vector<FlowSpec> flows;
+  RunSpec run;
+};
+
+/// One problem found in a scenario: where, which field, what is wrong.
+struct ScenarioIssue {
+  SourceLocation where;
+  std::string field;
+  std::string message;
+};
+
+/// Checks a scenario for consistency (references resolve, durations and lengths make sense,
+/// phases fill the cycle, detectors lie on their links, every route is connected). Returns
+/// every issue found, in definition order; empty means valid.
+std::vector<ScenarioIssue> validate(const Scenario& s);
+
+/// Formats an issue as `file:line: field: message`.
+std::string to_string(const ScenarioIssue& issue);
+
+}  // namespace sasim::sim

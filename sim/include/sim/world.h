@@ -1,0 +1,205 @@
+#pragma once
+// The corridor simulator: SUMO 1.15's step at 1 s on a network of single- or multi-lane links.
+// Step order (sumo-internals §0.1): signals switch -> speeds planned from start-of-step state ->
+// dawdling -> move -> detectors -> arrivals -> insertion -> outputs.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sim/rng.h"
+#include "sim/scenario.h"
+#include "sim/signal.h"
+
+namespace sasim::sim {
+
+enum class RngMode : std::uint8_t {
+  keyed,  ///< every draw keyed by (seed, replication, vehicle, purpose): common random numbers
+  sumo,   ///< SUMO 1.15's mt19937 generators, seeded and consumed as SUMO does
+};
+
+enum class MergeModel : std::uint8_t {
+  zipper,  ///< a vehicle entering a lane that others also feed yields to whoever is nearer the line
+  none,    ///< streams merging into one lane ignore each other (SUMO without internal links)
+};
+
+/// How a run is executed (what may vary between runs of one scenario).
+struct RunOptions {
+  std::uint64_t seed = 42;
+  std::uint64_t replication = 0;
+  RngMode rng = RngMode::keyed;
+  MergeModel merge = MergeModel::zipper;
+  double duration_s = -1.0;          ///< < 0: the scenario's duration
+  bool record_trajectories = false;  ///< keep one row per vehicle and step
+  double equipped_share = 0.0;       ///< share of vehicles carrying the SAS (drawn by key)
+  /// Maximum acceleration drawn per vehicle from [min, max] (keyed); unset (min > max): the type's
+  AccelSpec accel_override{1.0, 0.0};
+};
+
+/// A vehicle crossing a signalised stop line.
+struct SignalCrossing {
+  int signal = 0;
+  double time_s = 0.0;
+  std::int64_t cycle = 0;
+  int phase = 0;
+  char state = 'G';  ///< state of the vehicle's movement when it crossed
+};
+
+/// A finished trip, with SUMO tripinfo semantics.
+struct TripRecord {
+  std::string id;
+  std::uint64_t key = 0;
+  std::string type;
+  bool equipped = false;
+  double depart_s = 0.0;
+  double depart_delay_s = 0.0;
+  double arrival_s = -1.0;  ///< -1 while still driving
+  double travel_time_s = 0.0;
+  double route_length_m = 0.0;
+  double waiting_time_s = 0.0;
+  int waiting_count = 0;
+  double time_loss_s = 0.0;
+  double fuel_mg = 0.0;
+  double speed_factor = 1.0;
+  double accel_mps2 = 0.0;
+  std::vector<SignalCrossing> crossings;
+};
+
+/// One vehicle at one step (optional output).
+struct TrajectoryRow {
+  std::int64_t step = 0;
+  std::uint64_t key = 0;
+  int lane = 0;
+  double pos_m = 0.0;
+  double speed_mps = 0.0;
+  double accel_mps2 = 0.0;
+  double fuel_rate_mgps = 0.0;
+};
+
+/// What a host or an advisory layer may read of a live vehicle.
+struct VehicleView {
+  std::uint64_t key = 0;
+  int slot = 0;            ///< handle for commands this step
+  int lane = 0;
+  int link = 0;
+  double pos_m = 0.0;      ///< front position on its lane
+  double speed_mps = 0.0;
+  double lane_max_mps = 0.0;  ///< lane limit times speed factor, capped by the type's top speed
+  double accel_mps2 = 0.0;    ///< the vehicle's maximum acceleration
+  double decel_mps2 = 0.0;
+  bool equipped = false;
+  int route_index = 0;     ///< index of the current link in the route
+};
+
+/// Lane and link metadata a host may need (geometry, signals ahead).
+struct LaneInfo {
+  int link = 0;
+  int index = 0;
+  double length_m = 0.0;
+  double speed_mps = 0.0;
+  std::string id;  ///< link id + "_" + lane index
+};
+
+struct DetectorInfo {
+  std::string id;
+  int lane = 0;
+  double pos_m = 0.0;
+  DetectorRole role = DetectorRole::loop;
+  int signal = -1;
+  bool automatic = false;  ///< placed by the SUMO-actuated rule, not by the scenario
+};
+
+/// Called by the simulator during each step, for the predictor and advisory layers.
+class StepHook {
+ public:
+  virtual ~StepHook() = default;
+  /// After the signals switched, before speeds are planned: issue speed commands here.
+  virtual void before_plan(class Simulation&) {}
+  /// After movement, detection, arrival and insertion of the step.
+  virtual void after_step(class Simulation&) {}
+};
+
+class Simulation {
+ public:
+  /// Builds the runtime network. The scenario must have passed validate().
+  Simulation(const Scenario& scenario, RunOptions options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Runs one step.
+  void step();
+  /// Runs to the end of the duration.
+  void run();
+  bool done() const;
+  /// Label of the next step to run (its time in seconds).
+  std::int64_t next_step() const;
+  std::int64_t total_steps() const;
+
+  void set_hook(StepHook* hook);
+
+  /// Live vehicles, in lane order (front first), lanes in index order.
+  std::vector<VehicleView> vehicles() const;
+  /// Commands a vehicle's speed for the current step with SUMO's setSpeed semantics in speed
+  /// mode 31: the command is kept within safe speed, max acceleration and max deceleration,
+  /// and the vehicle does not dawdle. Only valid inside before_plan.
+  void command_speed(int slot, double speed_mps);
+  /// Distance from the vehicle's front to the next signalised stop line on its route and that
+  /// signal's index; {-1, inf} when none is ahead within `horizon_m`.
+  std::pair<int, double> next_signal(int slot, double horizon_m) const;
+
+  const std::vector<LaneInfo>& lanes() const;
+  const std::vector<DetectorInfo>& detectors() const;
+  int signal_count() const;
+  const SignalController& signal(int index) const;
+  int signal_index(const std::string& id) const;
+  /// Detector events of the last step, in time order.
+  std::span<const LoopEvent> last_events() const;
+
+  /// Results: finished trips (in arrival order), all detector events, trajectories.
+  const std::vector<TripRecord>& trips() const;
+  /// Trips of vehicles still in the network or waiting to enter, at the current step.
+  std::vector<TripRecord> unfinished_trips() const;
+  const std::vector<LoopEvent>& detector_log() const;
+  const std::vector<TrajectoryRow>& trajectories() const;
+  /// Closes running signal records at the end of a run.
+  void finish();
+
+  struct Counters {
+    std::int64_t generated = 0;  ///< vehicles created by flows
+    std::int64_t inserted = 0;
+    std::int64_t arrived = 0;
+    std::int64_t running = 0;
+    std::int64_t waiting_to_enter = 0;
+    std::int64_t vehicle_steps = 0;  ///< movement steps simulated
+  };
+  Counters counters() const;
+
+  /// Internal state, for tests of invariants (positions, leaders).
+  struct Probe;
+  const Probe& probe() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The state one probe sees: every live vehicle's lane, position, speed, length and the
+/// position of its leader's back when it has one on the same lane.
+struct Simulation::Probe {
+  struct Row {
+    std::uint64_t key;
+    int lane;
+    double pos_m;
+    double speed_mps;
+    double length_m;
+    double lane_max_mps;
+    double leader_back_m;  ///< NaN without a same-lane leader
+    double min_gap_m;
+    char signal_state_ahead;  ///< state of the movement at its lane end ('-' if none)
+  };
+  std::vector<Row> rows;
+};
+
+}  // namespace sasim::sim

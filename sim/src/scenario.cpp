@@ -1,0 +1,332 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "sim/scenario.h"
+#include "sim/signal.h"
+
+namespace sasim::sim {
+
+std::string to_string(const ScenarioIssue& issue) {
+  std::ostringstream os;
+  os << (issue.where.file.empty() ? "<scenario>" : issue.where.file) << ':' << issue.where.line << ": " << issue.field
+     << ": " << issue.message;
+  return os.str();
+}
+
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(const Scenario& s) : s_(s) {}
+
+  std::vector<ScenarioIssue> run() {
+    check_run();
+    check_nodes_links();
+    check_connections();
+    check_detectors();
+    check_signals();
+    check_types();
+    check_routes_turns_flows();
+    check_reachability();
+    return std::move(issues_);
+  }
+
+ private:
+  void add(const SourceLocation& w, const std::string& field, const std::string& msg) {
+    SourceLocation at = w;
+    if (at.file.empty()) at.file = s_.source_file;
+    issues_.push_back({at, field, msg});
+  }
+  static std::string idx(const char* what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
+  static bool finite(double x) { return std::isfinite(x); }
+
+  void check_run() {
+    const SourceLocation w{s_.source_file, 0};
+    if (!(s_.run.duration_s > 0) || !finite(s_.run.duration_s)) add(w, "run.duration_s", "must be a positive number of seconds");
+    if (s_.run.step_s != 1.0) add(w, "run.step_s", "the simulator runs at a 1 s step; got " + num(s_.run.step_s));
+  }
+
+  static std::string num(double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+  }
+
+  void check_nodes_links() {
+    for (std::size_t i = 0; i < s_.nodes.size(); ++i) {
+      const NodeSpec& n = s_.nodes[i];
+      if (n.id.empty()) add(n.where, idx("nodes", i) + ".id", "is empty");
+      if (!node_ids_.insert(n.id).second) add(n.where, idx("nodes", i) + ".id", "duplicate node id '" + n.id + "'");
+    }
+    for (std::size_t i = 0; i < s_.links.size(); ++i) {
+      const LinkSpec& l = s_.links[i];
+      const std::string f = idx("links", i);
+      if (l.id.empty()) add(l.where, f + ".id", "is empty");
+      if (links_.count(l.id)) add(l.where, f + ".id", "duplicate link id '" + l.id + "'");
+      links_[l.id] = &l;
+      if (!node_ids_.count(l.from_node)) add(l.where, f + ".from", "unknown node '" + l.from_node + "'");
+      if (!node_ids_.count(l.to_node)) add(l.where, f + ".to", "unknown node '" + l.to_node + "'");
+      if (!(l.length_m > 0) || !finite(l.length_m)) add(l.where, f + ".length_m", "must be positive; got " + num(l.length_m));
+      if (!(l.speed_limit_mps > 0) || !finite(l.speed_limit_mps))
+        add(l.where, f + ".speed_mps", "must be positive; got " + num(l.speed_limit_mps));
+      if (l.lanes < 1) add(l.where, f + ".lanes", "must be at least 1; got " + std::to_string(l.lanes));
+    }
+  }
+
+  const LinkSpec* link(const std::string& id) const {
+    auto it = links_.find(id);
+    return it == links_.end() ? nullptr : it->second;
+  }
+
+  void check_connections() {
+    std::set<std::tuple<std::string, int, std::string, int>> seen;
+    for (std::size_t i = 0; i < s_.connections.size(); ++i) {
+      const ConnectionSpec& c = s_.connections[i];
+      const std::string f = idx("connections", i);
+      const LinkSpec* a = link(c.from_link);
+      const LinkSpec* b = link(c.to_link);
+      if (!a) add(c.where, f + ".from", "unknown link '" + c.from_link + "'");
+      if (!b) add(c.where, f + ".to", "unknown link '" + c.to_link + "'");
+      if (a && (c.from_lane < 0 || c.from_lane >= a->lanes))
+        add(c.where, f + ".from_lane", "lane " + std::to_string(c.from_lane) + " does not exist on link '" + a->id + "'");
+      if (b && (c.to_lane < 0 || c.to_lane >= b->lanes))
+        add(c.where, f + ".to_lane", "lane " + std::to_string(c.to_lane) + " does not exist on link '" + b->id + "'");
+      if (a && b && a->to_node != b->from_node)
+        add(c.where, f, "link '" + a->id + "' ends at node '" + a->to_node + "' but '" + b->id + "' starts at '" + b->from_node + "'");
+      if (!seen.insert({c.from_link, c.from_lane, c.to_link, c.to_lane}).second) add(c.where, f, "duplicate connection");
+      if (!c.signal.empty()) {
+        if (c.signal_index < 0) add(c.where, f + ".link_index", "a signalised connection needs its index in the state string");
+        signal_refs_.push_back(i);
+      }
+      if (a && b) successors_[a->id].insert(b->id);
+    }
+  }
+
+  void check_detectors() {
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < s_.detectors.size(); ++i) {
+      const DetectorSpec& d = s_.detectors[i];
+      const std::string f = idx("detectors", i);
+      if (!ids.insert(d.id).second) add(d.where, f + ".id", "duplicate detector id '" + d.id + "'");
+      detectors_[d.id] = &d;
+      const LinkSpec* l = link(d.link);
+      if (!l) {
+        add(d.where, f + ".link", "unknown link '" + d.link + "'");
+        continue;
+      }
+      if (d.lane < 0 || d.lane >= l->lanes) add(d.where, f + ".lane", "lane " + std::to_string(d.lane) + " does not exist on '" + l->id + "'");
+      if (!(d.pos_m >= 0) || d.pos_m > l->length_m)
+        add(d.where, f + ".pos_m", "position " + num(d.pos_m) + " m is outside link '" + l->id + "' (length " + num(l->length_m) + " m)");
+    }
+  }
+
+  void check_signals() {
+    std::map<std::string, const SignalSpec*> sigs;
+    for (std::size_t i = 0; i < s_.signals.size(); ++i) {
+      const SignalSpec& sg = s_.signals[i];
+      const std::string f = idx("signals", i);
+      if (sigs.count(sg.id)) add(sg.where, f + ".id", "duplicate signal id '" + sg.id + "'");
+      sigs[sg.id] = &sg;
+      if (sg.phases.empty()) {
+        add(sg.where, f + ".phases", "a signal needs at least one phase");
+        continue;
+      }
+      const std::size_t n = sg.phases[0].state.size();
+      double sum_min = 0, sum_max = 0, sum_dur = 0;
+      int coordinated = 0, actuated = 0;
+      for (std::size_t p = 0; p < sg.phases.size(); ++p) {
+        const PhaseSpec& ph = sg.phases[p];
+        const std::string pf = f + ".phases[" + std::to_string(p) + "]";
+        const SourceLocation& w = ph.where.line ? ph.where : sg.where;
+        if (ph.state.size() != n) add(w, pf + ".state", "has " + std::to_string(ph.state.size()) + " movements, phase 0 has " + std::to_string(n));
+        if (ph.state.find_first_not_of("rRyYgGsuoO") != std::string::npos)
+          add(w, pf + ".state", "unknown state character in '" + ph.state + "'");
+        if (ph.duration_s < 0) add(w, pf + ".duration_s", "is negative: " + num(ph.duration_s));
+        if (ph.min_dur_s < 0) add(w, pf + ".min_s", "is negative: " + num(ph.min_dur_s));
+        if (ph.max_dur_s < 0) add(w, pf + ".max_s", "is negative: " + num(ph.max_dur_s));
+        if (ph.role == PhaseRole::fixed) {
+          if (!(ph.duration_s > 0)) add(w, pf + ".duration_s", "a fixed phase needs a positive duration");
+          sum_min += ph.duration_s;
+          sum_max += ph.duration_s;
+        } else {
+          if (ph.min_dur_s > ph.max_dur_s)
+            add(w, pf + ".min_s", "min " + num(ph.min_dur_s) + " s exceeds max " + num(ph.max_dur_s) + " s");
+          sum_min += ph.min_dur_s;
+          sum_max += ph.max_dur_s;
+          coordinated += ph.role == PhaseRole::coordinated;
+          actuated += ph.role == PhaseRole::actuated;
+        }
+        sum_dur += ph.duration_s > 0 ? ph.duration_s : ph.min_dur_s;
+        for (std::size_t a = 0; a < ph.actuators.size(); ++a) {
+          auto it = detectors_.find(ph.actuators[a]);
+          if (it == detectors_.end()) {
+            add(w, pf + ".actuators", "unknown detector '" + ph.actuators[a] + "'");
+          } else if (it->second->role != DetectorRole::actuator) {
+            add(w, pf + ".actuators", "detector '" + ph.actuators[a] + "' is not an actuator");
+          }
+        }
+      }
+      if (sg.kind == ControllerKind::fixed_time && (actuated || coordinated))
+        add(sg.where, f + ".controller", "a fixed_time signal cannot have actuated or coordinated phases");
+      const double cycle = sg.cycle_s > 0 ? sg.cycle_s : sum_dur;
+      if (sg.cycle_s < 0) add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
+      if (sg.kind == ControllerKind::fixed_time && sg.cycle_s > 0 && std::abs(sum_dur - sg.cycle_s) > 1e-9)
+        add(sg.where, f + ".cycle_s", "phases last " + num(sum_dur) + " s but the cycle is " + num(sg.cycle_s) + " s");
+      if (sg.kind == ControllerKind::time_gap) {
+        if (sum_min > cycle + 1e-9 || sum_max < cycle - 1e-9)
+          add(sg.where, f + ".phases", "phases do not fill the cycle: their durations span [" + num(sum_min) + ", " + num(sum_max) +
+                                           "] s, the cycle is " + num(cycle) + " s");
+        if (coordinated != 1) add(sg.where, f + ".phases", "a time_gap signal needs exactly one coordinated phase");
+        if (!(sg.min_gap_s > 0)) add(sg.where, f + ".min_gap_s", "must be positive");
+      }
+      if (!(sg.offset_s > -1e12 && sg.offset_s < 1e12)) add(sg.where, f + ".offset_s", "is not a finite number");
+      signal_width_[sg.id] = n;
+    }
+    for (std::size_t i : signal_refs_) {
+      const ConnectionSpec& c = s_.connections[i];
+      auto it = signal_width_.find(c.signal);
+      if (it == signal_width_.end()) {
+        add(c.where, idx("connections", i) + ".signal", "unknown signal '" + c.signal + "'");
+      } else if (c.signal_index >= static_cast<int>(it->second)) {
+        add(c.where, idx("connections", i) + ".link_index",
+            "index " + std::to_string(c.signal_index) + " is beyond the signal's " + std::to_string(it->second) + " movements");
+      }
+    }
+    for (std::size_t i = 0; i < s_.detectors.size(); ++i) {
+      const DetectorSpec& d = s_.detectors[i];
+      if (!d.signal.empty() && !signal_width_.count(d.signal))
+        add(d.where, idx("detectors", i) + ".signal", "unknown signal '" + d.signal + "'");
+    }
+  }
+
+  void check_types() {
+    for (std::size_t i = 0; i < s_.vehicle_types.size(); ++i) {
+      const VehicleTypeSpec& t = s_.vehicle_types[i];
+      const std::string f = idx("vehicle_types", i);
+      types_.insert(t.id);
+      auto pos = [&](double x, const char* name) {
+        if (!(x > 0) || !finite(x)) add(t.where, f + "." + name, "must be positive; got " + num(x));
+      };
+      pos(t.krauss.decel_mps2, "decel_mps2");
+      pos(t.krauss.emergency_decel_mps2, "emergency_decel_mps2");
+      pos(t.krauss.apparent_decel_mps2, "apparent_decel_mps2");
+      pos(t.krauss.tau_s, "tau_s");
+      pos(t.krauss.max_speed_mps, "max_speed_mps");
+      pos(t.length_m, "length_m");
+      pos(t.accel.min_mps2, "accel_mps2");
+      if (t.accel.max_mps2 < t.accel.min_mps2) add(t.where, f + ".accel_mps2", "range has max below min");
+      if (t.min_gap_m < 0) add(t.where, f + ".min_gap_m", "is negative");
+      if (t.krauss.sigma < 0 || t.krauss.sigma > 1) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
+      if (t.speed_factor_dev < 0) add(t.where, f + ".speed_factor_dev", "is negative");
+      if (!(t.speed_factor_mean > 0)) add(t.where, f + ".speed_factor_mean", "must be positive");
+      if (t.speed_factor_min > t.speed_factor_max) add(t.where, f + ".speed_factor_min", "exceeds speed_factor_max");
+    }
+  }
+
+  void check_routes_turns_flows() {
+    std::map<std::string, const RouteSpec*> routes;
+    for (std::size_t i = 0; i < s_.routes.size(); ++i) {
+      const RouteSpec& r = s_.routes[i];
+      const std::string f = idx("routes", i);
+      routes[r.id] = &r;
+      if (r.links.empty()) add(r.where, f + ".links", "a route needs at least one link");
+      for (std::size_t k = 0; k < r.links.size(); ++k) {
+        if (!link(r.links[k])) {
+          add(r.where, f + ".links", "unknown link '" + r.links[k] + "'");
+        } else if (k > 0 && !successors_[r.links[k - 1]].count(r.links[k])) {
+          add(r.where, f + ".links", "no connection from '" + r.links[k - 1] + "' to '" + r.links[k] + "'");
+        }
+      }
+    }
+    for (std::size_t i = 0; i < s_.turns.size(); ++i) {
+      const TurnSpec& t = s_.turns[i];
+      const std::string f = idx("turns", i);
+      if (!link(t.at_link)) add(t.where, f + ".at", "unknown link '" + t.at_link + "'");
+      double sum = 0;
+      for (const auto& [to, frac] : t.to) {
+        if (frac < 0) add(t.where, f + ".to." + to, "fraction is negative");
+        sum += frac;
+        if (!successors_[t.at_link].count(to)) add(t.where, f + ".to." + to, "no connection from '" + t.at_link + "' to '" + to + "'");
+      }
+      if (t.to.empty() || std::abs(sum - 1.0) > 1e-6) add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
+      turns_[t.at_link] = &t;
+    }
+    for (std::size_t i = 0; i < s_.flows.size(); ++i) {
+      const FlowSpec& fl = s_.flows[i];
+      const std::string f = idx("flows", i);
+      if (!types_.count(fl.type)) add(fl.where, f + ".type", "unknown vehicle type '" + fl.type + "'");
+      if (!link(fl.from_link)) add(fl.where, f + ".from", "unknown link '" + fl.from_link + "'");
+      if (fl.mode == FlowMode::probability && (!(fl.probability_per_s >= 0) || fl.probability_per_s > 1))
+        add(fl.where, f + ".probability_per_s", "must lie in [0, 1]; got " + num(fl.probability_per_s));
+      if (fl.mode == FlowMode::period && !(fl.period_s > 0)) add(fl.where, f + ".period_s", "must be positive; got " + num(fl.period_s));
+      if (fl.begin_s < 0) add(fl.where, f + ".begin_s", "is negative");
+      if (fl.end_s < fl.begin_s) add(fl.where, f + ".end_s", "is before begin_s");
+      if (fl.number && *fl.number < 0) add(fl.where, f + ".number", "is negative");
+      for (const auto& [rid, w] : fl.routes) {
+        auto it = routes.find(rid);
+        if (it == routes.end()) {
+          add(fl.where, f + ".routes", "unknown route '" + rid + "'");
+        } else if (!it->second->links.empty() && it->second->links.front() != fl.from_link) {
+          add(fl.where, f + ".routes", "route '" + rid + "' does not start at '" + fl.from_link + "'");
+        }
+        if (w < 0) add(fl.where, f + ".routes", "weight of '" + rid + "' is negative");
+      }
+      if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
+    }
+  }
+
+  /// Without explicit routes every link reachable by the turning fractions must either end
+  /// the trip (no successors) or have fractions.
+  void check_turn_walk(const FlowSpec& fl, const std::string& f) {
+    std::set<std::string> seen{fl.from_link};
+    std::vector<std::string> todo{fl.from_link};
+    while (!todo.empty()) {
+      const std::string l = todo.back();
+      todo.pop_back();
+      if (successors_[l].empty()) continue;
+      auto it = turns_.find(l);
+      if (it == turns_.end()) {
+        add(fl.where, f + ".from", "vehicles reach link '" + l + "', which has successors but no turning fractions");
+        continue;
+      }
+      for (const auto& [to, frac] : it->second->to)
+        if (frac > 0 && seen.insert(to).second) todo.push_back(to);
+    }
+  }
+
+  /// A lane that no connection enters, on a link that other links lead to, can never carry
+  /// traffic: almost always a mistake in the lane assignment.
+  void check_reachability() {
+    std::map<std::string, std::set<int>> entered, has_in;
+    for (const ConnectionSpec& c : s_.connections) {
+      entered[c.to_link].insert(c.to_lane);
+    }
+    for (std::size_t i = 0; i < s_.links.size(); ++i) {
+      const LinkSpec& l = s_.links[i];
+      auto it = entered.find(l.id);
+      if (it == entered.end()) continue;
+      for (int k = 0; k < l.lanes; ++k)
+        if (!it->second.count(k))
+          add(l.where, idx("links", i) + ".lanes", "lane " + std::to_string(k) + " of '" + l.id + "' is unreachable: no connection enters it");
+    }
+  }
+
+  const Scenario& s_;
+  std::vector<ScenarioIssue> issues_;
+  std::set<std::string> node_ids_, types_;
+  std::map<std::string, const LinkSpec*> links_;
+  std::map<std::string, const DetectorSpec*> detectors_;
+  std::map<std::string, std::set<std::string>> successors_;
+  std::map<std::string, std::size_t> signal_width_;
+  std::map<std::string, const TurnSpec*> turns_;
+  std::vector<std::size_t> signal_refs_;
+};
+
+}  // namespace
+
+std::vector<ScenarioIssue> validate(const Scenario& s) { return Checker(s).run(); }
+
+}  // namespace sasim::sim

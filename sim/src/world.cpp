@@ -1,0 +1,990 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "sim/fuel.h"
+#include "sim/krauss.h"
+
+namespace sasim::sim {
+namespace {
+
+constexpr double kDt = 1.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNumericalEpsSpeed = 0.1 * kNumericalEps / kDt;
+constexpr double kStopLineGap_m = 1.0;       // DIST_TO_STOPLINE_EXPECT_PRIORITY
+constexpr double kLookAheadLengths = 5.0;    // CRLL_LOOK_AHEAD
+constexpr int kSumoLaneRngs = 64;            // --thread-rngs
+
+struct RtConn {
+  int from_lane = -1;
+  int to_lane = -1;
+  int signal = -1;
+  int sig_index = -1;
+  std::vector<int> merge_peers;  // other connections into the same lane
+};
+
+struct RtLane {
+  int link = 0;
+  int index = 0;
+  double length_m = 0.0;
+  double speed_mps = 0.0;
+  std::vector<int> out;       // connection indices
+  std::deque<int> vehicles;   // slots, front first
+  int partial = -1;           // vehicle whose back still covers this lane's end
+  std::vector<int> detectors; // sorted by position
+  int sumo_rng = 0;
+};
+
+struct RtLink {
+  std::vector<int> lanes;
+  int turn = -1;  // index into scenario turns
+  bool sink = true;
+};
+
+struct RtVeh {
+  bool alive = false;
+  std::uint64_t key = 0;
+  int type = 0;
+  int flow = 0;
+  std::int64_t index_in_flow = 0;
+  std::vector<int> route;      // links
+  std::vector<int> lanes;      // chosen lane per route index, -1 undecided
+  int ri = 0;
+  int lane = -1;
+  double pos_m = 0.0;
+  double speed_mps = 0.0;
+  double prev_speed_mps = 0.0;
+  double speed_factor = 1.0;
+  KraussParams kp;
+  double length_m = 5.0;
+  double min_gap_m = 2.5;
+  bool equipped = false;
+  double depart_sched_s = 0.0;
+  bool inserted = false;
+  double depart_s = 0.0;
+  // tripinfo accumulators
+  double waiting_s = 0.0;
+  int waiting_count = 0;
+  bool waiting_now = false;
+  double time_loss_s = 0.0;
+  double fuel_mg = 0.0;
+  std::vector<SignalCrossing> crossings;
+  // per-step scratch
+  double v_plan = 0.0;
+  double v_next = 0.0;
+  bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
+  double command = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct MoveEntry {
+  int slot;
+  int lane;
+  double pos;
+};
+
+struct OnDetector {
+  int slot;
+  int route_index;  // route index of the detector's lane on that vehicle's route
+};
+
+}  // namespace
+
+struct Simulation::Impl {
+  const Scenario& sc;
+  RunOptions opt;
+  std::int64_t step = 0;
+  std::int64_t steps_total = 0;
+  std::vector<RtLink> links;
+  std::vector<RtLane> lanes;
+  std::vector<LaneInfo> lane_info;
+  std::vector<RtConn> conns;
+  std::map<std::pair<int, int>, int> conn_by_lanes;
+  std::vector<DetectorInfo> det_info;
+  std::vector<LoopState> loop_state;
+  std::vector<std::vector<OnDetector>> on_det;
+  std::vector<std::unique_ptr<SignalController>> signals;
+  std::unordered_map<std::string, int> link_index, signal_idx, type_idx, route_idx;
+  std::vector<RtVeh> veh;
+  std::vector<int> free_slots;
+  std::deque<int> pending;  // created, waiting for insertion, in creation order
+  std::vector<std::int64_t> flow_generated;
+  std::vector<std::int64_t> flow_period_ms;
+  std::vector<LoopEvent> events_step, events_all;
+  std::vector<TripRecord> trips;
+  std::vector<TrajectoryRow> traj;
+  std::vector<std::mt19937> lane_rngs;
+  std::mt19937 flow_rng, parse_rng;
+  StepHook* hook = nullptr;
+  Counters count;
+  mutable Probe probe;
+
+  Impl(const Scenario& s, RunOptions o) : sc(s), opt(o) {
+    if (sc.run.step_s != kDt) throw std::invalid_argument("the simulator runs at a 1 s step");
+    const double dur = opt.duration_s >= 0 ? opt.duration_s : sc.run.duration_s;
+    steps_total = static_cast<std::int64_t>(std::ceil(dur / kDt - 1e-9));
+    build_network();
+    build_detectors_and_signals();
+    flow_generated.assign(sc.flows.size(), 0);
+    for (const FlowSpec& f : sc.flows) flow_period_ms.push_back(std::llround(f.period_s * 1000.0));
+    for (std::size_t i = 0; i < sc.vehicle_types.size(); ++i) type_idx[sc.vehicle_types[i].id] = static_cast<int>(i);
+    for (std::size_t i = 0; i < sc.routes.size(); ++i) route_idx[sc.routes[i].id] = static_cast<int>(i);
+    if (opt.rng == RngMode::sumo) {
+      const auto seed = static_cast<std::uint32_t>(opt.seed);
+      for (int i = 0; i < kSumoLaneRngs; ++i) lane_rngs.emplace_back(seed + static_cast<std::uint32_t>(i));
+      flow_rng.seed(seed);
+      parse_rng.seed(seed);
+    }
+  }
+
+  // ---------------------------------------------------------------- construction
+  void build_network() {
+    for (std::size_t i = 0; i < sc.links.size(); ++i) link_index[sc.links[i].id] = static_cast<int>(i);
+    links.resize(sc.links.size());
+    for (std::size_t i = 0; i < sc.links.size(); ++i) {
+      const LinkSpec& l = sc.links[i];
+      for (int k = 0; k < l.lanes; ++k) {
+        RtLane lane;
+        lane.link = static_cast<int>(i);
+        lane.index = k;
+        lane.length_m = l.length_m;
+        lane.speed_mps = l.speed_limit_mps;
+        links[i].lanes.push_back(static_cast<int>(lanes.size()));
+        lane_info.push_back({static_cast<int>(i), k, l.length_m, l.speed_limit_mps, l.id + "_" + std::to_string(k)});
+        lanes.push_back(std::move(lane));
+      }
+    }
+    // SUMO numbers lanes in the order netconvert writes them: edges sorted by id.
+    std::vector<int> order(lanes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const std::string& la = sc.links[static_cast<std::size_t>(lane_info[a].link)].id;
+      const std::string& lb = sc.links[static_cast<std::size_t>(lane_info[b].link)].id;
+      return la != lb ? la < lb : lane_info[a].index < lane_info[b].index;
+    });
+    for (std::size_t n = 0; n < order.size(); ++n) lanes[order[n]].sumo_rng = static_cast<int>(n % kSumoLaneRngs);
+
+    for (const ConnectionSpec& c : sc.connections) {
+      RtConn rc;
+      rc.from_lane = links[link_index.at(c.from_link)].lanes[c.from_lane];
+      rc.to_lane = links[link_index.at(c.to_link)].lanes[c.to_lane];
+      const int id = static_cast<int>(conns.size());
+      lanes[rc.from_lane].out.push_back(id);
+      links[link_index.at(c.from_link)].sink = false;
+      conn_by_lanes[{rc.from_lane, rc.to_lane}] = id;
+      rc.sig_index = c.signal_index;
+      conns.push_back(std::move(rc));
+    }
+    for (std::size_t a = 0; a < conns.size(); ++a)
+      for (std::size_t b = 0; b < conns.size(); ++b)
+        if (a != b && conns[a].to_lane == conns[b].to_lane && conns[a].from_lane != conns[b].from_lane)
+          conns[a].merge_peers.push_back(static_cast<int>(b));
+    for (std::size_t t = 0; t < sc.turns.size(); ++t) links[link_index.at(sc.turns[t].at_link)].turn = static_cast<int>(t);
+  }
+
+  void build_detectors_and_signals() {
+    for (std::size_t i = 0; i < sc.signals.size(); ++i) signal_idx[sc.signals[i].id] = static_cast<int>(i);
+    for (std::size_t i = 0; i < sc.connections.size(); ++i)
+      if (!sc.connections[i].signal.empty()) conns[i].signal = signal_idx.at(sc.connections[i].signal);
+    std::unordered_map<std::string, int> det_idx;
+    for (const DetectorSpec& d : sc.detectors) {
+      DetectorInfo info;
+      info.id = d.id;
+      info.lane = links[link_index.at(d.link)].lanes[d.lane];
+      info.pos_m = d.pos_m;
+      info.role = d.role;
+      info.signal = d.signal.empty() ? -1 : signal_idx.at(d.signal);
+      det_idx[d.id] = static_cast<int>(det_info.size());
+      det_info.push_back(info);
+    }
+    std::vector<ControllerWiring> wiring(sc.signals.size());
+    for (std::size_t s = 0; s < sc.signals.size(); ++s) {
+      const SignalSpec& sig = sc.signals[s];
+      ControllerWiring& w = wiring[s];
+      w.phase_detectors.resize(sig.phases.size());
+      if (sig.kind == ControllerKind::time_gap) {
+        for (std::size_t p = 0; p < sig.phases.size(); ++p)
+          for (const std::string& a : sig.phases[p].actuators) w.phase_detectors[p].push_back(det_idx.at(a));
+      } else if (sig.kind == ControllerKind::sumo_actuated) {
+        place_sumo_detectors(static_cast<int>(s), w);
+      }
+    }
+    for (auto& w : wiring) {
+      w.detector_tai_s.assign(det_info.size(), 0.0);
+      for (std::size_t d = 0; d < det_info.size(); ++d) {
+        const RtLane& ln = lanes[det_info[d].lane];
+        // T_a-i = ceil(D / SL) with D the loop's distance to the stop line.
+        w.detector_tai_s[d] = std::ceil((ln.length_m - det_info[d].pos_m) / ln.speed_mps - 1e-9);
+      }
+    }
+    for (std::size_t d = 0; d < det_info.size(); ++d) lanes[det_info[d].lane].detectors.push_back(static_cast<int>(d));
+    for (RtLane& ln : lanes)
+      std::stable_sort(ln.detectors.begin(), ln.detectors.end(),
+                       [&](int a, int b) { return det_info[a].pos_m < det_info[b].pos_m; });
+    loop_state.assign(det_info.size(), LoopState{});
+    on_det.assign(det_info.size(), {});
+    for (std::size_t s = 0; s < sc.signals.size(); ++s) signals.push_back(make_controller(sc.signals[s], wiring[s], kDt));
+  }
+
+  /// SUMO's automatic loop per incoming lane of an actuated logic (sumo-internals §4.2): at
+  /// min(detector-gap * speed, (minDur / passing-time + 0.5) * 7.5) before the stop line; a
+  /// loop serves a phase when every movement from its lane is 'G' in it.
+  void place_sumo_detectors(int s, ControllerWiring& w) {
+    const SignalSpec& sig = sc.signals[static_cast<std::size_t>(s)];
+    std::map<int, std::vector<int>> lane_conns;  // incoming lane -> its connections of this signal
+    for (std::size_t c = 0; c < conns.size(); ++c)
+      if (conns[c].signal == s) lane_conns[conns[c].from_lane].push_back(static_cast<int>(c));
+    for (const auto& [lane, cs] : lane_conns) {
+      double min_dur = kInf;
+      std::vector<int> served;
+      for (std::size_t p = 0; p < sig.phases.size(); ++p) {
+        const PhaseSpec& ph = sig.phases[p];
+        if (ph.role == PhaseRole::fixed) continue;
+        bool all_major = true, any_green = false;
+        for (int c : cs) {
+          const char st = ph.state[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].sig_index)];
+          all_major = all_major && st == 'G';
+          any_green = any_green || st == 'G' || st == 'g';
+        }
+        if (any_green) min_dur = std::min(min_dur, ph.min_dur_s);
+        if (all_major) served.push_back(static_cast<int>(p));
+      }
+      if (min_dur == kInf) continue;
+      const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+      const double dist = std::min(sig.sumo.detector_gap_s * ln.speed_mps, (min_dur / sig.sumo.passing_time_s + 0.5) * 7.5);
+      DetectorInfo info;
+      info.id = sig.id + "_auto_" + lane_info[static_cast<std::size_t>(lane)].id;
+      info.lane = lane;
+      info.pos_m = std::max(0.0, ln.length_m - dist);
+      info.role = DetectorRole::actuator;
+      info.signal = s;
+      info.automatic = true;
+      const int d = static_cast<int>(det_info.size());
+      det_info.push_back(info);
+      for (int p : served) w.phase_detectors[static_cast<std::size_t>(p)].push_back(d);
+    }
+  }
+
+  // ---------------------------------------------------------------- helpers
+  double lane_max(const RtVeh& v, int lane) const {
+    return std::min(lanes[static_cast<std::size_t>(lane)].speed_mps * v.speed_factor, v.kp.max_speed_mps);
+  }
+
+  /// Lane of route index `ri`, chosen now if still open: a lane of that link with a connection
+  /// towards the following link, the least occupied one (lowest index on ties).
+  int lane_at(RtVeh& v, int ri) {
+    int& chosen = v.lanes[static_cast<std::size_t>(ri)];
+    if (chosen >= 0) return chosen;
+    const RtLink& link = links[static_cast<std::size_t>(v.route[static_cast<std::size_t>(ri)])];
+    const bool last = ri + 1 == static_cast<int>(v.route.size());
+    const int prev_lane = ri > 0 ? v.lanes[static_cast<std::size_t>(ri - 1)] : -1;
+    int best = -1;
+    std::size_t best_count = 0;
+    for (int l : link.lanes) {
+      if (prev_lane >= 0 && !conn_by_lanes.count({prev_lane, l})) continue;
+      if (!last) {
+        const int next_link = v.route[static_cast<std::size_t>(ri + 1)];
+        bool ok = false;
+        for (int c : lanes[static_cast<std::size_t>(l)].out)
+          ok = ok || lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == next_link;
+        if (!ok) continue;
+      }
+      const std::size_t n = lanes[static_cast<std::size_t>(l)].vehicles.size();
+      if (best < 0 || n < best_count) {
+        best = l;
+        best_count = n;
+      }
+    }
+    if (best < 0) throw std::logic_error("route has no connected lane (scenario validation should have caught this)");
+    chosen = best;
+    return chosen;
+  }
+
+  /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
+  double back_on_lane(const RtVeh& w, int lane) const {
+    double back = w.pos_m - w.length_m;
+    for (int r = w.ri; r > 0 && w.lanes[static_cast<std::size_t>(r)] != lane; --r)
+      back += lanes[static_cast<std::size_t>(w.lanes[static_cast<std::size_t>(r - 1)])].length_m;
+    return back;
+  }
+
+  char link_state(int conn) const {
+    const RtConn& c = conns[static_cast<std::size_t>(conn)];
+    if (c.signal < 0) return 'G';
+    return signals[static_cast<std::size_t>(c.signal)]->link_state(c.sig_index);
+  }
+
+  int conn_between(int from_lane, int to_lane) const {
+    auto it = conn_by_lanes.find({from_lane, to_lane});
+    return it == conn_by_lanes.end() ? -1 : it->second;
+  }
+
+  // ---------------------------------------------------------------- planning
+  /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
+  /// and processLinkApproaches for a network without internal lanes).
+  double plan(int slot) {
+    RtVeh& e = veh[static_cast<std::size_t>(slot)];
+    const KraussParams& kp = e.kp;
+    const double v_old = e.speed_mps;
+    const double max_v = max_next_speed_mps(kp, v_old, kDt);
+    const double v_min_comf = min_next_speed_mps(kp, v_old, kDt);
+    double lane_max_v = std::max(lane_max(e, e.lane), v_min_comf);
+    double v = std::min(max_v, lane_max_v);
+    const double dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
+    int lane = e.lane;
+    int ri = e.ri;
+    double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
+    double seen_non_internal = 0.0;
+    bool first = true;
+    e.closed_at_lane_end = false;
+    // The leader on the own lane: the vehicle ahead, or one whose back still covers the lane end.
+    int leader = leader_on_lane(slot);
+    while (true) {
+      if (leader >= 0) {
+        const RtVeh& w = veh[static_cast<std::size_t>(leader)];
+        const double pred_back = back_on_lane(w, lane);
+        const double gap = first ? pred_back - e.pos_m - e.min_gap_m
+                                 : pred_back + seen - lanes[static_cast<std::size_t>(lane)].length_m - e.min_gap_m;
+        v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+      }
+      const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+      if (ri + 1 == static_cast<int>(e.route.size())) {
+        // Arrival at the lane end: never binding in practice, kept for SUMO's exact arithmetic.
+        const double dist_to_arrival = seen + ln.length_m - ln.length_m - lane_max_v * kDt;
+        const double va = std::max(kNumericalEps, free_speed_mps(kp.decel_mps2, dist_to_arrival, lane_max_v, false, kDt));
+        v = std::min(v, va);
+        break;
+      }
+      const int next_lane = lane_at(e, ri + 1);
+      const int conn = conn_between(lane, next_lane);
+      const char state = link_state(conn);
+      const bool red = is_red(state);
+      const bool yellow_or_red = red || is_yellow(state);
+      const double brake_dist = brake_gap_m(v_old, kp.decel_mps2, 0.0, kDt);
+      const bool can_brake_before_lane_end = seen >= brake_dist;
+      const bool can_brake_before_stop_line = seen >= brake_dist;
+      double stop_offset = yellow_or_red || state == 'G' ? kStopLineGap_m : kPositionEps_m;
+      if (can_brake_before_lane_end) stop_offset = std::min(stop_offset, seen - brake_dist);
+      stop_offset = std::max(kPositionEps_m, stop_offset);
+      const double stop_dist = std::max(0.0, seen - stop_offset);
+      const double v_link_wait = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      // Red is a hard stop; yellow stops only a vehicle that can still brake comfortably.
+      if ((yellow_or_red && can_brake_before_stop_line) || red) {
+        e.closed_at_lane_end = first;
+        return v_link_wait;
+      }
+      if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
+        v = std::min(v, merge_speed(e, conn, seen));
+      const bool set_request = v > kNumericalEpsSpeed;
+      if ((!set_request || v <= 0 || seen > dist) &&
+          seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m)) {
+        break;
+      }
+      lane = next_lane;
+      ++ri;
+      lane_max_v = lane_max(e, lane);
+      const double va = std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf);
+      v = std::min(va, v);
+      const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
+      seen_non_internal += nl.length_m;
+      leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
+      if (leader == slot) leader = -1;
+      seen += nl.length_m;
+      first = false;
+    }
+    return v;
+  }
+
+  int leader_on_lane(int slot) const {
+    const RtVeh& e = veh[static_cast<std::size_t>(slot)];
+    const RtLane& ln = lanes[static_cast<std::size_t>(e.lane)];
+    for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
+      if (ln.vehicles[i] == slot) return i == 0 ? (ln.partial == slot ? -1 : ln.partial) : ln.vehicles[i - 1];
+    }
+    return -1;
+  }
+
+  /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
+  /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
+  double merge_speed(const RtVeh& e, int conn, double seen) const {
+    const RtConn& c = conns[static_cast<std::size_t>(conn)];
+    double v = kInf;
+    for (int peer : c.merge_peers) {
+      const RtConn& pc = conns[static_cast<std::size_t>(peer)];
+      if (!is_go(link_state(peer))) continue;
+      const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
+      for (int s : pl.vehicles) {
+        const RtVeh& w = veh[static_cast<std::size_t>(s)];
+        if (w.ri + 1 >= static_cast<int>(w.route.size())) continue;
+        if (w.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
+        const double d = pl.length_m - w.pos_m;
+        const bool ahead = d < seen || (d == seen && pc.from_lane < c.from_lane);
+        if (!ahead) continue;
+        const double gap = seen - d - w.length_m - e.min_gap_m;
+        v = std::min(v, follow_speed_mps(e.kp, e.speed_mps, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+        break;  // the rest of that lane is behind w
+      }
+    }
+    return v;
+  }
+
+  // ---------------------------------------------------------------- the step
+  double dawdle_draw(const RtVeh& v) {
+    if (opt.rng == RngMode::sumo)
+      return sumo_uniform(lane_rngs[static_cast<std::size_t>(lanes[static_cast<std::size_t>(v.lane)].sumo_rng)]);
+    return keyed_uniform({opt.seed, opt.replication, v.key, Purpose::dawdle}, static_cast<std::uint64_t>(step));
+  }
+
+  void do_step() {
+    const std::int64_t k = step;
+    events_step.swap(scratch_events);
+    // 1. Signals decide from what the loops saw up to the end of the previous step.
+    DetectorInput in{loop_state, scratch_events};
+    for (auto& s : signals) s->begin_step(k, in);
+    events_step.clear();
+    if (hook) hook->before_plan(*outer);
+    // 2. Plan every vehicle from start-of-step states (front to back on each lane).
+    for (std::size_t l = 0; l < lanes.size(); ++l)
+      for (int s : lanes[l].vehicles) veh[static_cast<std::size_t>(s)].v_plan = plan(s);
+    // 3. Finalize: bounds, dawdling (one draw per vehicle, also when commanded), command.
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      for (int s : lanes[l].vehicles) {
+        RtVeh& v = veh[static_cast<std::size_t>(s)];
+        const double r = dawdle_draw(v);
+        const double lm = lane_max(v, v.lane);
+        const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.v_plan, lm, kDt);
+        double vn = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
+        if (!std::isnan(v.command)) {
+          vn = std::max(b.min_mps, std::min({v.command, v.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
+          v.command = std::numeric_limits<double>::quiet_NaN();
+        }
+        // SUMO snaps speeds below NUMERICAL_EPS_SPEED to a standstill (MSVehicle::executeMove).
+        v.v_next = vn < kNumericalEpsSpeed ? 0.0 : vn;
+      }
+    }
+    // 4. Move, detect, account.
+    move_all(k);
+    // 5. Arrivals.
+    arrivals(k);
+    // 6. Insertion.
+    insertion(k);
+    // 7. Outputs.
+    if (opt.record_trajectories) record_trajectories(k);
+    std::stable_sort(events_step.begin(), events_step.end(),
+                     [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
+    events_all.insert(events_all.end(), events_step.begin(), events_step.end());
+    ++step;
+    if (hook) hook->after_step(*outer);
+  }
+
+  void move_all(std::int64_t k) {
+    std::vector<MoveEntry>& entries = scratch_entries;
+    entries.clear();
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      RtLane& ln = lanes[l];
+      // Vehicles leave a lane from its front; collect them first so the deque stays valid.
+      std::size_t leaving = 0;
+      for (int s : ln.vehicles) {
+        RtVeh& v = veh[static_cast<std::size_t>(s)];
+        const double old_speed = v.speed_mps;
+        v.prev_speed_mps = old_speed;
+        // Position of the front before the move, in the coordinates of the lane being examined.
+        double old_local = v.pos_m;
+        v.speed_mps = v.v_next;
+        v.pos_m += v.speed_mps * kDt;
+        double accounted_speed = v.speed_mps;
+        if (v.closed_at_lane_end && v.pos_m > lanes[l].length_m) {
+          // Even emergency braking cannot stop before a red line: SUMO halts the vehicle at the
+          // lane end (and books the step with the speed it had planned).
+          v.pos_m = lanes[l].length_m;
+          v.speed_mps = 0.0;
+        }
+        entries_between(s, v.lane, old_local, v.pos_m, v.ri, k);
+        while (v.pos_m > lanes[static_cast<std::size_t>(v.lane)].length_m && v.ri + 1 < static_cast<int>(v.route.size())) {
+          const int from_lane = v.lane;
+          const double from_len = lanes[static_cast<std::size_t>(from_lane)].length_m;
+          const int next = lane_at(v, v.ri + 1);
+          record_crossing(v, conn_between(from_lane, next), k, from_len - old_local);
+          v.pos_m -= from_len;
+          old_local -= from_len;
+          v.lane = next;
+          ++v.ri;
+          entries_between(s, next, old_local, v.pos_m, v.ri, k);
+        }
+        if (v.lane != static_cast<int>(l)) {
+          ++leaving;
+          entries.push_back({s, v.lane, v.pos_m});
+        }
+        account(v, old_speed, accounted_speed);
+      }
+      for (std::size_t i = 0; i < leaving; ++i) ln.vehicles.pop_front();
+    }
+    std::stable_sort(entries.begin(), entries.end(), [](const MoveEntry& a, const MoveEntry& b) {
+      return a.lane != b.lane ? a.lane < b.lane : a.pos > b.pos;
+    });
+    for (const MoveEntry& en : entries) lanes[static_cast<std::size_t>(en.lane)].vehicles.push_back(en.slot);
+    detect_leaves(k);
+    update_partials();
+  }
+
+  /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
+  double local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const {
+    double p = ref_pos;
+    for (int r = ref_ri; r < ri; ++r) p -= lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
+    for (int r = ri; r < ref_ri; ++r) p += lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
+    return p;
+  }
+
+  void entries_between(int slot, int lane, double old_pos, double new_pos, int ri, std::int64_t k) {
+    const RtVeh& v = veh[static_cast<std::size_t>(slot)];
+    for (int d : lanes[static_cast<std::size_t>(lane)].detectors) {
+      const double dp = det_info[static_cast<std::size_t>(d)].pos_m;
+      if (!(new_pos >= dp && old_pos < dp)) continue;
+      // Euler passing time: the vehicle moves at its new speed through the whole step.
+      const double frac = std::min(kDt, std::max(0.0, (dp - old_pos) / v.speed_mps));
+      const double t = static_cast<double>(k) + frac;
+      events_step.push_back({d, v.key, t, v.speed_mps, true});
+      LoopState& ls = loop_state[static_cast<std::size_t>(d)];
+      ++ls.vehicles_on;
+      ls.last_enter_s = t;
+      on_det[static_cast<std::size_t>(d)].push_back({slot, ri});
+    }
+  }
+
+  void detect_leaves(std::int64_t k) {
+    for (std::size_t d = 0; d < on_det.size(); ++d) {
+      auto& list = on_det[d];
+      for (std::size_t i = 0; i < list.size();) {
+        const RtVeh& v = veh[static_cast<std::size_t>(list[i].slot)];
+        const double dp = det_info[d].pos_m;
+        const double new_back = local_pos(v, list[i].route_index, v.ri, v.pos_m) - v.length_m;
+        if (v.alive && new_back > dp) {
+          const double old_back = new_back - v.speed_mps * kDt;
+          const double frac = std::min(kDt, std::max(0.0, (dp - old_back) / v.speed_mps));
+          const double t = static_cast<double>(k) + frac;
+          events_step.push_back({static_cast<int>(d), v.key, t, v.speed_mps, false});
+          LoopState& ls = loop_state[d];
+          --ls.vehicles_on;
+          ls.last_leave_s = t;
+          list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
+        } else {
+          ++i;
+        }
+      }
+    }
+  }
+
+  void record_crossing(RtVeh& v, int conn, std::int64_t k, double seen_old) {
+    const RtConn& c = conns[static_cast<std::size_t>(conn)];
+    if (c.signal < 0) return;
+    const SignalController& sig = *signals[static_cast<std::size_t>(c.signal)];
+    SignalCrossing x;
+    x.signal = c.signal;
+    x.time_s = static_cast<double>(k) + std::min(kDt, std::max(0.0, seen_old / v.speed_mps));
+    x.cycle = sig.cycle_index();
+    x.phase = sig.phase();
+    x.state = sig.link_state(c.sig_index);
+    v.crossings.push_back(x);
+  }
+
+  void account(RtVeh& v, double old_speed, double booked_speed) {
+    ++count.vehicle_steps;
+    if (v.speed_mps < kHaltingSpeed_mps) {
+      v.waiting_s += kDt;
+      if (!v.waiting_now) ++v.waiting_count;
+      v.waiting_now = true;
+    } else {
+      v.waiting_now = false;
+    }
+    const double s = booked_speed;
+    const double vmax = lane_max(v, v.lane);
+    if (vmax > 0) v.time_loss_s += kDt * (1 - s / vmax);
+    const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
+    v.fuel_mg += fuel_rate_mgps(s, (s - old_speed) / kDt, 0.0, ty.body) * kDt;
+  }
+
+  void update_partials() {
+    for (RtLane& ln : lanes) ln.partial = -1;
+    for (const RtLane& ln : lanes) {
+      if (ln.vehicles.empty()) continue;
+      const int s = ln.vehicles.back();
+      const RtVeh& v = veh[static_cast<std::size_t>(s)];
+      double back = v.pos_m - v.length_m;
+      for (int r = v.ri - 1; r >= 0 && back < 0; --r) {
+        const int prev = v.lanes[static_cast<std::size_t>(r)];
+        lanes[static_cast<std::size_t>(prev)].partial = s;
+        back += lanes[static_cast<std::size_t>(prev)].length_m;
+      }
+    }
+  }
+
+  void arrivals(std::int64_t k) {
+    for (RtLane& ln : lanes) {
+      while (!ln.vehicles.empty()) {
+        const int s = ln.vehicles.front();
+        RtVeh& v = veh[static_cast<std::size_t>(s)];
+        if (v.ri + 1 != static_cast<int>(v.route.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
+        ln.vehicles.pop_front();
+        trips.push_back(trip_record(v, static_cast<double>(k)));
+        for (auto& list : on_det)
+          list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }), list.end());
+        v.alive = false;
+        ++count.arrived;
+        free_slots.push_back(s);
+      }
+    }
+    update_partials();
+  }
+
+  TripRecord trip_record(const RtVeh& v, double arrival_s) const {
+    TripRecord t;
+    t.id = sc.flows[static_cast<std::size_t>(v.flow)].id + "." + std::to_string(v.index_in_flow);
+    t.key = v.key;
+    t.type = sc.vehicle_types[static_cast<std::size_t>(v.type)].id;
+    t.equipped = v.equipped;
+    t.depart_s = v.inserted ? v.depart_s : -1.0;
+    t.depart_delay_s = v.inserted ? v.depart_s - v.depart_sched_s : 0.0;
+    t.arrival_s = arrival_s;
+    t.travel_time_s = arrival_s >= 0 ? arrival_s - v.depart_s : 0.0;
+    double len = 0.0;
+    for (std::size_t r = 0; r < v.lanes.size(); ++r)
+      if (v.lanes[r] >= 0) len += lanes[static_cast<std::size_t>(v.lanes[r])].length_m;
+    t.route_length_m = len;
+    t.waiting_time_s = v.waiting_s;
+    t.waiting_count = v.waiting_count;
+    t.time_loss_s = v.time_loss_s;
+    t.fuel_mg = v.fuel_mg;
+    t.speed_factor = v.speed_factor;
+    t.accel_mps2 = v.kp.accel_mps2;
+    t.crossings = v.crossings;
+    return t;
+  }
+
+  // ---------------------------------------------------------------- demand and insertion
+  int new_slot() {
+    if (!free_slots.empty()) {
+      const int s = free_slots.back();
+      free_slots.pop_back();
+      veh[static_cast<std::size_t>(s)] = RtVeh{};
+      return s;
+    }
+    veh.emplace_back();
+    return static_cast<int>(veh.size() - 1);
+  }
+
+  void create_vehicle(int flow, double depart_sched_s) {
+    const FlowSpec& f = sc.flows[static_cast<std::size_t>(flow)];
+    const int s = new_slot();
+    RtVeh& v = veh[static_cast<std::size_t>(s)];
+    v.alive = true;
+    v.flow = flow;
+    v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
+    v.key = (static_cast<std::uint64_t>(flow) << 40) | static_cast<std::uint64_t>(v.index_in_flow);
+    v.type = type_idx.at(f.type);
+    const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
+    v.kp = ty.krauss;
+    v.length_m = ty.length_m;
+    v.min_gap_m = ty.min_gap_m;
+    v.depart_sched_s = depart_sched_s;
+    // Speed factor first: in SUMO mode it consumes the parsing RNG at creation, in creation order.
+    if (opt.rng == RngMode::sumo) {
+      v.speed_factor = draw_speed_factor(ty.speed_factor_mean, ty.speed_factor_dev, ty.speed_factor_min,
+                                         ty.speed_factor_max, [&] { return sumo_uniform(parse_rng); });
+    } else {
+      KeyedStream ks({opt.seed, opt.replication, v.key, Purpose::speed_factor});
+      v.speed_factor = draw_speed_factor(ty.speed_factor_mean, ty.speed_factor_dev, ty.speed_factor_min,
+                                         ty.speed_factor_max, [&] { return ks.uniform(); });
+    }
+    const AccelSpec& acc = opt.accel_override.min_mps2 <= opt.accel_override.max_mps2 ? opt.accel_override : ty.accel;
+    if (acc.is_fixed()) {
+      v.kp.accel_mps2 = acc.min_mps2;
+    } else {
+      const double u = keyed_uniform({opt.seed, opt.replication, v.key, Purpose::accel}, 0);
+      v.kp.accel_mps2 = acc.min_mps2 + u * (acc.max_mps2 - acc.min_mps2);
+    }
+    v.equipped = opt.equipped_share > 0.0 &&
+                 keyed_uniform({opt.seed, opt.replication, v.key, Purpose::equipped}, 0) < opt.equipped_share;
+    draw_route(v, f);
+    ++count.generated;
+    pending.push_back(s);
+  }
+
+  void draw_route(RtVeh& v, const FlowSpec& f) {
+    KeyedStream ks({opt.seed, opt.replication, v.key, Purpose::route});
+    if (!f.routes.empty()) {
+      double total = 0.0;
+      for (const auto& r : f.routes) total += r.second;
+      double u = ks.uniform() * total;
+      const RouteSpec* chosen = &sc.routes[static_cast<std::size_t>(route_idx.at(f.routes.back().first))];
+      for (const auto& r : f.routes) {
+        if (u < r.second) {
+          chosen = &sc.routes[static_cast<std::size_t>(route_idx.at(r.first))];
+          break;
+        }
+        u -= r.second;
+      }
+      for (const std::string& l : chosen->links) v.route.push_back(link_index.at(l));
+    } else {
+      int link = link_index.at(f.from_link);
+      v.route.push_back(link);
+      // Walk the turning fractions until a link without successors (bounded against loops).
+      for (int guard = 0; guard < 10000 && !links[static_cast<std::size_t>(link)].sink; ++guard) {
+        const int t = links[static_cast<std::size_t>(link)].turn;
+        if (t < 0) break;
+        const TurnSpec& ts = sc.turns[static_cast<std::size_t>(t)];
+        double u = ks.uniform();
+        std::string next = ts.to.back().first;
+        for (const auto& [to, frac] : ts.to) {
+          if (u < frac) {
+            next = to;
+            break;
+          }
+          u -= frac;
+        }
+        link = link_index.at(next);
+        v.route.push_back(link);
+      }
+    }
+    v.lanes.assign(v.route.size(), -1);
+  }
+
+  void generate(std::int64_t k) {
+    const double t = static_cast<double>(k);
+    for (std::size_t i = 0; i < sc.flows.size(); ++i) {
+      const FlowSpec& f = sc.flows[i];
+      if (f.mode == FlowMode::probability) {
+        if (t < f.begin_s || t >= f.end_s) continue;
+        const double r = opt.rng == RngMode::sumo
+                             ? sumo_uniform(flow_rng)
+                             : keyed_uniform({opt.seed, opt.replication, i, Purpose::arrival}, static_cast<std::uint64_t>(k));
+        if (r < f.probability_per_s * kDt) create_vehicle(static_cast<int>(i), t);
+      } else {
+        // Departures begin + n * period in integer ms, as SUMO stores them.
+        const std::int64_t begin_ms = std::llround(f.begin_s * 1000.0);
+        const std::int64_t now_ms = k * 1000;
+        while (true) {
+          const std::int64_t n = flow_generated[i];
+          if (f.number && n >= *f.number) break;
+          const std::int64_t dep_ms = begin_ms + n * flow_period_ms[i];
+          if (static_cast<double>(dep_ms) / 1000.0 >= f.end_s || dep_ms > now_ms) break;
+          create_vehicle(static_cast<int>(i), static_cast<double>(dep_ms) / 1000.0);
+        }
+      }
+    }
+  }
+
+  void insertion(std::int64_t k) {
+    generate(k);
+    std::vector<int> blocked_links;
+    for (auto it = pending.begin(); it != pending.end();) {
+      RtVeh& v = veh[static_cast<std::size_t>(*it)];
+      const int entry = v.route.front();
+      if (std::find(blocked_links.begin(), blocked_links.end(), entry) != blocked_links.end()) {
+        ++it;
+        continue;
+      }
+      const int lane = lane_at(v, 0);
+      RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+      const double depart_pos = v.length_m + kPositionEps_m;
+      const bool free = insertion_free(v, lane, depart_pos);
+      if (!free) {
+        // FIFO per entry: a blocked vehicle also blocks those behind it this step.
+        blocked_links.push_back(entry);
+        v.lanes[0] = -1;
+        ++it;
+        continue;
+      }
+      v.lane = lane;
+      v.ri = 0;
+      v.pos_m = depart_pos;
+      v.speed_mps = 0.0;
+      v.inserted = true;
+      v.depart_s = static_cast<double>(k);
+      ln.vehicles.push_back(*it);
+      ++count.inserted;
+      it = pending.erase(it);
+    }
+  }
+
+  /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found
+  /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
+  /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
+  bool insertion_free(RtVeh& v, int lane, double depart_pos) {
+    const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+    int leader = ln.vehicles.empty() ? ln.partial : ln.vehicles.back();
+    double lead_gap = 0.0;
+    if (leader >= 0) {
+      lead_gap = back_on_lane(veh[static_cast<std::size_t>(leader)], lane) - depart_pos - v.min_gap_m;
+    } else if (v.route.size() > 1) {
+      const int next = lane_at(v, 1);
+      const RtLane& nl = lanes[static_cast<std::size_t>(next)];
+      leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
+      if (leader >= 0) lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+    }
+    if (leader >= 0 && lead_gap < 0) return false;
+    const double new_back = depart_pos - v.length_m;
+    for (const RtConn& c : conns) {
+      if (c.to_lane != lane) continue;
+      const RtLane& pl = lanes[static_cast<std::size_t>(c.from_lane)];
+      if (pl.vehicles.empty()) continue;
+      const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
+      if (f.ri + 1 >= static_cast<int>(f.route.size()) || f.route[static_cast<std::size_t>(f.ri + 1)] != ln.link) continue;
+      const double gap_back = (pl.length_m - f.pos_m) + new_back - f.min_gap_m;
+      if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) return false;
+    }
+    return true;
+  }
+
+  void record_trajectories(std::int64_t k) {
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      for (int s : lanes[l].vehicles) {
+        const RtVeh& v = veh[static_cast<std::size_t>(s)];
+        const bool moved = v.depart_s < static_cast<double>(k);
+        const double a = moved ? (v.speed_mps - v.prev_speed_mps) / kDt : 0.0;
+        const double fuel = fuel_rate_mgps(v.speed_mps, a, 0.0, sc.vehicle_types[static_cast<std::size_t>(v.type)].body);
+        traj.push_back({k, v.key, static_cast<int>(l), v.pos_m, v.speed_mps, a, fuel});
+      }
+    }
+  }
+
+  Simulation* outer = nullptr;
+  std::vector<LoopEvent> scratch_events;
+  std::vector<MoveEntry> scratch_entries;
+};
+
+}  // namespace sasim::sim
+
+namespace sasim::sim {
+
+Simulation::Simulation(const Scenario& scenario, RunOptions options)
+    : impl_(std::make_unique<Impl>(scenario, options)) {
+  impl_->outer = this;
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::step() {
+  if (done()) return;
+  impl_->do_step();
+}
+
+void Simulation::run() {
+  while (!done()) step();
+}
+
+bool Simulation::done() const { return impl_->step >= impl_->steps_total; }
+std::int64_t Simulation::next_step() const { return impl_->step; }
+std::int64_t Simulation::total_steps() const { return impl_->steps_total; }
+void Simulation::set_hook(StepHook* hook) { impl_->hook = hook; }
+
+std::vector<VehicleView> Simulation::vehicles() const {
+  std::vector<VehicleView> out;
+  for (std::size_t l = 0; l < impl_->lanes.size(); ++l) {
+    for (int s : impl_->lanes[l].vehicles) {
+      const RtVeh& v = impl_->veh[static_cast<std::size_t>(s)];
+      VehicleView w;
+      w.key = v.key;
+      w.slot = s;
+      w.lane = v.lane;
+      w.link = impl_->lanes[l].link;
+      w.pos_m = v.pos_m;
+      w.speed_mps = v.speed_mps;
+      w.lane_max_mps = impl_->lane_max(v, v.lane);
+      w.accel_mps2 = v.kp.accel_mps2;
+      w.decel_mps2 = v.kp.decel_mps2;
+      w.equipped = v.equipped;
+      w.route_index = v.ri;
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+void Simulation::command_speed(int slot, double speed_mps) {
+  impl_->veh.at(static_cast<std::size_t>(slot)).command = std::max(0.0, speed_mps);
+}
+
+std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const {
+  Impl& m = *impl_;
+  RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
+  double seen = m.lanes[static_cast<std::size_t>(v.lane)].length_m - v.pos_m;
+  int lane = v.lane;
+  for (int ri = v.ri; ri + 1 < static_cast<int>(v.route.size()) && seen <= horizon_m; ++ri) {
+    const int next = m.lane_at(v, ri + 1);
+    const int c = m.conn_between(lane, next);
+    if (m.conns[static_cast<std::size_t>(c)].signal >= 0) return {m.conns[static_cast<std::size_t>(c)].signal, seen};
+    lane = next;
+    seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
+  }
+  return {-1, std::numeric_limits<double>::infinity()};
+}
+
+const std::vector<LaneInfo>& Simulation::lanes() const { return impl_->lane_info; }
+const std::vector<DetectorInfo>& Simulation::detectors() const { return impl_->det_info; }
+int Simulation::signal_count() const { return static_cast<int>(impl_->signals.size()); }
+const SignalController& Simulation::signal(int index) const { return *impl_->signals.at(static_cast<std::size_t>(index)); }
+int Simulation::signal_index(const std::string& id) const {
+  auto it = impl_->signal_idx.find(id);
+  return it == impl_->signal_idx.end() ? -1 : it->second;
+}
+std::span<const LoopEvent> Simulation::last_events() const { return impl_->events_step; }
+const std::vector<TripRecord>& Simulation::trips() const { return impl_->trips; }
+
+std::vector<TripRecord> Simulation::unfinished_trips() const {
+  std::vector<TripRecord> out;
+  for (std::size_t l = 0; l < impl_->lanes.size(); ++l)
+    for (int s : impl_->lanes[l].vehicles) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
+  for (int s : impl_->pending) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
+  std::stable_sort(out.begin(), out.end(), [](const TripRecord& a, const TripRecord& b) { return a.key < b.key; });
+  return out;
+}
+
+const std::vector<LoopEvent>& Simulation::detector_log() const { return impl_->events_all; }
+const std::vector<TrajectoryRow>& Simulation::trajectories() const { return impl_->traj; }
+
+void Simulation::finish() {
+  for (auto& s : impl_->signals) s->finish(static_cast<double>(impl_->step));
+}
+
+Simulation::Counters Simulation::counters() const {
+  Counters c = impl_->count;
+  c.running = 0;
+  for (const RtLane& l : impl_->lanes) c.running += static_cast<std::int64_t>(l.vehicles.size());
+  c.waiting_to_enter = static_cast<std::int64_t>(impl_->pending.size());
+  return c;
+}
+
+const Simulation::Probe& Simulation::probe() const {
+  Impl& m = *impl_;
+  m.probe.rows.clear();
+  for (std::size_t l = 0; l < m.lanes.size(); ++l) {
+    const RtLane& ln = m.lanes[l];
+    for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
+      const int s = ln.vehicles[i];
+      RtVeh& v = m.veh[static_cast<std::size_t>(s)];
+      double leader_back = std::numeric_limits<double>::quiet_NaN();
+      if (i > 0) {
+        leader_back = m.back_on_lane(m.veh[static_cast<std::size_t>(ln.vehicles[i - 1])], static_cast<int>(l));
+      } else if (ln.partial >= 0 && ln.partial != s) {
+        leader_back = m.back_on_lane(m.veh[static_cast<std::size_t>(ln.partial)], static_cast<int>(l));
+      }
+      char ahead = '-';
+      if (v.ri + 1 < static_cast<int>(v.route.size())) {
+        const int next = m.lane_at(v, v.ri + 1);
+        ahead = m.link_state(m.conn_between(static_cast<int>(l), next));
+      }
+      m.probe.rows.push_back({v.key, static_cast<int>(l), v.pos_m, v.speed_mps, v.length_m, m.lane_max(v, v.lane),
+                              leader_back, v.min_gap_m, ahead});
+    }
+  }
+  return m.probe;
+}
+
+}  // namespace sasim::sim

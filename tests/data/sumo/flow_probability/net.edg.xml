@@ -1,0 +1,3 @@
+<edges>
+    <edge id="e" from="A" to="B" numLanes="1" speed="13.89"/>
+</edges>

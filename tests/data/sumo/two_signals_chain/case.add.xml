@@ -1,0 +1,15 @@
+<additional>
+    <!-- static programs, cycle 60 s; a positive offset delays the program -->
+    <tlLogic id="B" type="static" programID="case" offset="0">
+        <phase duration="30" state="G"/>
+        <phase duration="3" state="y"/>
+        <phase duration="27" state="r"/>
+    </tlLogic>
+    <tlLogic id="C" type="static" programID="case" offset="20">
+        <phase duration="25" state="G"/>
+        <phase duration="3" state="y"/>
+        <phase duration="32" state="r"/>
+    </tlLogic>
+    <timedEvent type="SaveTLSSwitchStates" source="B" dest="run.tls.xml"/>
+    <timedEvent type="SaveTLSSwitchStates" source="C" dest="run.tls.xml"/>
+</additional>

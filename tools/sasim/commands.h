@@ -1,0 +1,13 @@
+#pragma once
+// Subcommands of the sasim tool. Each registers its options on the app and returns the
+// function that runs it (exit code).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace sasim::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_run_command(CLI::App& app);
+
+}  // namespace sasim::cli

@@ -1,0 +1,73 @@
+// `sasim run SCENARIO.toml`: one simulation run, results to a folder.
+#include <chrono>
+#include <iostream>
+
+#include "commands.h"
+#include "sim/io/results.h"
+#include "sim/io/scenario_file.h"
+#include "sim/world.h"
+
+namespace sasim::cli {
+
+Runner add_run_command(CLI::App& app) {
+  struct Options {
+    std::string scenario;
+    std::optional<std::uint64_t> seed;
+    std::string rng = "keyed";
+    std::string out = "out";
+    bool fcd = false;
+    bool tripinfo = false;
+    std::optional<double> duration_s;
+    std::string merge = "zipper";
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and write trips, signal cycles and detector events");
+  cmd->add_option("scenario", opt->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--seed", opt->seed, "Random seed (default: the scenario's)");
+  cmd->add_option("--rng", opt->rng, "Random numbers: keyed (common random numbers) or sumo (SUMO 1.15's generators)")
+      ->check(CLI::IsMember({"keyed", "sumo"}));
+  cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
+  cmd->add_flag("--fcd", opt->fcd, "Also write per-step trajectories (fcd.csv)");
+  cmd->add_flag("--tripinfo", opt->tripinfo, "Also write SUMO-style tripinfo.xml");
+  cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--merge", opt->merge, "Merging streams: zipper (yield to whoever is nearer) or none (as SUMO without internal links)")
+      ->check(CLI::IsMember({"zipper", "none"}));
+  return [opt]() -> int {
+    sim::Scenario sc;
+    try {
+      sc = sim::io::load_scenario_file(opt->scenario);
+    } catch (const sim::io::ScenarioError& e) {
+      std::cerr << e.what() << '\n';
+      return 1;
+    }
+    sim::RunOptions ro;
+    ro.seed = opt->seed.value_or(sc.run.seed);
+    ro.rng = opt->rng == "sumo" ? sim::RngMode::sumo : sim::RngMode::keyed;
+    ro.merge = opt->merge == "none" ? sim::MergeModel::none : sim::MergeModel::zipper;
+    ro.record_trajectories = opt->fcd;
+    if (opt->duration_s) ro.duration_s = *opt->duration_s;
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::Simulation simulation(sc, ro);
+    simulation.run();
+    simulation.finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim::io::AtomicFileSet files(opt->out);
+    sim::io::add_run_outputs(files, sc, simulation, {opt->fcd, opt->tripinfo});
+    files.commit();
+    const sim::io::RunSummary r = sim::io::summarize(simulation);
+    std::cout << sc.name << ": " << simulation.next_step() << " s simulated in " << sim::io::fixed(wall, 3) << " s wall ("
+              << r.vehicle_steps << " vehicle-steps)\n"
+              << "  vehicles: " << r.inserted << " inserted, " << r.arrived << " arrived, " << r.running << " still driving, "
+              << r.waiting_to_enter << " waiting to enter\n"
+              << "  mean travel time " << sim::io::fixed(r.mean_travel_time_s, 1) << " s, waiting "
+              << sim::io::fixed(r.mean_waiting_time_s, 1) << " s, total fuel " << sim::io::fixed(r.total_fuel_g / 1000.0, 2)
+              << " kg\n";
+    for (const auto& s : r.signals)
+      std::cout << "  signal " << s.id << ": " << s.greens << " greens, mean " << sim::io::fixed(s.mean_green_s, 1)
+                << " s; omit/gap-out/max-out " << s.omit << '/' << s.gap_out << '/' << s.max_out << '\n';
+    std::cout << "  results in " << files.dir().string() << "/\n";
+    return 0;
+  };
+}
+
+}  // namespace sasim::cli
