@@ -17,4 +17,5 @@ add_library(sasim::sim_io ALIAS sasim_sim_io)
 target_include_directories(sasim_sim_io
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sasim_sim_io PUBLIC sasim::sim PRIVATE PkgConfig::TOMLPP)
+find_package(pugixml REQUIRED)
+target_link_libraries(sasim_sim_io PUBLIC sasim::sim PRIVATE PkgConfig::TOMLPP pugixml::pugixml)

@@ -1,11 +1,12 @@
 find_package(GTest REQUIRED)
+find_package(pugixml REQUIRED)
 include(GoogleTest)
 
 # One test file per module under tests/unit; every *_test.cpp is part of the suite.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(sasim_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(sasim_unit_tests PRIVATE sasim::sim sasim::sim_io sasim::predictor sasim::sas
-                      GTest::gtest GTest::gtest_main)
+                      GTest::gtest GTest::gtest_main pugixml::pugixml)
 target_include_directories(sasim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sasim_unit_tests PRIVATE
   SASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

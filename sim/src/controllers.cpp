@@ -46,13 +46,17 @@ void SignalController::switch_to(int next, double time_s, Termination how) {
   }
   phase_ = next;
   phase_start_s_ = time_s;
-  if (is_green_phase(next)) {
-    green_running_ = true;
-    running_.cycle = cycle_index_;
-    running_.phase = next;
-    running_.start_s = time_s;
-    running_.actuated = phases_[static_cast<std::size_t>(next)].role == PhaseRole::actuated;
-  }
+  open_green_record();
+}
+
+void SignalController::open_green_record() {
+  if (!is_green_phase(phase_)) return;
+  green_running_ = true;
+  running_ = GreenRecord{};
+  running_.cycle = cycle_index_;
+  running_.phase = phase_;
+  running_.start_s = phase_start_s_;
+  running_.actuated = phases_[static_cast<std::size_t>(phase_)].role == PhaseRole::actuated;
 }
 
 void SignalController::finish(double time_s) {
@@ -77,12 +81,7 @@ class FixedTimeController final : public SignalController {
     phase_start_s_ = -at0.into_phase_s;
     cycle_index_ = at0.cycle;
     cycle_start_s_ = at0.cycle_start_s;
-    if (is_green_phase(phase_)) {
-      green_running_ = true;
-      running_.cycle = cycle_index_;
-      running_.phase = phase_;
-      running_.start_s = phase_start_s_;
-    }
+    open_green_record();
   }
 
   void begin_step(std::int64_t step, const DetectorInput&) override {
@@ -141,6 +140,7 @@ class TimeGapController final : public SignalController {
     } else {
       cycle_index_ = 0;
       enter_phase(0, offset_s_);
+      open_green_record();
     }
   }
 
@@ -275,12 +275,8 @@ class SumoActuatedController final : public SignalController {
     const bool starts_actuated = min_ms_[static_cast<std::size_t>(p)] != max_ms_[static_cast<std::size_t>(p)] && is_green_phase(p);
     next_eval_ms_ = starts_actuated ? min_ms_[static_cast<std::size_t>(p)] : durations_ms_[static_cast<std::size_t>(p)];
     ended_in_cycle_.assign(phases_.size(), -1);
-    if (is_green_phase(p)) {
-      green_running_ = true;
-      running_.phase = p;
-      running_.start_s = 0.0;
-      running_.actuated = min_ms_[static_cast<std::size_t>(p)] != max_ms_[static_cast<std::size_t>(p)];
-    }
+    open_green_record();
+    running_.actuated = starts_actuated;
   }
 
   void begin_step(std::int64_t step, const DetectorInput& in) override {

@@ -276,6 +276,22 @@ class Checker {
       }
       if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
     }
+    double last_depart = -1;
+    for (std::size_t i = 0; i < s_.vehicles.size(); ++i) {
+      const VehicleSpec& v = s_.vehicles[i];
+      const std::string f = idx("vehicles", i);
+      if (!types_.count(v.type)) add(v.where, f + ".type", "unknown vehicle type '" + v.type + "'");
+      auto it = routes.find(v.route);
+      if (it == routes.end()) add(v.where, f + ".route", "unknown route '" + v.route + "'");
+      if (v.depart_s < 0) add(v.where, f + ".depart_s", "is negative");
+      if (v.depart_s < last_depart) add(v.where, f + ".depart_s", "vehicles must be listed in departure order");
+      last_depart = v.depart_s;
+      if (v.depart_speed_mps < 0) add(v.where, f + ".depart_speed_mps", "is negative");
+      if (it != routes.end() && !it->second->links.empty()) {
+        const LinkSpec* l = link(it->second->links.front());
+        if (l && v.depart_pos_m > l->length_m) add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
+      }
+    }
   }
 
   /// Without explicit routes every link reachable by the turning fractions must either end

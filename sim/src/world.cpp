@@ -68,6 +68,9 @@ struct RtVeh {
   double min_gap_m = 2.5;
   bool equipped = false;
   double depart_sched_s = 0.0;
+  double depart_pos_m = -1.0;  // < 0: length + POSITION_EPS
+  double depart_speed_mps = 0.0;
+  bool depart_speed_max = false;
   bool inserted = false;
   double depart_s = 0.0;
   // tripinfo accumulators
@@ -607,7 +610,9 @@ struct Simulation::Impl {
     const double vmax = lane_max(v, v.lane);
     if (vmax > 0) v.time_loss_s += kDt * (1 - s / vmax);
     const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
-    v.fuel_mg += fuel_rate_mgps(s, (s - old_speed) / kDt, 0.0, ty.body) * kDt;
+    // The emission device sees the speed after the lane-end clamp, tripinfo's time loss the one
+    // before it (both as in SUMO 1.15).
+    v.fuel_mg += fuel_rate_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt, 0.0, ty.body) * kDt;
   }
 
   void update_partials() {
@@ -645,7 +650,8 @@ struct Simulation::Impl {
 
   TripRecord trip_record(const RtVeh& v, double arrival_s) const {
     TripRecord t;
-    t.id = sc.flows[static_cast<std::size_t>(v.flow)].id + "." + std::to_string(v.index_in_flow);
+    t.id = v.flow >= 0 ? sc.flows[static_cast<std::size_t>(v.flow)].id + "." + std::to_string(v.index_in_flow)
+                       : sc.vehicles[static_cast<std::size_t>(v.index_in_flow)].id;
     t.key = v.key;
     t.type = sc.vehicle_types[static_cast<std::size_t>(v.type)].id;
     t.equipped = v.equipped;
@@ -679,15 +685,27 @@ struct Simulation::Impl {
     return static_cast<int>(veh.size() - 1);
   }
 
-  void create_vehicle(int flow, double depart_sched_s) {
-    const FlowSpec& f = sc.flows[static_cast<std::size_t>(flow)];
+  /// Creates a vehicle of flow `flow` (or explicit vehicle `flow == -1`, index `explicit_index`).
+  void create_vehicle(int flow, double depart_sched_s, std::size_t explicit_index = 0) {
     const int s = new_slot();
     RtVeh& v = veh[static_cast<std::size_t>(s)];
     v.alive = true;
     v.flow = flow;
-    v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
-    v.key = (static_cast<std::uint64_t>(flow) << 40) | static_cast<std::uint64_t>(v.index_in_flow);
-    v.type = type_idx.at(f.type);
+    std::string type;
+    if (flow >= 0) {
+      v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
+      v.key = (static_cast<std::uint64_t>(flow) << 40) | static_cast<std::uint64_t>(v.index_in_flow);
+      type = sc.flows[static_cast<std::size_t>(flow)].type;
+    } else {
+      const VehicleSpec& spec = sc.vehicles[explicit_index];
+      v.index_in_flow = static_cast<std::int64_t>(explicit_index);
+      v.key = (kExplicitVehicleFlow << 40) | explicit_index;
+      type = spec.type;
+      v.depart_pos_m = spec.depart_pos_m;
+      v.depart_speed_mps = spec.depart_speed_mps;
+      v.depart_speed_max = spec.depart_speed_max;
+    }
+    v.type = type_idx.at(type);
     const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
     v.kp = ty.krauss;
     v.length_m = ty.length_m;
@@ -711,7 +729,13 @@ struct Simulation::Impl {
     }
     v.equipped = opt.equipped_share > 0.0 &&
                  keyed_uniform({opt.seed, opt.replication, v.key, Purpose::equipped}, 0) < opt.equipped_share;
-    draw_route(v, f);
+    if (flow >= 0) {
+      draw_route(v, sc.flows[static_cast<std::size_t>(flow)]);
+    } else {
+      for (const std::string& l : sc.routes[static_cast<std::size_t>(route_idx.at(sc.vehicles[explicit_index].route))].links)
+        v.route.push_back(link_index.at(l));
+      v.lanes.assign(v.route.size(), -1);
+    }
     ++count.generated;
     pending.push_back(s);
   }
@@ -757,6 +781,11 @@ struct Simulation::Impl {
 
   void generate(std::int64_t k) {
     const double t = static_cast<double>(k);
+    // Listed vehicles are due at the first step at or after their departure time.
+    while (next_explicit < sc.vehicles.size() && sc.vehicles[next_explicit].depart_s <= t) {
+      create_vehicle(-1, sc.vehicles[next_explicit].depart_s, next_explicit);
+      ++next_explicit;
+    }
     for (std::size_t i = 0; i < sc.flows.size(); ++i) {
       const FlowSpec& f = sc.flows[i];
       if (f.mode == FlowMode::probability) {
@@ -792,8 +821,9 @@ struct Simulation::Impl {
       }
       const int lane = lane_at(v, 0);
       RtLane& ln = lanes[static_cast<std::size_t>(lane)];
-      const double depart_pos = v.length_m + kPositionEps_m;
-      const bool free = insertion_free(v, lane, depart_pos);
+      const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
+      double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
+      const bool free = insertion_free(v, lane, depart_pos, depart_speed);
       if (!free) {
         // FIFO per entry: a blocked vehicle also blocks those behind it this step.
         blocked_links.push_back(entry);
@@ -804,7 +834,8 @@ struct Simulation::Impl {
       v.lane = lane;
       v.ri = 0;
       v.pos_m = depart_pos;
-      v.speed_mps = 0.0;
+      v.speed_mps = depart_speed;
+      v.prev_speed_mps = depart_speed;
       v.inserted = true;
       v.depart_s = static_cast<double>(k);
       ln.vehicles.push_back(*it);
@@ -816,7 +847,7 @@ struct Simulation::Impl {
   /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found
   /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
   /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
-  bool insertion_free(RtVeh& v, int lane, double depart_pos) {
+  bool insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed) {
     const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
     int leader = ln.vehicles.empty() ? ln.partial : ln.vehicles.back();
     double lead_gap = 0.0;
@@ -829,6 +860,15 @@ struct Simulation::Impl {
       if (leader >= 0) lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
     }
     if (leader >= 0 && lead_gap < 0) return false;
+    if (leader >= 0 && depart_speed > 0) {
+      // A moving insertion must be safe behind the leader; "max" lowers the speed instead.
+      const RtVeh& w = veh[static_cast<std::size_t>(leader)];
+      const double safe = max_safe_follow_speed_mps(v.kp, lead_gap, depart_speed, w.speed_mps, w.kp.apparent_decel_mps2, kDt);
+      if (safe < depart_speed) {
+        if (!v.depart_speed_max) return false;
+        depart_speed = safe;
+      }
+    }
     const double new_back = depart_pos - v.length_m;
     for (const RtConn& c : conns) {
       if (c.to_lane != lane) continue;
@@ -854,6 +894,7 @@ struct Simulation::Impl {
     }
   }
 
+  std::size_t next_explicit = 0;
   Simulation* outer = nullptr;
   std::vector<LoopEvent> scratch_events;
   std::vector<MoveEntry> scratch_entries;

@@ -160,6 +160,18 @@ struct FlowSpec {
   SourceLocation where;
 };
 
+/// One explicitly listed vehicle (a trip with its own route and departure).
+struct VehicleSpec {
+  std::string id;
+  std::string type;
+  std::string route;
+  double depart_s = 0.0;
+  double depart_pos_m = -1.0;      ///< front position at insertion; < 0: length + 0.1 ("base")
+  double depart_speed_mps = 0.0;   ///< speed at insertion
+  bool depart_speed_max = false;   ///< insert at the highest safe speed up to the lane's limit
+  SourceLocation where;
+};
+
 struct RunSpec {
   double duration_s = 3600.0;
   std::uint64_t seed = 42;
@@ -178,6 +190,7 @@ struct Scenario {
   std::vector<RouteSpec> routes;
   std::vector<TurnSpec> turns;
   std::vector<FlowSpec> flows;
+  std::vector<VehicleSpec> vehicles;  ///< in departure order
   RunSpec run;
 };
 

@@ -83,6 +83,8 @@ class SignalController {
   SignalController(const SignalSpec& spec, double cycle_s);
   /// Switches to `next` at `time_s`, closing a running green interval.
   void switch_to(int next, double time_s, Termination how = Termination::omit);
+  /// Starts the green record of the current phase if it is a green phase.
+  void open_green_record();
   /// Records an actuation in the running green.
   void note_actuation(double since_green_start_s);
   bool is_green_phase(int p) const;

@@ -37,6 +37,9 @@ struct RunOptions {
   AccelSpec accel_override{1.0, 0.0};
 };
 
+/// Vehicle keys are (flow index << 40) | index in flow; explicit vehicles use this flow index.
+inline constexpr std::uint64_t kExplicitVehicleFlow = (std::uint64_t{1} << 24) - 1;
+
 /// A vehicle crossing a signalised stop line.
 struct SignalCrossing {
   int signal = 0;

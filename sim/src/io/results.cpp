@@ -44,6 +44,7 @@ void AtomicFileSet::commit() {
 std::string vehicle_id(const Scenario& s, std::uint64_t key) {
   const std::uint64_t flow = key >> 40;
   const std::uint64_t index = key & ((std::uint64_t{1} << 40) - 1);
+  if (flow == kExplicitVehicleFlow) return index < s.vehicles.size() ? s.vehicles[index].id : "vehicle" + std::to_string(index);
   const std::string prefix = flow < s.flows.size() ? s.flows[flow].id : "flow" + std::to_string(flow);
   return prefix + "." + std::to_string(index);
 }

@@ -134,7 +134,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
   Scenario s;
   s.source_file = file;
   r.only(root, "", {"scenario", "run", "nodes", "links", "connections", "signals", "detectors", "vehicle_types", "routes",
-                    "turns", "flows"});
+                    "turns", "flows", "vehicles"});
   if (const toml::table* t = root["scenario"].as_table()) {
     r.only(*t, "scenario", {"name", "description", "origin", "licence"});
     s.name = r.str(*t, "scenario", "name", "");
@@ -343,6 +343,23 @@ Scenario parse(const toml::table& root, const std::string& file) {
       }
     }
     s.flows.push_back(f);
+  });
+  r.each(root, "vehicles", [&](const toml::table& t, const std::string& p) {
+    r.only(t, p, {"id", "type", "route", "depart_s", "depart_pos_m", "depart_speed_mps"});
+    VehicleSpec v;
+    v.id = r.str(t, p, "id", "", true);
+    v.type = r.str(t, p, "type", "", true);
+    v.route = r.str(t, p, "route", "", true);
+    v.depart_s = r.num(t, p, "depart_s", 0);
+    v.depart_pos_m = r.num(t, p, "depart_pos_m", -1);
+    if (const toml::node* n = t.get("depart_speed_mps"); n && n->is_string()) {
+      if (*n->value<std::string>() == "max") v.depart_speed_max = true;
+      else r.issue(*n, p + ".depart_speed_mps", "expected a number or \"max\"");
+    } else {
+      v.depart_speed_mps = r.num(t, p, "depart_speed_mps", 0);
+    }
+    v.where = r.at(t);
+    s.vehicles.push_back(v);
   });
   // Detectors given by distance to the stop line.
   for (DetectorSpec& d : s.detectors) {
