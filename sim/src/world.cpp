@@ -37,7 +37,7 @@ struct RtLane {
   double length_m = 0.0;
   double speed_mps = 0.0;
   std::vector<int> out;       // connection indices
-  std::deque<int> vehicles;   // slots, front first
+  std::vector<int> vehicles;  // slots, front first
   int partial = -1;           // vehicle whose back still covers this lane's end
   std::vector<int> detectors; // sorted by position
   int sumo_rng = 0;
@@ -81,6 +81,10 @@ struct RtVeh {
   double fuel_mg = 0.0;
   std::vector<SignalCrossing> crossings;
   // per-step scratch
+  std::uint64_t dawdle_stream = 0;
+  // A gap beyond c2 v^2 + c1 v + c0 cannot constrain speed v: twice the braking distance
+  // v^2 / 2b plus a generous headway run, so the safe follow speed there exceeds v by far.
+  double free_gap_c2 = 0.0, free_gap_c1 = 0.0, free_gap_c0 = 0.0;  // keyed stream prefix, so each step costs one mix
   double v_plan = 0.0;
   double v_next = 0.0;
   bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
@@ -109,7 +113,6 @@ struct Simulation::Impl {
   std::vector<RtLane> lanes;
   std::vector<LaneInfo> lane_info;
   std::vector<RtConn> conns;
-  std::map<std::pair<int, int>, int> conn_by_lanes;
   std::vector<DetectorInfo> det_info;
   std::vector<LoopState> loop_state;
   std::vector<std::vector<OnDetector>> on_det;
@@ -117,7 +120,11 @@ struct Simulation::Impl {
   std::unordered_map<std::string, int> link_index, signal_idx, type_idx, route_idx;
   std::vector<RtVeh> veh;
   std::vector<int> free_slots;
-  std::deque<int> pending;  // created, waiting for insertion, in creation order
+  // Vehicles created but not yet inserted, first in first out per entry link; entries are
+  // served in the order they first received a vehicle.
+  std::vector<std::deque<int>> pending_by_link;
+  std::vector<int> entry_order;
+  std::int64_t pending_count = 0;
   std::vector<std::int64_t> flow_generated;
   std::vector<std::int64_t> flow_period_ms;
   std::vector<LoopEvent> events_step, events_all;
@@ -181,7 +188,6 @@ struct Simulation::Impl {
       const int id = static_cast<int>(conns.size());
       lanes[rc.from_lane].out.push_back(id);
       links[link_index.at(c.from_link)].sink = false;
-      conn_by_lanes[{rc.from_lane, rc.to_lane}] = id;
       rc.sig_index = c.signal_index;
       conns.push_back(std::move(rc));
     }
@@ -291,7 +297,7 @@ struct Simulation::Impl {
     int best = -1;
     std::size_t best_count = 0;
     for (int l : link.lanes) {
-      if (prev_lane >= 0 && !conn_by_lanes.count({prev_lane, l})) continue;
+      if (prev_lane >= 0 && conn_between(prev_lane, l) < 0) continue;
       if (!last) {
         const int next_link = v.route[static_cast<std::size_t>(ri + 1)];
         bool ok = false;
@@ -325,14 +331,15 @@ struct Simulation::Impl {
   }
 
   int conn_between(int from_lane, int to_lane) const {
-    auto it = conn_by_lanes.find({from_lane, to_lane});
-    return it == conn_by_lanes.end() ? -1 : it->second;
+    for (int c : lanes[static_cast<std::size_t>(from_lane)].out)
+      if (conns[static_cast<std::size_t>(c)].to_lane == to_lane) return c;
+    return -1;
   }
 
   // ---------------------------------------------------------------- planning
   /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
   /// and processLinkApproaches for a network without internal lanes).
-  double plan(int slot) {
+  double plan(int slot, int leader) {
     RtVeh& e = veh[static_cast<std::size_t>(slot)];
     const KraussParams& kp = e.kp;
     const double v_old = e.speed_mps;
@@ -340,29 +347,26 @@ struct Simulation::Impl {
     const double v_min_comf = min_next_speed_mps(kp, v_old, kDt);
     double lane_max_v = std::max(lane_max(e, e.lane), v_min_comf);
     double v = std::min(max_v, lane_max_v);
-    const double dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
+    double dist = -1.0;  // look-ahead distance, computed when first needed
     int lane = e.lane;
     int ri = e.ri;
     double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
     double seen_non_internal = 0.0;
     bool first = true;
     e.closed_at_lane_end = false;
-    // The leader on the own lane: the vehicle ahead, or one whose back still covers the lane end.
-    int leader = leader_on_lane(slot);
+    // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
     while (true) {
       if (leader >= 0) {
         const RtVeh& w = veh[static_cast<std::size_t>(leader)];
         const double pred_back = back_on_lane(w, lane);
         const double gap = first ? pred_back - e.pos_m - e.min_gap_m
                                  : pred_back + seen - lanes[static_cast<std::size_t>(lane)].length_m - e.min_gap_m;
-        v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+        // A leader this far away cannot bind (the safe speed at that gap exceeds v by far):
+        // skipping the exact formula changes nothing and saves most of the work in free flow.
+        if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0) v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
       }
-      const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
       if (ri + 1 == static_cast<int>(e.route.size())) {
-        // Arrival at the lane end: never binding in practice, kept for SUMO's exact arithmetic.
-        const double dist_to_arrival = seen + ln.length_m - ln.length_m - lane_max_v * kDt;
-        const double va = std::max(kNumericalEps, free_speed_mps(kp.decel_mps2, dist_to_arrival, lane_max_v, false, kDt));
-        v = std::min(v, va);
+        // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
         break;
       }
       const int next_lane = lane_at(e, ri + 1);
@@ -376,25 +380,24 @@ struct Simulation::Impl {
       double stop_offset = yellow_or_red || state == 'G' ? kStopLineGap_m : kPositionEps_m;
       if (can_brake_before_lane_end) stop_offset = std::min(stop_offset, seen - brake_dist);
       stop_offset = std::max(kPositionEps_m, stop_offset);
-      const double stop_dist = std::max(0.0, seen - stop_offset);
-      const double v_link_wait = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       // Red is a hard stop; yellow stops only a vehicle that can still brake comfortably.
       if ((yellow_or_red && can_brake_before_stop_line) || red) {
+        const double stop_dist = std::max(0.0, seen - stop_offset);
         e.closed_at_lane_end = first;
-        return v_link_wait;
+        return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       }
       if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
         v = std::min(v, merge_speed(e, conn, seen));
       const bool set_request = v > kNumericalEpsSpeed;
-      if ((!set_request || v <= 0 || seen > dist) &&
-          seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m)) {
-        break;
+      if (seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m)) {
+        if (dist < 0) dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
+        if (!set_request || v <= 0 || seen > dist) break;
       }
       lane = next_lane;
       ++ri;
       lane_max_v = lane_max(e, lane);
-      const double va = std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf);
-      v = std::min(va, v);
+      // freeSpeed never returns less than its target, so a lane at least as fast cannot bind.
+      if (lane_max_v < v) v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
       const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
       seen_non_internal += nl.length_m;
       leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
@@ -403,15 +406,6 @@ struct Simulation::Impl {
       first = false;
     }
     return v;
-  }
-
-  int leader_on_lane(int slot) const {
-    const RtVeh& e = veh[static_cast<std::size_t>(slot)];
-    const RtLane& ln = lanes[static_cast<std::size_t>(e.lane)];
-    for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
-      if (ln.vehicles[i] == slot) return i == 0 ? (ln.partial == slot ? -1 : ln.partial) : ln.vehicles[i - 1];
-    }
-    return -1;
   }
 
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
@@ -442,7 +436,7 @@ struct Simulation::Impl {
   double dawdle_draw(const RtVeh& v) {
     if (opt.rng == RngMode::sumo)
       return sumo_uniform(lane_rngs[static_cast<std::size_t>(lanes[static_cast<std::size_t>(v.lane)].sumo_rng)]);
-    return keyed_uniform({opt.seed, opt.replication, v.key, Purpose::dawdle}, static_cast<std::uint64_t>(step));
+    return keyed_uniform_from_prefix(v.dawdle_stream, static_cast<std::uint64_t>(step));
   }
 
   void do_step() {
@@ -454,8 +448,14 @@ struct Simulation::Impl {
     events_step.clear();
     if (hook) hook->before_plan(*outer);
     // 2. Plan every vehicle from start-of-step states (front to back on each lane).
-    for (std::size_t l = 0; l < lanes.size(); ++l)
-      for (int s : lanes[l].vehicles) veh[static_cast<std::size_t>(s)].v_plan = plan(s);
+    for (std::size_t l = 0; l < lanes.size(); ++l) {
+      const RtLane& ln = lanes[l];
+      for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
+        const int s = ln.vehicles[i];
+        const int leader = i > 0 ? ln.vehicles[i - 1] : (ln.partial == s ? -1 : ln.partial);
+        veh[static_cast<std::size_t>(s)].v_plan = plan(s, leader);
+      }
+    }
     // 3. Finalize: bounds, dawdling (one draw per vehicle, also when commanded), command.
     for (std::size_t l = 0; l < lanes.size(); ++l) {
       for (int s : lanes[l].vehicles) {
@@ -527,7 +527,7 @@ struct Simulation::Impl {
         }
         account(v, old_speed, accounted_speed);
       }
-      for (std::size_t i = 0; i < leaving; ++i) ln.vehicles.pop_front();
+      ln.vehicles.erase(ln.vehicles.begin(), ln.vehicles.begin() + static_cast<std::ptrdiff_t>(leaving));
     }
     std::stable_sort(entries.begin(), entries.end(), [](const MoveEntry& a, const MoveEntry& b) {
       return a.lane != b.lane ? a.lane < b.lane : a.pos > b.pos;
@@ -636,7 +636,7 @@ struct Simulation::Impl {
         const int s = ln.vehicles.front();
         RtVeh& v = veh[static_cast<std::size_t>(s)];
         if (v.ri + 1 != static_cast<int>(v.route.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
-        ln.vehicles.pop_front();
+        ln.vehicles.erase(ln.vehicles.begin());
         trips.push_back(trip_record(v, static_cast<double>(k)));
         for (auto& list : on_det)
           list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }), list.end());
@@ -706,11 +706,15 @@ struct Simulation::Impl {
       v.depart_speed_max = spec.depart_speed_max;
     }
     v.type = type_idx.at(type);
+    v.dawdle_stream = keyed_prefix({opt.seed, opt.replication, v.key, Purpose::dawdle});
     const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
     v.kp = ty.krauss;
     v.length_m = ty.length_m;
     v.min_gap_m = ty.min_gap_m;
     v.depart_sched_s = depart_sched_s;
+    v.free_gap_c2 = 1.0 / v.kp.decel_mps2;
+    v.free_gap_c1 = 2.0 * (v.kp.tau_s + 2.0);
+    v.free_gap_c0 = 2.0 * (v.kp.decel_mps2 + 2.0);
     // Speed factor first: in SUMO mode it consumes the parsing RNG at creation, in creation order.
     if (opt.rng == RngMode::sumo) {
       v.speed_factor = draw_speed_factor(ty.speed_factor_mean, ty.speed_factor_dev, ty.speed_factor_min,
@@ -737,7 +741,11 @@ struct Simulation::Impl {
       v.lanes.assign(v.route.size(), -1);
     }
     ++count.generated;
-    pending.push_back(s);
+    const int entry = v.route.front();
+    if (pending_by_link.empty()) pending_by_link.resize(links.size());
+    if (std::find(entry_order.begin(), entry_order.end(), entry) == entry_order.end()) entry_order.push_back(entry);
+    pending_by_link[static_cast<std::size_t>(entry)].push_back(s);
+    ++pending_count;
   }
 
   void draw_route(RtVeh& v, const FlowSpec& f) {
@@ -811,36 +819,32 @@ struct Simulation::Impl {
 
   void insertion(std::int64_t k) {
     generate(k);
-    std::vector<int> blocked_links;
-    for (auto it = pending.begin(); it != pending.end();) {
-      RtVeh& v = veh[static_cast<std::size_t>(*it)];
-      const int entry = v.route.front();
-      if (std::find(blocked_links.begin(), blocked_links.end(), entry) != blocked_links.end()) {
-        ++it;
-        continue;
+    for (int entry : entry_order) {
+      std::deque<int>& queue = pending_by_link[static_cast<std::size_t>(entry)];
+      while (!queue.empty()) {
+        const int slot = queue.front();
+        RtVeh& v = veh[static_cast<std::size_t>(slot)];
+        const int lane = lane_at(v, 0);
+        RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+        const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
+        double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
+        if (!insertion_free(v, lane, depart_pos, depart_speed)) {
+          // A blocked vehicle also blocks those behind it this step; its lane is chosen anew.
+          v.lanes[0] = -1;
+          break;
+        }
+        v.lane = lane;
+        v.ri = 0;
+        v.pos_m = depart_pos;
+        v.speed_mps = depart_speed;
+        v.prev_speed_mps = depart_speed;
+        v.inserted = true;
+        v.depart_s = static_cast<double>(k);
+        ln.vehicles.push_back(slot);
+        ++count.inserted;
+        --pending_count;
+        queue.pop_front();
       }
-      const int lane = lane_at(v, 0);
-      RtLane& ln = lanes[static_cast<std::size_t>(lane)];
-      const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
-      double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
-      const bool free = insertion_free(v, lane, depart_pos, depart_speed);
-      if (!free) {
-        // FIFO per entry: a blocked vehicle also blocks those behind it this step.
-        blocked_links.push_back(entry);
-        v.lanes[0] = -1;
-        ++it;
-        continue;
-      }
-      v.lane = lane;
-      v.ri = 0;
-      v.pos_m = depart_pos;
-      v.speed_mps = depart_speed;
-      v.prev_speed_mps = depart_speed;
-      v.inserted = true;
-      v.depart_s = static_cast<double>(k);
-      ln.vehicles.push_back(*it);
-      ++count.inserted;
-      it = pending.erase(it);
     }
   }
 
@@ -982,7 +986,8 @@ std::vector<TripRecord> Simulation::unfinished_trips() const {
   std::vector<TripRecord> out;
   for (std::size_t l = 0; l < impl_->lanes.size(); ++l)
     for (int s : impl_->lanes[l].vehicles) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
-  for (int s : impl_->pending) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
+  for (const auto& queue : impl_->pending_by_link)
+    for (int s : queue) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
   std::stable_sort(out.begin(), out.end(), [](const TripRecord& a, const TripRecord& b) { return a.key < b.key; });
   return out;
 }
@@ -998,7 +1003,7 @@ Simulation::Counters Simulation::counters() const {
   Counters c = impl_->count;
   c.running = 0;
   for (const RtLane& l : impl_->lanes) c.running += static_cast<std::int64_t>(l.vehicles.size());
-  c.waiting_to_enter = static_cast<std::int64_t>(impl_->pending.size());
+  c.waiting_to_enter = impl_->pending_count;
   return c;
 }
 

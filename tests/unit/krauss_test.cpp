@@ -178,10 +178,14 @@ TEST(Krauss, FinalizeSpeedStaysWithinEmergencyBrakingAndAcceleration) {
         const double f = finalize_speed_mps(p, v, safe, 13.89, r, kDt);
         ASSERT_GE(f, std::max(v - p.emergency_decel_mps2 * kDt, 0.0) - 1e-12) << "v=" << v << " safe=" << safe;
         ASSERT_LE(f, v + p.accel_mps2 * kDt + 1e-12) << "v=" << v << " safe=" << safe;
-        // Never above the lane limit once reached, nor above the safe speed unless braking to
+        // Never above the lane limit from below it, nor above the safe speed unless braking to
         // it would exceed the comfortable rate.
-        if (v <= 13.89) ASSERT_LE(f, std::max(13.89, 0.0) + 1e-12);
-        if (safe >= v - p.decel_mps2 * kDt) ASSERT_LE(f, safe + 1e-12) << "v=" << v << " safe=" << safe;
+        if (v <= 13.89) {
+          ASSERT_LE(f, 13.89 + 1e-12);
+        }
+        if (safe >= v - p.decel_mps2 * kDt) {
+          ASSERT_LE(f, safe + 1e-12) << "v=" << v << " safe=" << safe;
+        }
       }
     }
   }

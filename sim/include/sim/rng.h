@@ -37,13 +37,20 @@ struct StreamKey {
   Purpose purpose = Purpose::dawdle;
 };
 
-/// The `counter`-th 64-bit word of a keyed stream.
-constexpr std::uint64_t keyed_bits(const StreamKey& k, std::uint64_t counter) {
+/// Hash of a stream's key; a stream's words are mix64(prefix ^ counter).
+constexpr std::uint64_t keyed_prefix(const StreamKey& k) {
   std::uint64_t h = mix64(k.seed ^ 0x5a5153494d000000ULL);
   h = mix64(h ^ k.replication);
   h = mix64(h ^ k.entity);
-  h = mix64(h ^ static_cast<std::uint64_t>(k.purpose));
-  return mix64(h ^ counter);
+  return mix64(h ^ static_cast<std::uint64_t>(k.purpose));
+}
+
+/// The `counter`-th 64-bit word of a keyed stream.
+constexpr std::uint64_t keyed_bits(const StreamKey& k, std::uint64_t counter) { return mix64(keyed_prefix(k) ^ counter); }
+
+/// Uniform in [0, 1) from a precomputed stream prefix (same value as keyed_uniform).
+constexpr double keyed_uniform_from_prefix(std::uint64_t prefix, std::uint64_t counter) {
+  return static_cast<double>(mix64(prefix ^ counter) >> 11) * 0x1.0p-53;
 }
 
 /// Uniform in [0, 1) with 53 random bits.

@@ -1,0 +1,422 @@
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/io/scenario_file.h"
+#include "sim/scenario.h"
+
+namespace sasim::sim::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A small valid scenario: a W->E/N approach and an S->N approach at one time-gap signal.
+// Each test breaks one thing in it by replacing a unique snippet.
+const char* const kBase = R"([scenario]
+name = "errors-base"
+
+[run]
+duration_s = 600
+seed = 7
+
+[[nodes]]
+id = "W"
+x_m = -300
+[[nodes]]
+id = "C"
+[[nodes]]
+id = "E"
+x_m = 300
+[[nodes]]
+id = "N"
+y_m = 300
+[[nodes]]
+id = "S"
+y_m = -300
+
+[[links]]
+id = "WC"
+from = "W"
+to = "C"
+length_m = 300
+speed_mps = 13.89
+[[links]]
+id = "CE"
+from = "C"
+to = "E"
+length_m = 300
+speed_mps = 13.89
+[[links]]
+id = "CN"
+from = "C"
+to = "N"
+length_m = 300
+speed_mps = 13.89
+[[links]]
+id = "SC"
+from = "S"
+to = "C"
+length_m = 300
+speed_mps = 13.89
+
+[[connections]]
+from = "WC"
+to = "CE"
+signal = "J"
+link_index = 0
+[[connections]]
+from = "WC"
+to = "CN"
+signal = "J"
+link_index = 1
+dir = "l"
+[[connections]]
+from = "SC"
+to = "CN"
+signal = "J"
+link_index = 2
+
+[[signals]]
+id = "J"
+controller = "time_gap"
+cycle_s = 90
+min_gap_s = 3.0
+phases = [
+  { state = "GGr", min_s = 39, max_s = 48, role = "actuated", actuators = ["act_W"] },
+  { state = "yyr", duration_s = 6 },
+  { state = "rrG", min_s = 30, max_s = 39, role = "coordinated" },
+  { state = "rry", duration_s = 6 },
+]
+
+[[detectors]]
+id = "act_W"
+link = "WC"
+distance_to_stopline_m = 80
+role = "actuator"
+signal = "J"
+
+[[vehicle_types]]
+id = "car"
+accel_mps2 = 2.5
+
+[[turns]]
+at = "WC"
+to = { CE = 0.9, CN = 0.1 }
+[[turns]]
+at = "SC"
+to = { CN = 1.0 }
+
+[[flows]]
+id = "W"
+type = "car"
+from = "WC"
+probability_per_s = 0.1
+[[flows]]
+id = "S"
+type = "car"
+from = "SC"
+probability_per_s = 0.1
+)";
+
+/// `text` with the first occurrence of `from` replaced by `to` (which must exist).
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("snippet not in the base scenario: " + from);
+  text.replace(at, from.size(), to);
+  return text;
+}
+
+/// 1-based line of the `nth` (0-based) line that contains `needle`.
+int line_of(const std::string& text, const std::string& needle, int nth = 0) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos && nth-- == 0) return n;
+  throw std::logic_error("no line contains: " + needle);
+}
+
+/// The line of the table header that precedes `line`: validation knows where an entry
+/// starts, so pointing at its header is as acceptable as pointing at the offending key.
+int header_before(const std::string& text, int line) {
+  std::istringstream in(text);
+  std::string l;
+  int header = 0;
+  for (int n = 1; std::getline(in, l) && n <= line; ++n)
+    if (l.rfind("[", 0) == 0) header = n;
+  return header;
+}
+
+/// What a test expects of one issue.
+struct Expected {
+  std::string field;
+  std::vector<int> lines;  ///< any of these is right
+  std::string says;        ///< part of the explanation
+};
+
+std::string list(const std::vector<ScenarioIssue>& issues) {
+  std::string out;
+  for (const ScenarioIssue& i : issues) out += "  " + to_string(i) + "\n";
+  return out;
+}
+
+/// Loads `text` as `name`, expects a ScenarioError listing the expected issue, returns it.
+ScenarioIssue expect_issue(const std::string& text, const std::string& name, const Expected& e) {
+  try {
+    load_scenario_text(text, name);
+  } catch (const ScenarioError& err) {
+    for (const ScenarioIssue& i : err.issues()) {
+      if (i.field != e.field) continue;
+      EXPECT_EQ(i.where.file, name);
+      EXPECT_NE(std::find(e.lines.begin(), e.lines.end(), i.where.line), e.lines.end())
+          << "issue " << to_string(i) << " names line " << i.where.line << ", expected one of " << ::testing::PrintToString(e.lines);
+      EXPECT_NE(i.message.find(e.says), std::string::npos) << to_string(i) << " does not say '" << e.says << "'";
+      // what() carries every issue in the file:line: field: message form.
+      EXPECT_NE(std::string(err.what()).find(to_string(i)), std::string::npos);
+      return i;
+    }
+    ADD_FAILURE() << "no issue for field " << e.field << "; got:\n" << list(err.issues());
+    return {};
+  }
+  ADD_FAILURE() << "the scenario loaded without error";
+  return {};
+}
+
+/// The sasim CLI next to this test binary: <build>/tests/sasim_unit_tests -> <build>/tools/sasim.
+fs::path cli_path() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  return self.parent_path().parent_path() / "tools" / "sasim";
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("sasim-errors-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string quoted(const fs::path& p) {
+  std::string q(1, '\'');
+  q += p.string();
+  q += '\'';
+  return q;
+}
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+CliResult run_cli(const fs::path& scenario, const fs::path& out_dir, const std::string& extra = "") {
+  const fs::path dir = scenario.parent_path();
+  const std::string cmd = quoted(cli_path()) + " run " + quoted(scenario) + " --out " + quoted(out_dir) + " " + extra + " >" +
+                          quoted(dir / "stdout.txt") + " 2>" + quoted(dir / "stderr.txt");
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout.txt");
+  r.err = slurp(dir / "stderr.txt");
+  return r;
+}
+
+bool empty_or_missing(const fs::path& dir) { return !fs::exists(dir) || fs::is_empty(dir); }
+
+/// Checks one broken scenario in-process and through the CLI: the issue names file, line,
+/// field and what is wrong, the run fails and writes nothing.
+void check_error(const std::string& text, const Expected& e) {
+  const ScenarioIssue issue = expect_issue(text, "bad.toml", e);
+  if (issue.field.empty()) return;  // not reported at all: nothing to look for on stderr
+  const fs::path cli = cli_path();
+  if (cli.empty() || !fs::exists(cli)) {
+    GTEST_SKIP() << "sasim CLI not found at " << cli << "; the in-process checks passed";
+  }
+  TempDir tmp;
+  const fs::path file = tmp.path() / "bad.toml";
+  {
+    std::ofstream(file, std::ios::binary) << text;
+  }
+  const fs::path out = tmp.path() / "out";
+  const CliResult r = run_cli(file, out, "--duration 60");
+  EXPECT_NE(r.exit_code, 0) << r.err;
+  const std::string prefix = file.string() + ":" + std::to_string(issue.where.line) + ": " + e.field + ":";
+  EXPECT_NE(r.err.find(prefix), std::string::npos) << "stderr lacks '" << prefix << "':\n" << r.err;
+  EXPECT_NE(r.err.find(e.says), std::string::npos) << r.err;
+  EXPECT_TRUE(empty_or_missing(out)) << "output written for a broken scenario";
+  EXPECT_EQ(r.out.find("results in"), std::string::npos) << r.out;
+}
+
+// --------------------------------------------------------------------------- the base is valid
+
+TEST(ScenarioErrors, BaseScenarioLoadsAndTheCliWritesResults) {
+  const Scenario s = load_scenario_text(kBase, "base.toml");
+  EXPECT_EQ(s.links.size(), 4u);
+  EXPECT_EQ(s.detectors.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.detectors[0].pos_m, 220.0);
+  const fs::path cli = cli_path();
+  if (cli.empty() || !fs::exists(cli)) GTEST_SKIP() << "sasim CLI not found at " << cli;
+  // The negative checks below (no output) only mean something if a good file does write.
+  TempDir tmp;
+  const fs::path file = tmp.path() / "base.toml";
+  std::ofstream(file, std::ios::binary) << kBase;
+  const CliResult r = run_cli(file, tmp.path() / "out", "--duration 60");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(tmp.path() / "out" / "trips.csv"));
+  EXPECT_TRUE(fs::exists(tmp.path() / "out" / "summary.json"));
+}
+
+// --------------------------------------------------------------------------- one test per class
+
+TEST(ScenarioErrors, TomlSyntaxError) {
+  const std::string text = with(kBase, "x_m = 300", "x_m = = 300");
+  check_error(text, {"syntax", {line_of(text, "x_m = = 300")}, ""});
+}
+
+TEST(ScenarioErrors, UnknownLinkInAConnection) {
+  const std::string text = with(kBase, "from = \"WC\"\nto = \"CE\"\nsignal", "from = \"WC\"\nto = \"CX\"\nsignal");
+  const int line = line_of(text, "to = \"CX\"");
+  check_error(text, {"connections[0].to", {line, header_before(text, line)}, "unknown link 'CX'"});
+}
+
+TEST(ScenarioErrors, MinAboveMaxInAPhase) {
+  const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 50, max_s = 40");
+  check_error(text, {"signals[0].phases[0].min_s", {line_of(text, "min_s = 50")}, "min 50 s exceeds max 40 s"});
+}
+
+TEST(ScenarioErrors, PhasesDoNotFillTheCycle) {
+  // Durations span [81, 99] s; a 120 s cycle cannot be filled.
+  const std::string text = with(kBase, "cycle_s = 90", "cycle_s = 120");
+  const int line = line_of(text, "cycle_s = 120");
+  check_error(text, {"signals[0].phases", {line, header_before(text, line)}, "do not fill the cycle"});
+}
+
+TEST(ScenarioErrors, FixedTimePhasesDoNotMatchTheCycle) {
+  std::string text = with(kBase, "controller = \"time_gap\"", "controller = \"fixed_time\"");
+  text = with(text, "{ state = \"GGr\", min_s = 39, max_s = 48, role = \"actuated\", actuators = [\"act_W\"] }",
+              "{ state = \"GGr\", duration_s = 40 }");
+  text = with(text, "{ state = \"rrG\", min_s = 30, max_s = 39, role = \"coordinated\" }", "{ state = \"rrG\", duration_s = 30 }");
+  const int line = line_of(text, "cycle_s = 90");
+  check_error(text, {"signals[0].cycle_s", {line, header_before(text, line)}, "phases last 82 s but the cycle is 90 s"});
+}
+
+TEST(ScenarioErrors, DetectorBeyondTheLinkEnd) {
+  const std::string text = with(kBase, "distance_to_stopline_m = 80", "pos_m = 350");
+  const int line = line_of(text, "pos_m = 350");
+  check_error(text, {"detectors[0].pos_m", {line, header_before(text, line)}, "position 350 m is outside link 'WC' (length 300 m)"});
+}
+
+TEST(ScenarioErrors, DetectorBeforeTheLinkStart) {
+  // 400 m before the stop line of a 300 m link.
+  const std::string text = with(kBase, "distance_to_stopline_m = 80", "distance_to_stopline_m = 400");
+  const int line = line_of(text, "distance_to_stopline_m = 400");
+  check_error(text, {"detectors[0].pos_m", {line, header_before(text, line)}, "is outside link 'WC'"});
+}
+
+TEST(ScenarioErrors, NegativeLength) {
+  const std::string text = with(kBase, "length_m = 300", "length_m = -300");
+  const int line = line_of(text, "length_m = -300");
+  check_error(text, {"links[0].length_m", {line, header_before(text, line)}, "must be positive; got -300"});
+}
+
+TEST(ScenarioErrors, NegativeRate) {
+  const std::string text = with(kBase, "probability_per_s = 0.1", "probability_per_s = -0.1");
+  const int line = line_of(text, "probability_per_s = -0.1");
+  check_error(text, {"flows[0].probability_per_s", {line, header_before(text, line)}, "must lie in [0, 1]; got -0.1"});
+}
+
+TEST(ScenarioErrors, NegativeRunDuration) {
+  const std::string text = with(kBase, "duration_s = 600", "duration_s = -600");
+  const int line = line_of(text, "duration_s = -600");
+  check_error(text, {"run.duration_s", {line, header_before(text, line)}, "must be a positive number of seconds"});
+}
+
+TEST(ScenarioErrors, NegativePhaseDuration) {
+  const std::string text = with(kBase, "{ state = \"yyr\", duration_s = 6 }", "{ state = \"yyr\", duration_s = -6 }");
+  check_error(text, {"signals[0].phases[1].duration_s", {line_of(text, "duration_s = -6")}, "is negative: -6"});
+}
+
+TEST(ScenarioErrors, UnknownFieldInATable) {
+  const std::string text = with(kBase, "length_m = 300", "lenght_m = 300");
+  check_error(text, {"links[0].lenght_m", {line_of(text, "lenght_m = 300")}, "unknown field"});
+}
+
+TEST(ScenarioErrors, UnknownFieldInAnInlinePhase) {
+  const std::string text = with(kBase, "{ state = \"yyr\", duration_s = 6 }", "{ state = \"yyr\", duraton_s = 6 }");
+  check_error(text, {"signals[0].phases[1].duraton_s", {line_of(text, "duraton_s = 6")}, "unknown field"});
+}
+
+TEST(ScenarioErrors, UnknownTopLevelTable) {
+  // The field path of a top-level key is the key itself, like "run.duration_s" for nested ones.
+  const std::string text = with(kBase, "[scenario]", "[sceanrio]");
+  check_error(text, {"sceanrio", {line_of(text, "[sceanrio]"), line_of(text, "name = ")}, "unknown field"});
+}
+
+TEST(ScenarioErrors, UnreachableLane) {
+  // CE gets a second lane, but the only connection into CE enters lane 0.
+  const std::string text = with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n", "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 2\n");
+  const int line = line_of(text, "lanes = 2");
+  check_error(text, {"links[1].lanes", {line, header_before(text, line)}, "lane 1 of 'CE' is unreachable"});
+}
+
+TEST(ScenarioErrors, FlowReachesALinkWithoutTurningFractions) {
+  // Without the turns at WC, vehicles of flow W reach a link with successors and no rule.
+  const std::string text = with(kBase, "[[turns]]\nat = \"WC\"\nto = { CE = 0.9, CN = 0.1 }\n", "");
+  const int from_line = line_of(text, "type = \"car\"") + 1;  // flows[0]: id, type, from
+  ASSERT_NE(text.find("from = \"WC\"\nprobability_per_s"), std::string::npos);
+  check_error(text, {"flows[0].from", {from_line, header_before(text, from_line)},
+                     "vehicles reach link 'WC', which has successors but no turning fractions"});
+}
+
+TEST(ScenarioErrors, EveryIssueOfAFileIsReportedAtOnce) {
+  // Two independent mistakes: both are listed, in file order.
+  std::string text = with(kBase, "length_m = 300", "length_m = -300");
+  text = with(text, "probability_per_s = 0.1", "probability_per_s = 2");
+  try {
+    load_scenario_text(text, "two.toml");
+    FAIL() << "loaded";
+  } catch (const ScenarioError& e) {
+    std::vector<std::string> fields;
+    for (const ScenarioIssue& i : e.issues()) fields.push_back(i.field);
+    EXPECT_NE(std::find(fields.begin(), fields.end(), "links[0].length_m"), fields.end()) << list(e.issues());
+    EXPECT_NE(std::find(fields.begin(), fields.end(), "flows[0].probability_per_s"), fields.end()) << list(e.issues());
+  }
+}
+
+TEST(ScenarioErrors, MissingFileNamesTheFile) {
+  try {
+    load_scenario_file("/nonexistent/dir/missing.toml");
+    FAIL() << "loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/missing.toml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sasim::sim::io

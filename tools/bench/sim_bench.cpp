@@ -1,0 +1,36 @@
+// Throughput of the native simulator on the simple network at the paper's high demand
+// (1/3 veh/s per approach), one simulated hour: vehicle-steps per second of wall time.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "sim/io/scenario_file.h"
+#include "sim/world.h"
+
+namespace {
+
+sasim::sim::Scenario high_demand() {
+  auto sc = sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
+  for (auto& f : sc.flows) f.probability_per_s = 1.0 / 3.0;
+  return sc;
+}
+
+void BM_SimpleNetworkHighDemandHour(benchmark::State& state) {
+  const auto sc = high_demand();
+  std::int64_t vehicle_steps = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    sasim::sim::RunOptions ro;
+    ro.seed = seed++;
+    sasim::sim::Simulation sim(sc, ro);
+    sim.run();
+    vehicle_steps += sim.counters().vehicle_steps;
+    benchmark::DoNotOptimize(sim.trips().size());
+  }
+  state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimpleNetworkHighDemandHour)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
