@@ -44,7 +44,7 @@ class Checker {
   static bool finite(double x) { return std::isfinite(x); }
 
   void check_run() {
-    const SourceLocation w{s_.source_file, 0};
+    const SourceLocation w = s_.run.where.line ? s_.run.where : SourceLocation{s_.source_file, 0};
     if (!(s_.run.duration_s > 0) || !finite(s_.run.duration_s)) add(w, "run.duration_s", "must be a positive number of seconds");
     if (s_.run.step_s != 1.0) add(w, "run.step_s", "the simulator runs at a 1 s step; got " + num(s_.run.step_s));
   }

@@ -1022,10 +1022,9 @@ const Simulation::Probe& Simulation::probe() const {
         leader_back = m.back_on_lane(m.veh[static_cast<std::size_t>(ln.partial)], static_cast<int>(l));
       }
       char ahead = '-';
-      if (v.ri + 1 < static_cast<int>(v.route.size())) {
-        const int next = m.lane_at(v, v.ri + 1);
-        ahead = m.link_state(m.conn_between(static_cast<int>(l), next));
-      }
+      // Only a lane already chosen: probing must not change the run.
+      if (v.ri + 1 < static_cast<int>(v.route.size()) && v.lanes[static_cast<std::size_t>(v.ri + 1)] >= 0)
+        ahead = m.link_state(m.conn_between(static_cast<int>(l), v.lanes[static_cast<std::size_t>(v.ri + 1)]));
       m.probe.rows.push_back({v.key, static_cast<int>(l), v.pos_m, v.speed_mps, v.length_m, m.lane_max(v, v.lane),
                               leader_back, v.min_gap_m, ahead});
     }

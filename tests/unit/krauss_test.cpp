@@ -116,11 +116,15 @@ TEST(Krauss, FollowSpeedAtAGenerousGapNeverBrakesHarderThanDecel) {
   EXPECT_EQ(checked, 61 * 101);
 }
 
+// More room or a faster leader never lowers the follow speed. A gap of exactly 0 is left out:
+// there SUMO's calculateEmergencyDeceleration returns its negative sentinel
+// (-emergencyDecel * dt), which the correction clamps to decel, so bumper-to-minGap SUMO brakes
+// only comfortably; the simulator reproduces that quirk (see the next test).
 TEST(Krauss, FollowSpeedIsMonotoneInGapAndLeaderSpeed) {
   const KraussParams p = sumo_default();
   for (double v = 0.0; v <= 15.0; v += 1.0) {
     double prev = -1.0;
-    for (double gap = 0.0; gap <= 100.0; gap += 0.5) {
+    for (double gap = 0.25; gap <= 100.0; gap += 0.25) {
       const double f = follow_speed_mps(p, v, gap, 5.0, 4.5, kDt);
       ASSERT_GE(f, prev - 1e-12) << "v=" << v << " gap=" << gap;
       ASSERT_GE(f, 0.0);
@@ -133,6 +137,15 @@ TEST(Krauss, FollowSpeedIsMonotoneInGapAndLeaderSpeed) {
       prev = f;
     }
   }
+}
+
+TEST(Krauss, ZeroGapUsesSumosEmergencySentinel) {
+  // v = 6 behind a leader at 5 with no gap: maximumSafeStopSpeed gives 0.499, the emergency
+  // estimate is the sentinel -9, so safeDecel = max(1.2 * -9, decel) = 4.5 and x = 6 - 4.5.
+  const KraussParams p = sumo_default();
+  EXPECT_NEAR(max_safe_follow_speed_mps(p, 0.0, 6.0, 5.0, 4.5, kDt), 1.5, 1e-12);
+  // With a little room the b2 branch applies and the vehicle brakes to the stop speed.
+  EXPECT_NEAR(max_safe_follow_speed_mps(p, 0.5, 6.0, 5.0, 4.5, kDt), 0.999, 1e-9);
 }
 
 TEST(Krauss, SafeStopSpeedStopsWithinTheGap) {

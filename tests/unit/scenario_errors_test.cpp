@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -176,7 +177,7 @@ ScenarioIssue expect_issue(const std::string& text, const std::string& name, con
     for (const ScenarioIssue& i : err.issues()) {
       if (i.field != e.field) continue;
       EXPECT_EQ(i.where.file, name);
-      EXPECT_NE(std::find(e.lines.begin(), e.lines.end(), i.where.line), e.lines.end())
+      EXPECT_TRUE(std::find(e.lines.begin(), e.lines.end(), i.where.line) != e.lines.end())
           << "issue " << to_string(i) << " names line " << i.where.line << ", expected one of " << ::testing::PrintToString(e.lines);
       EXPECT_NE(i.message.find(e.says), std::string::npos) << to_string(i) << " does not say '" << e.says << "'";
       // what() carries every issue in the file:line: field: message form.
@@ -251,12 +252,14 @@ bool empty_or_missing(const fs::path& dir) { return !fs::exists(dir) || fs::is_e
 
 /// Checks one broken scenario in-process and through the CLI: the issue names file, line,
 /// field and what is wrong, the run fails and writes nothing.
-void check_error(const std::string& text, const Expected& e) {
+ScenarioIssue check_error(const std::string& text, const Expected& e) {
   const ScenarioIssue issue = expect_issue(text, "bad.toml", e);
-  if (issue.field.empty()) return;  // not reported at all: nothing to look for on stderr
+  if (issue.field.empty()) return issue;  // not reported at all: nothing to look for on stderr
   const fs::path cli = cli_path();
   if (cli.empty() || !fs::exists(cli)) {
-    GTEST_SKIP() << "sasim CLI not found at " << cli << "; the in-process checks passed";
+    // GTEST_SKIP returns from the enclosing function, which must be void.
+    [&cli]() { GTEST_SKIP() << "sasim CLI not found at " << cli << "; the in-process checks passed"; }();
+    return issue;
   }
   TempDir tmp;
   const fs::path file = tmp.path() / "bad.toml";
@@ -271,6 +274,7 @@ void check_error(const std::string& text, const Expected& e) {
   EXPECT_NE(r.err.find(e.says), std::string::npos) << r.err;
   EXPECT_TRUE(empty_or_missing(out)) << "output written for a broken scenario";
   EXPECT_EQ(r.out.find("results in"), std::string::npos) << r.out;
+  return issue;
 }
 
 // --------------------------------------------------------------------------- the base is valid
@@ -296,7 +300,8 @@ TEST(ScenarioErrors, BaseScenarioLoadsAndTheCliWritesResults) {
 
 TEST(ScenarioErrors, TomlSyntaxError) {
   const std::string text = with(kBase, "x_m = 300", "x_m = = 300");
-  check_error(text, {"syntax", {line_of(text, "x_m = = 300")}, ""});
+  const ScenarioIssue issue = check_error(text, {"syntax", {line_of(text, "x_m = = 300")}, ""});
+  EXPECT_FALSE(issue.message.empty()) << "the parser's explanation is missing";
 }
 
 TEST(ScenarioErrors, UnknownLinkInAConnection) {

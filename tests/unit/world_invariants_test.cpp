@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <cstdint>
 #include <map>
 #include <sstream>
@@ -27,17 +29,6 @@ Scenario simple_network(double probability_per_s) {
   return s;
 }
 
-/// What one run saw, for assertions that the checks were exercised.
-struct RunStats {
-  std::int64_t steps = 0;
-  std::int64_t max_running = 0;
-  std::int64_t followers_checked = 0;   ///< probe rows with a same-lane leader
-  std::int64_t stopped_at_red = 0;      ///< probe rows standing with red ahead
-  std::int64_t signal_crossings = 0;    ///< lane changes over a signalised connection
-  std::int64_t arrived = 0;
-  std::int64_t waiting_to_enter = 0;
-};
-
 /// Counts violations of one kind and keeps the first for the message, so a broken invariant
 /// gives one readable failure instead of thousands.
 struct Violations {
@@ -46,6 +37,42 @@ struct Violations {
   void add(const std::string& what) {
     if (count++ == 0) first = what;
   }
+  void merge(const Violations& o, const std::string& where) {
+    if (o.count && !count) first = where + ": " + o.first;
+    count += o.count;
+  }
+};
+
+/// What runs saw: violations per invariant, and counts showing the checks were exercised.
+struct RunStats {
+  std::int64_t runs = 0;
+  std::int64_t steps = 0;
+  std::int64_t max_running = 0;
+  std::int64_t followers_checked = 0;   ///< probe rows with a same-lane leader
+  std::int64_t stopped_at_red = 0;      ///< probe rows standing with red ahead
+  std::int64_t signal_crossings = 0;    ///< lane changes over a signalised connection
+  std::int64_t arrived = 0;
+  std::int64_t waiting_to_enter = 0;    ///< at the end of the last run
+  Violations overlap, speed_low, speed_high, conservation, red_by_probe, red_recorded, crossings_agree, green_cycle;
+
+  void merge(const RunStats& o, const std::string& where) {
+    runs += o.runs;
+    steps += o.steps;
+    max_running = std::max(max_running, o.max_running);
+    followers_checked += o.followers_checked;
+    stopped_at_red += o.stopped_at_red;
+    signal_crossings += o.signal_crossings;
+    arrived += o.arrived;
+    waiting_to_enter = o.waiting_to_enter;
+    overlap.merge(o.overlap, where);
+    speed_low.merge(o.speed_low, where);
+    speed_high.merge(o.speed_high, where);
+    conservation.merge(o.conservation, where);
+    red_by_probe.merge(o.red_by_probe, where);
+    red_recorded.merge(o.red_recorded, where);
+    crossings_agree.merge(o.crossings_agree, where);
+    green_cycle.merge(o.green_cycle, where);
+  }
 };
 
 std::string describe(const RunOptions& o, double demand) {
@@ -53,6 +80,13 @@ std::string describe(const RunOptions& o, double demand) {
   os << "seed " << o.seed << ", demand " << demand << " veh/s, rng " << (o.rng == RngMode::keyed ? "keyed" : "sumo")
      << ", merge " << (o.merge == MergeModel::zipper ? "zipper" : "none");
   return os.str();
+}
+
+/// A vehicle's id as the outputs name it: flow id and index in the flow.
+std::string vehicle_name(const Scenario& sc, std::uint64_t key) {
+  const std::uint64_t flow = key >> 40;
+  const std::uint64_t index = key & ((std::uint64_t{1} << 40) - 1);
+  return (flow < sc.flows.size() ? sc.flows[flow].id : "?") + "." + std::to_string(index);
 }
 
 /// Signalised connection from (link, lane) to (link, lane): controlling signal and index.
@@ -64,7 +98,6 @@ struct SignalRef {
 RunStats run_and_check(double demand, const RunOptions& opt) {
   const Scenario sc = simple_network(demand);
   Simulation sim(sc, opt);
-  const std::string where = describe(opt, demand);
 
   std::map<std::pair<int, int>, SignalRef> signalised;  // (from lane, to lane) by global lane index
   {
@@ -78,8 +111,10 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
         signalised[{lane_of.at({c.from_link, c.from_lane}), lane_of.at({c.to_link, c.to_lane})}] = {c.signal, c.signal_index};
   }
 
-  Violations overlap, speed_low, speed_high, conservation, red_by_probe, green_cycle;
   RunStats st;
+  st.runs = 1;
+  Violations &overlap = st.overlap, &speed_low = st.speed_low, &speed_high = st.speed_high, &conservation = st.conservation,
+             &red_by_probe = st.red_by_probe, &red_recorded = st.red_recorded, &green_cycle = st.green_cycle;
   std::unordered_map<std::uint64_t, int> lane_before;  // vehicle -> lane after the previous step
   while (!sim.done()) {
     const std::int64_t k = sim.next_step();
@@ -90,21 +125,22 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
     lane_now.reserve(probe.rows.size());
     for (const auto& r : probe.rows) {
       lane_now[r.key] = r.lane;
+      const std::string& lane_id = sim.lanes()[static_cast<std::size_t>(r.lane)].id;
       // SUMO keeps the gap to the leader's back >= 0; minGap may be eaten into by emergency
       // braking, but two vehicles never overlap.
       if (!std::isnan(r.leader_back_m)) {
         ++st.followers_checked;
         if (r.leader_back_m - r.pos_m < 0.0) {
           std::ostringstream os;
-          os << "step " << k << ": vehicle " << r.key << " at " << r.pos_m << " m overlaps its leader's back at "
-             << r.leader_back_m << " m on lane " << r.lane;
+          os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " at " << r.pos_m << " m overlaps its leader's back at "
+             << r.leader_back_m << " m on lane " << lane_id;
           overlap.add(os.str());
         }
       }
-      if (r.speed_mps < 0.0) speed_low.add("step " + std::to_string(k) + ": vehicle " + std::to_string(r.key) + " negative speed");
+      if (r.speed_mps < 0.0) speed_low.add("step " + std::to_string(k) + ": vehicle " + vehicle_name(sc, r.key) + " negative speed");
       if (r.speed_mps > r.lane_max_mps + 1e-9) {
         std::ostringstream os;
-        os << "step " << k << ": vehicle " << r.key << " at " << r.speed_mps << " m/s above its lane maximum " << r.lane_max_mps;
+        os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " at " << r.speed_mps << " m/s above its lane maximum " << r.lane_max_mps;
         speed_high.add(os.str());
       }
       if (r.signal_state_ahead == 'r' && r.speed_mps < kHaltingSpeed_mps) ++st.stopped_at_red;
@@ -118,8 +154,8 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
           const char state = sim.signal(sim.signal_index(sig->second.signal)).link_state(sig->second.index);
           if (is_red(state)) {
             std::ostringstream os;
-            os << "step " << k << ": vehicle " << r.key << " crossed from lane " << before->second << " to " << r.lane
-               << " on state '" << state << "'";
+            os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " crossed from lane "
+               << sim.lanes()[static_cast<std::size_t>(before->second)].id << " to " << lane_id << " on state '" << state << "'";
             red_by_probe.add(os.str());
           }
         }
@@ -140,7 +176,6 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
   sim.finish();
 
   // Crossings recorded by the simulator itself: never on red.
-  Violations red_recorded;
   std::int64_t recorded = 0;
   auto check_trip = [&](const TripRecord& t) {
     for (const SignalCrossing& x : t.crossings) {
@@ -167,16 +202,11 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
     }
   }
 
-  EXPECT_EQ(overlap.count, 0) << where << ": " << overlap.first;
-  EXPECT_EQ(speed_low.count, 0) << where << ": " << speed_low.first;
-  EXPECT_EQ(speed_high.count, 0) << where << ": " << speed_high.first;
-  EXPECT_EQ(conservation.count, 0) << where << ": " << conservation.first;
-  EXPECT_EQ(red_by_probe.count, 0) << where << ": " << red_by_probe.first;
-  EXPECT_EQ(red_recorded.count, 0) << where << ": " << red_recorded.first;
-  EXPECT_EQ(green_cycle.count, 0) << where << ": " << green_cycle.first;
   // Every crossing seen from the probe is also recorded in a trip and vice versa (a vehicle
   // cannot enter and cross, or cross and arrive, within one step on 600 m links).
-  EXPECT_EQ(recorded, st.signal_crossings) << where;
+  if (recorded != st.signal_crossings)
+    st.crossings_agree.add(std::to_string(recorded) + " crossings recorded, " + std::to_string(st.signal_crossings) +
+                           " seen by the probe");
 
   const Simulation::Counters c = sim.counters();
   st.arrived = c.arrived;
@@ -192,43 +222,74 @@ RunOptions options(std::uint64_t seed, RngMode rng, MergeModel merge) {
   return o;
 }
 
+/// Runs every seed and aggregates; one failure per broken invariant, naming the first case.
+RunStats run_seeds(double demand, RngMode rng, MergeModel merge, std::initializer_list<std::uint64_t> seeds) {
+  RunStats all;
+  for (std::uint64_t seed : seeds) {
+    const RunOptions o = options(seed, rng, merge);
+    all.merge(run_and_check(demand, o), describe(o, demand));
+  }
+  return all;
+}
+
+void expect_invariants_hold(const RunStats& st, bool merges_may_collide = false) {
+  if (!merges_may_collide) EXPECT_EQ(st.overlap.count, 0) << st.overlap.first;
+  EXPECT_EQ(st.speed_low.count, 0) << st.speed_low.first;
+  EXPECT_EQ(st.speed_high.count, 0) << st.speed_high.first;
+  EXPECT_EQ(st.conservation.count, 0) << st.conservation.first;
+  EXPECT_EQ(st.red_by_probe.count, 0) << st.red_by_probe.first;
+  EXPECT_EQ(st.red_recorded.count, 0) << st.red_recorded.first;
+  EXPECT_EQ(st.crossings_agree.count, 0) << st.crossings_agree.first;
+  EXPECT_EQ(st.green_cycle.count, 0) << st.green_cycle.first;
+}
+
+/// The checks only mean something if vehicles actually queued at red, followed each other and
+/// crossed the line: about 4 * 3600 * demand vehicles per run.
+void expect_exercised(const RunStats& st, double demand) {
+  const double per_run = 4 * 3600 * demand;
+  EXPECT_EQ(st.steps, st.runs * 3600);
+  EXPECT_GT(st.stopped_at_red, 0);
+  EXPECT_GT(st.followers_checked, 0);
+  EXPECT_GT(st.signal_crossings, static_cast<std::int64_t>(static_cast<double>(st.runs) * per_run * 0.5));
+  EXPECT_GT(st.arrived, static_cast<std::int64_t>(static_cast<double>(st.runs) * per_run * 0.4));
+}
+
 class WorldInvariants : public ::testing::TestWithParam<double> {};
 
 // The main sweep: ten seeds for an hour at each demand with the default run options.
 TEST_P(WorldInvariants, HoldEveryStepOverTenSeeds) {
-  const double demand = GetParam();
-  std::int64_t stopped = 0, crossings = 0, followers = 0, arrived = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const RunStats st = run_and_check(demand, options(seed, RngMode::keyed, MergeModel::zipper));
-    ASSERT_EQ(st.steps, 3600);
-    stopped += st.stopped_at_red;
-    crossings += st.signal_crossings;
-    followers += st.followers_checked;
-    arrived += st.arrived;
-    if (HasFailure()) return;  // one seed's report is enough
-  }
-  // The checks above only mean something if vehicles actually queued at red, followed each
-  // other and crossed the line: about 4 * 3600 * demand vehicles per seed.
-  EXPECT_GT(stopped, 0);
-  EXPECT_GT(followers, 0);
-  EXPECT_GT(crossings, static_cast<std::int64_t>(10 * 4 * 3600 * demand * 0.5));
-  EXPECT_GT(arrived, static_cast<std::int64_t>(10 * 4 * 3600 * demand * 0.4));
+  const RunStats st = run_seeds(GetParam(), RngMode::keyed, MergeModel::zipper, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
+  expect_invariants_hold(st);
+  expect_exercised(st, GetParam());
 }
 
-// SUMO's generators and the merge model without yielding change which vehicles exist and how
-// they interact; the invariants must hold for every combination.
-TEST_P(WorldInvariants, HoldForEveryRngModeAndMergeModel) {
-  const double demand = GetParam();
-  for (RngMode rng : {RngMode::keyed, RngMode::sumo}) {
-    for (MergeModel merge : {MergeModel::zipper, MergeModel::none}) {
-      if (rng == RngMode::keyed && merge == MergeModel::zipper) continue;  // covered above
-      for (std::uint64_t seed : {11u, 23423u}) {
-        const RunStats st = run_and_check(demand, options(seed, rng, merge));
-        EXPECT_GT(st.signal_crossings, 0);
-        if (HasFailure()) return;
-      }
-    }
-  }
+// SUMO's generators change which vehicles exist and how they dawdle.
+TEST_P(WorldInvariants, HoldWithSumoRandomNumbers) {
+  const RunStats st = run_seeds(GetParam(), RngMode::sumo, MergeModel::zipper, {1, 2, 3, 4, 5, 6, 7, 8, 9, 23423});
+  expect_invariants_hold(st);
+  expect_exercised(st, GetParam());
+}
+
+// Without the zipper, streams merging into one exit lane (a right turn and the opposing left
+// turn, both 'G') ignore each other, exactly as SUMO without internal lanes, where they
+// collide (tests/data/sumo/cross_merge). Overlaps are then expected on those exit lanes; every
+// other invariant still holds.
+TEST_P(WorldInvariants, HoldWithoutMergeModelKeyed) {
+  const RunStats st = run_seeds(GetParam(), RngMode::keyed, MergeModel::none, {1, 2, 3, 4, 5, 11});
+  expect_invariants_hold(st, true);
+  expect_exercised(st, GetParam());
+}
+
+TEST_P(WorldInvariants, HoldWithoutMergeModelSumo) {
+  const RunStats st = run_seeds(GetParam(), RngMode::sumo, MergeModel::none, {1, 2, 3, 4, 5, 23423});
+  expect_invariants_hold(st, true);
+  expect_exercised(st, GetParam());
+}
+
+// The zipper is what keeps merging streams apart: without it the same seeds do collide.
+TEST(WorldInvariantsMerge, StreamsCollideWithoutTheZipper) {
+  const RunStats st = run_seeds(kMedium, RngMode::keyed, MergeModel::none, {1, 2, 3, 4, 5, 11});
+  EXPECT_GT(st.overlap.count, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperDemands, WorldInvariants, ::testing::Values(kLow, kMedium, kHigh),
@@ -240,7 +301,8 @@ INSTANTIATE_TEST_SUITE_P(PaperDemands, WorldInvariants, ::testing::Values(kLow, 
 // At the high demand the approaches saturate: the queue reaches the entry and vehicles wait to
 // enter, which is where insertion and conservation are stressed.
 TEST(WorldInvariantsHighDemand, QueuesReachTheEntry) {
-  const RunStats st = run_and_check(kHigh, options(3, RngMode::keyed, MergeModel::zipper));
+  const RunStats st = run_seeds(kHigh, RngMode::keyed, MergeModel::zipper, {3});
+  expect_invariants_hold(st);
   EXPECT_GT(st.waiting_to_enter, 0);
   EXPECT_GT(st.max_running, 100);
 }

@@ -176,6 +176,7 @@ struct RunSpec {
   double duration_s = 3600.0;
   std::uint64_t seed = 42;
   double step_s = 1.0;  ///< the simulator is built for 1 s; other values are rejected
+  SourceLocation where;
 };
 
 struct Scenario {

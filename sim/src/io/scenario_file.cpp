@@ -41,7 +41,8 @@ class Reader {
   void only(const toml::table& t, const std::string& path, std::initializer_list<const char*> known) {
     std::set<std::string> k(known.begin(), known.end());
     for (const auto& [key, value] : t) {
-      if (!k.count(std::string(key.str()))) issue(value, path + "." + std::string(key.str()), "unknown field");
+      if (!k.count(std::string(key.str())))
+        issue(value, path.empty() ? std::string(key.str()) : path + "." + std::string(key.str()), "unknown field");
     }
   }
 
@@ -142,6 +143,8 @@ Scenario parse(const toml::table& root, const std::string& file) {
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   if (const toml::table* t = root["run"].as_table()) {
     r.only(*t, "run", {"duration_s", "seed", "step_s"});
+    s.run.where = r.at(*t);
+    if (const toml::node* d = t->get("duration_s")) s.run.where = r.at(*d);
     s.run.duration_s = r.num(*t, "run", "duration_s", s.run.duration_s);
     const std::int64_t seed = r.integer(*t, "run", "seed", static_cast<std::int64_t>(s.run.seed));
     if (seed < 0) r.issue(*t->get("seed"), "run.seed", "must not be negative");

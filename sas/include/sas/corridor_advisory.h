@@ -1,0 +1,148 @@
+#pragma once
+// The advisory layer between a host (sasim's simulator or SUMO) and the algorithms: it feeds
+// counter crossings and signal states to a predictor (Algorithm A, Algorithm B or the oracle),
+// turns the predictions into labels and green windows, and runs one Advisor per equipped
+// vehicle. It sees only detector events, signal states and vehicle kinematics, so both hosts
+// use this same code.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "predictor/algorithm_a.h"
+#include "predictor/algorithm_b.h"
+#include "predictor/oracle.h"
+#include "sas/advisor.h"
+
+namespace sasim::sas {
+
+enum class PredictorKind : std::uint8_t { algorithm_a, algorithm_b, oracle };
+
+/// Which predictor feeds the advisory.
+struct PredictorChoice {
+  PredictorKind kind = PredictorKind::algorithm_a;
+  double eta = 0.8;  ///< Algorithm B's reliability level
+  predictor::AlgorithmAOptions a_options;
+};
+
+/// One actuated signal served by the layer.
+struct SignalSetup {
+  int actuated_phase = 0;       ///< index of the actuated green in the signal's program
+  predictor::PhaseSpec phase;   ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
+  std::vector<double> counter_to_stopline_m;  ///< per approach
+  std::vector<double> prior_green_s;          ///< Algorithm B's prior (past green lengths)
+  std::vector<double> oracle_green_s;         ///< by cycle: the greens of the no-SAS twin (oracle only)
+};
+
+/// What the host reports about a served signal at the start of each step.
+struct SignalObservation {
+  int phase = 0;
+  double phase_start_s = 0.0;
+  std::int64_t cycle = 0;
+  double cycle_start_s = 0.0;
+};
+
+/// An equipped vehicle heading for a served signal, as the host sees it this step.
+struct ApproachingVehicle {
+  std::uint64_t key = 0;
+  int handle = 0;  ///< host's handle for the speed command
+  std::size_t signal = 0;  ///< index into the layer's setups
+  double distance_to_stopline_m = 0.0;
+  double speed_mps = 0.0;
+  double speed_limit_mps = 13.89;  ///< the limit the vehicle drives to (lane limit times its speed factor)
+  double accel_mps2 = 2.5;
+  double decel_mps2 = 4.5;
+};
+
+struct SpeedCommand {
+  int handle = 0;
+  double speed_mps = 0.0;
+};
+
+/// The label a vehicle held when it crossed the stop line (the one it acted on).
+struct FinalLabel {
+  std::uint64_t key = 0;
+  std::size_t signal = 0;
+  std::int64_t cycle = 0;  ///< the green the label is about
+  predictor::Label label = predictor::Label::wait;
+  double issued_at_s = 0.0;
+};
+
+/// One actuated green: the predictors' estimates and what happened.
+struct GreenOutcome {
+  std::size_t signal = 0;
+  std::int64_t cycle = 0;
+  double start_s = 0.0;
+  double actual_s = 0.0;
+  double algorithm_a_s = 0.0;  ///< Algorithm A's estimate in force when the green ended
+  double algorithm_b08_s = 0.0;  ///< Algorithm B (eta 0.8): prediction made at the green's start
+  double algorithm_b01_s = 0.0;  ///< Algorithm B (eta 0.1)
+  double oracle_s = 0.0;       ///< the no-SAS twin's green of the same cycle (NaN if unknown)
+};
+
+class CorridorAdvisory {
+ public:
+  CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params = {});
+
+  /// The state of served signal `s` at the start of step `now_s` (after it switched).
+  void observe_signal(std::size_t s, const SignalObservation& obs, double now_s);
+  /// A vehicle's front reached the counter of approach `approach` of signal `s`. Every vehicle
+  /// counts (the infrastructure sees all of them); `accel_mps2` is what the predictor assumes.
+  void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double accel_mps2,
+                  bool equipped);
+  /// Speed commands for this step. Vehicles that have not crossed a counter of their signal
+  /// yet get none.
+  std::vector<SpeedCommand> advise(double now_s, std::span<const ApproachingVehicle> vehicles);
+  /// The speed a vehicle drove in the last step (detects a leader holding it back).
+  void report_driven(std::uint64_t key, double speed_mps);
+  /// The vehicle crossed the stop line of signal `s` (or left): its advice ends, its label is kept.
+  void crossed(std::uint64_t key, std::size_t s);
+
+  const std::vector<FinalLabel>& final_labels() const { return final_labels_; }
+  const std::vector<GreenOutcome>& greens() const { return greens_; }
+  /// Labels issued by Algorithm A (its full history), per served signal.
+  const std::vector<predictor::LabelRecord>& algorithm_a_history(std::size_t s) const;
+  /// Total number of plans computed by all advisors (jerkiness measure).
+  std::int64_t total_replans() const;
+  std::size_t signal_count() const { return signals_.size(); }
+
+ private:
+  struct Tracked {
+    std::size_t signal = 0;
+    std::optional<predictor::Label> label;  ///< none: crossed outside the green
+    std::int64_t cycle = 0;
+    double issued_at_s = 0.0;
+    double counter_time_s = 0.0;
+    std::unique_ptr<Advisor> advisor;
+  };
+  struct SignalState {
+    SignalSetup setup;
+    std::unique_ptr<predictor::AlgorithmA> a;
+    std::unique_ptr<predictor::AlgorithmB> b;  ///< one empirical CDF; predictions at any eta
+    std::unique_ptr<predictor::OraclePredictor> oracle;
+    bool in_green = false;
+    double green_start_s = 0.0;
+    std::int64_t cycle = -1;
+    double cycle_start_s = 0.0;
+    double b_prediction_s = 0.0;  ///< at the chosen eta, for the running green
+    double b08_s = 0.0, b01_s = 0.0;
+  };
+
+  /// Predicted length of the running green of signal s.
+  double predicted_green_s(const SignalState& st) const;
+  std::vector<GreenWindow> windows(const SignalState& st, bool include_current) const;
+  predictor::Label label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
+                             double limit_mps, double accel_mps2, double now_s) const;
+
+  std::vector<SignalState> signals_;
+  PredictorChoice choice_;
+  SasParams params_;
+  std::map<std::uint64_t, Tracked> tracked_;
+  std::vector<FinalLabel> final_labels_;
+  std::vector<GreenOutcome> greens_;
+  std::int64_t retired_replans_ = 0;
+};
+
+}  // namespace sasim::sas

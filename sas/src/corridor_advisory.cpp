@@ -1,0 +1,177 @@
+#include "sas/corridor_advisory.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "predictor/kinematics.h"
+
+namespace sasim::sas {
+
+CorridorAdvisory::CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params)
+    : choice_(choice), params_(params) {
+  for (SignalSetup& s : setups) {
+    SignalState st;
+    st.a = std::make_unique<predictor::AlgorithmA>(s.phase, choice.a_options);
+    st.b = std::make_unique<predictor::AlgorithmB>(s.phase.gap.min_dur_s, s.prior_green_s);
+    st.oracle = std::make_unique<predictor::OraclePredictor>(s.oracle_green_s);
+    st.setup = std::move(s);
+    signals_.push_back(std::move(st));
+  }
+}
+
+const std::vector<predictor::LabelRecord>& CorridorAdvisory::algorithm_a_history(std::size_t s) const {
+  return signals_.at(s).a->history();
+}
+
+void CorridorAdvisory::observe_signal(std::size_t s, const SignalObservation& obs, double now_s) {
+  SignalState& st = signals_.at(s);
+  (void)now_s;
+  st.cycle_start_s = obs.cycle_start_s;
+  const bool green_now = obs.phase == st.setup.actuated_phase;
+  if (st.in_green && (!green_now || obs.phase_start_s != st.green_start_s)) {
+    // The green that was running has ended at the start of the phase now shown.
+    const double end_s = green_now ? obs.phase_start_s : obs.phase_start_s;
+    GreenOutcome g;
+    g.signal = s;
+    g.cycle = st.cycle;
+    g.start_s = st.green_start_s;
+    g.actual_s = end_s - st.green_start_s;
+    g.algorithm_a_s = st.a->green_estimate_s();
+    g.algorithm_b08_s = st.b08_s;
+    g.algorithm_b01_s = st.b01_s;
+    g.oracle_s = st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count()
+                     ? st.oracle->green_s(st.cycle)
+                     : std::numeric_limits<double>::quiet_NaN();
+    greens_.push_back(g);
+    st.a->on_green_end(end_s);
+    st.b->update(g.actual_s);
+    st.in_green = false;
+  }
+  if (green_now && !st.in_green) {
+    st.in_green = true;
+    st.green_start_s = obs.phase_start_s;
+    st.cycle = obs.cycle;
+    st.a->on_green_start(obs.phase_start_s, obs.cycle);
+    st.b_prediction_s = st.b->predict_green_s(choice_.eta);
+    st.b08_s = st.b->predict_green_s(0.8);
+    st.b01_s = st.b->predict_green_s(0.1);
+  }
+}
+
+double CorridorAdvisory::predicted_green_s(const SignalState& st) const {
+  switch (choice_.kind) {
+    case PredictorKind::algorithm_a: return st.a->green_estimate_s();
+    case PredictorKind::algorithm_b: return st.b_prediction_s;
+    case PredictorKind::oracle:
+      if (st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count()) return st.oracle->green_s(st.cycle);
+      return st.a->green_estimate_s();
+  }
+  return st.setup.phase.gap.min_dur_s;
+}
+
+std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, bool include_current) const {
+  std::vector<GreenWindow> w;
+  const double cycle = st.setup.phase.cycle_s;
+  const double min_dur = st.setup.phase.gap.min_dur_s;
+  if (st.in_green && include_current) w.push_back({st.green_start_s, st.green_start_s + predicted_green_s(st)});
+  // The next actuated greens start on the cycle grid; they last at least minDur.
+  double next = st.in_green ? st.green_start_s + cycle : st.cycle_start_s + cycle;
+  for (int k = 0; k < 2; ++k, next += cycle) w.push_back({next, next + min_dur});
+  return w;
+}
+
+predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
+                                             double limit_mps, double accel_mps2, double now_s) const {
+  switch (choice_.kind) {
+    case PredictorKind::algorithm_a: return st.a->label(key).value_or(predictor::Label::wait);
+    case PredictorKind::algorithm_b:
+      return st.b->label(distance_m, speed_mps, limit_mps, accel_mps2, st.green_start_s, now_s, choice_.eta);
+    case PredictorKind::oracle: {
+      const double arrival = now_s + predictor::travel_time_s(distance_m, speed_mps, limit_mps, accel_mps2);
+      if (st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count())
+        return st.oracle->label_by_arrival(st.cycle, st.green_start_s, arrival);
+      return predictor::Label::wait;
+    }
+  }
+  return predictor::Label::wait;
+}
+
+void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps,
+                                  double accel_mps2, bool equipped) {
+  SignalState& st = signals_.at(s);
+  if (st.in_green) st.a->on_counter({key, approach, time_s, speed_mps, accel_mps2});
+  if (!equipped) return;
+  Tracked t;
+  t.signal = s;
+  t.counter_time_s = time_s;
+  t.issued_at_s = time_s;
+  if (st.in_green) {
+    const auto& ap = st.setup.phase.approaches.at(static_cast<std::size_t>(approach));
+    t.label = label_for(st, key, st.setup.counter_to_stopline_m.at(static_cast<std::size_t>(approach)), speed_mps,
+                        ap.speed_limit_mps, accel_mps2, time_s);
+    t.cycle = st.cycle;
+  } else {
+    // Outside the actuated green the next green is on the cycle grid: no label is needed.
+    t.cycle = st.cycle + 1;
+  }
+  t.advisor = std::make_unique<Advisor>(params_);
+  auto it = tracked_.find(key);
+  if (it != tracked_.end() && it->second.advisor) retired_replans_ += it->second.advisor->replans();
+  tracked_[key] = std::move(t);
+}
+
+std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const ApproachingVehicle> vehicles) {
+  std::vector<SpeedCommand> out;
+  for (const ApproachingVehicle& v : vehicles) {
+    auto it = tracked_.find(v.key);
+    if (it == tracked_.end() || it->second.signal != v.signal || !it->second.advisor) continue;
+    Tracked& t = it->second;
+    const SignalState& st = signals_[v.signal];
+    // Algorithm A re-labels as later counter events extend or break the chain.
+    if (choice_.kind == PredictorKind::algorithm_a && st.in_green && t.cycle == st.cycle && t.label) {
+      const auto now_label = st.a->label(v.key);
+      if (now_label && *now_label != *t.label) {
+        t.label = now_label;
+        t.issued_at_s = now_s;
+      }
+    }
+    Advice advice = Advice::none;
+    const bool about_running_green = st.in_green && t.cycle == st.cycle && t.label.has_value();
+    if (about_running_green) advice = *t.label == predictor::Label::pass ? Advice::pass : Advice::wait;
+    VehicleView view;
+    view.time_s = now_s;
+    view.distance_to_stopline_m = v.distance_to_stopline_m;
+    view.speed_mps = v.speed_mps;
+    view.speed_limit_mps = v.speed_limit_mps;
+    view.accel_mps2 = v.accel_mps2;
+    view.decel_mps2 = v.decel_mps2;
+    const std::vector<GreenWindow> w = windows(st, advice == Advice::pass);
+    const double cap = t.advisor->step(view, advice, w, 1.0);
+    if (std::isfinite(cap)) out.push_back({v.handle, cap});
+  }
+  return out;
+}
+
+void CorridorAdvisory::report_driven(std::uint64_t key, double speed_mps) {
+  auto it = tracked_.find(key);
+  if (it != tracked_.end() && it->second.advisor) it->second.advisor->report_driven_speed(speed_mps);
+}
+
+void CorridorAdvisory::crossed(std::uint64_t key, std::size_t s) {
+  auto it = tracked_.find(key);
+  if (it == tracked_.end() || it->second.signal != s) return;
+  const Tracked& t = it->second;
+  if (t.label) final_labels_.push_back({key, s, t.cycle, *t.label, t.issued_at_s});
+  if (t.advisor) retired_replans_ += t.advisor->replans();
+  tracked_.erase(it);
+}
+
+std::int64_t CorridorAdvisory::total_replans() const {
+  std::int64_t n = retired_replans_;
+  for (const auto& [k, t] : tracked_)
+    if (t.advisor) n += t.advisor->replans();
+  return n;
+}
+
+}  // namespace sasim::sas

@@ -1,0 +1,340 @@
+#include "study.h"
+
+#include <Eigen/Core>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <toml++/toml.h>
+
+#include "sim/io/scenario_file.h"
+
+namespace sasim::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& file, const toml::node* n, const std::string& field, const std::string& msg) {
+  sim::ScenarioIssue i;
+  i.where.file = file;
+  i.where.line = n ? static_cast<int>(n->source().begin.line) : 0;
+  i.field = field;
+  i.message = msg;
+  throw sim::io::ScenarioError({i});
+}
+
+std::vector<double> numbers(const std::string& file, const toml::table& t, const char* key, const std::string& path) {
+  std::vector<double> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(file, n, path + "." + key, "expected an array of numbers");
+  for (const toml::node& e : *a) {
+    auto v = e.value<double>();
+    if (!v) fail(file, &e, path + "." + key, "expected a number");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> matrix(const std::string& file, const toml::table& t, const char* key) {
+  std::vector<std::vector<double>> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(file, n, std::string("paper.") + key, "expected an array of rows");
+  for (const toml::node& row : *a) {
+    const toml::array* r = row.as_array();
+    if (!r) fail(file, &row, std::string("paper.") + key, "expected a row (array of numbers)");
+    std::vector<double> v;
+    for (const toml::node& e : *r) {
+      auto x = e.value<double>();
+      if (!x) fail(file, &e, std::string("paper.") + key, "expected a number");
+      v.push_back(*x);
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+void only(const std::string& file, const toml::table& t, const std::string& path, std::initializer_list<const char*> known) {
+  for (const auto& [k, v] : t) {
+    bool ok = false;
+    for (const char* name : known) ok = ok || k.str() == name;
+    if (!ok) fail(file, &v, path.empty() ? std::string(k.str()) : path + "." + std::string(k.str()), "unknown field");
+  }
+}
+
+double t975(std::size_t dof) {
+  // Student-t 97.5 % quantiles; beyond 30 degrees of freedom the normal value is close enough.
+  static const double q[] = {0, 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+                             2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052,
+                             2.048, 2.045, 2.042};
+  return dof <= 30 ? q[dof] : 1.96;
+}
+
+}  // namespace
+
+MeanCi mean_ci(const std::vector<double>& xs) {
+  MeanCi r;
+  std::vector<double> v;
+  for (double x : xs)
+    if (std::isfinite(x)) v.push_back(x);
+  r.n = v.size();
+  if (v.empty()) {
+    r.mean = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  const Eigen::Map<const Eigen::ArrayXd> a(v.data(), static_cast<Eigen::Index>(v.size()));
+  r.mean = a.mean();
+  if (v.size() > 1) {
+    const double var = (a - r.mean).square().sum() / static_cast<double>(v.size() - 1);
+    r.half_width = t975(v.size() - 1) * std::sqrt(var / static_cast<double>(v.size()));
+  }
+  return r;
+}
+
+StudySpec load_study(const fs::path& file) {
+  const std::string f = file.string();
+  toml::table root;
+  try {
+    root = toml::parse_file(f);
+  } catch (const toml::parse_error& e) {
+    sim::ScenarioIssue i;
+    i.where = {f, static_cast<int>(e.source().begin.line)};
+    i.field = "syntax";
+    i.message = std::string(e.description());
+    throw sim::io::ScenarioError({i});
+  }
+  only(f, root, "", {"study", "grid", "accel", "prior", "sas", "paper"});
+  StudySpec s;
+  s.file = file;
+  const toml::table* st = root["study"].as_table();
+  if (!st) fail(f, nullptr, "study", "a [study] table is required");
+  only(f, *st, "study", {"name", "network", "replications", "seed", "duration_s", "description"});
+  s.name = st->get("name") ? st->get("name")->value_or(std::string()) : file.stem().string();
+  const toml::node* net = st->get("network");
+  if (!net || !net->is_string()) fail(f, st, "study.network", "the network scenario file is required");
+  s.network = file.parent_path() / *net->value<std::string>();
+  if (!fs::exists(s.network)) fail(f, net, "study.network", "no such file: " + s.network.string());
+  if (const toml::node* n = st->get("replications")) {
+    auto v = n->value<std::int64_t>();
+    if (!v || *v < 1) fail(f, n, "study.replications", "expected a positive integer");
+    s.replications = static_cast<std::size_t>(*v);
+  }
+  if (const toml::node* n = st->get("seed")) {
+    auto v = n->value<std::int64_t>();
+    if (!v || *v < 0) fail(f, n, "study.seed", "expected a non-negative integer");
+    s.seed = static_cast<std::uint64_t>(*v);
+  }
+  if (const toml::node* n = st->get("duration_s")) {
+    auto v = n->value<double>();
+    if (!v || !(*v > 0)) fail(f, n, "study.duration_s", "expected a positive number of seconds");
+    s.duration_s = *v;
+  }
+  if (const toml::table* g = root["grid"].as_table()) {
+    only(f, *g, "grid", {"demand_per_s", "penetration", "acceleration", "predictor"});
+    s.demand_per_s = numbers(f, *g, "demand_per_s", "grid");
+    for (double d : s.demand_per_s)
+      if (!(d >= 0 && d <= 1)) fail(f, g->get("demand_per_s"), "grid.demand_per_s", "probabilities per second must lie in [0, 1]");
+    if (g->contains("penetration")) s.penetration = numbers(f, *g, "penetration", "grid");
+    for (double p : s.penetration)
+      if (!(p >= 0 && p <= 1)) fail(f, g->get("penetration"), "grid.penetration", "shares must lie in [0, 1]");
+    if (const toml::node* n = g->get("acceleration")) {
+      s.acceleration.clear();
+      const toml::array* a = n->as_array();
+      if (!a) fail(f, n, "grid.acceleration", "expected an array of names");
+      for (const toml::node& e : *a) {
+        const std::string v = e.value_or(std::string());
+        if (v == "fixed") s.acceleration.push_back(AccelScenario::fixed);
+        else if (v == "random_known") s.acceleration.push_back(AccelScenario::random_known);
+        else if (v == "random_unknown") s.acceleration.push_back(AccelScenario::random_unknown);
+        else fail(f, &e, "grid.acceleration", "must be fixed, random_known or random_unknown; got '" + v + "'");
+      }
+    }
+    if (const toml::node* n = g->get("predictor")) {
+      const toml::array* a = n->as_array();
+      if (!a) fail(f, n, "grid.predictor", "expected an array of names");
+      for (const toml::node& e : *a) {
+        const std::string v = e.value_or(std::string());
+        sas::PredictorChoice c;
+        if (v == "A") {
+          c.kind = sas::PredictorKind::algorithm_a;
+        } else if (v == "oracle") {
+          c.kind = sas::PredictorKind::oracle;
+        } else if (v.size() > 1 && v[0] == 'B') {
+          c.kind = sas::PredictorKind::algorithm_b;
+          try {
+            c.eta = std::stod(v.substr(1));
+          } catch (const std::exception&) {
+            fail(f, &e, "grid.predictor", "Algorithm B is written B<eta>, e.g. B0.8");
+          }
+          if (!(c.eta >= 0 && c.eta <= 1)) fail(f, &e, "grid.predictor", "eta must lie in [0, 1]");
+        } else {
+          fail(f, &e, "grid.predictor", "must be A, B<eta> or oracle; got '" + v + "'");
+        }
+        s.predictors.push_back(c);
+        s.predictor_names.push_back(v);
+      }
+    }
+  }
+  if (s.predictors.empty()) {
+    s.predictors.push_back({});
+    s.predictor_names.push_back("A");
+  }
+  if (const toml::table* a = root["accel"].as_table()) {
+    only(f, *a, "accel", {"fixed_mps2", "random_min_mps2", "random_max_mps2", "assumed_mps2"});
+    s.accel.fixed_mps2 = a->get("fixed_mps2") ? a->get("fixed_mps2")->value_or(2.5) : 2.5;
+    s.accel.random_min_mps2 = a->get("random_min_mps2") ? a->get("random_min_mps2")->value_or(2.0) : 2.0;
+    s.accel.random_max_mps2 = a->get("random_max_mps2") ? a->get("random_max_mps2")->value_or(3.5) : 3.5;
+    s.accel.assumed_mps2 = a->get("assumed_mps2") ? a->get("assumed_mps2")->value_or(2.75) : 2.75;
+    if (!(s.accel.fixed_mps2 > 0) || !(s.accel.random_min_mps2 > 0) || s.accel.random_max_mps2 < s.accel.random_min_mps2 ||
+        !(s.accel.assumed_mps2 > 0))
+      fail(f, a, "accel", "accelerations must be positive and the range ordered");
+  }
+  if (const toml::table* p = root["prior"].as_table()) {
+    only(f, *p, "prior", {"demand_per_s", "greens_s"});
+    if (const toml::node* n = p->get("demand_per_s")) s.prior_demand_per_s = n->value_or(0.1);
+    s.prior_green_s = numbers(f, *p, "greens_s", "prior");
+  }
+  if (const toml::table* p = root["sas"].as_table()) {
+    only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps"});
+    if (const toml::node* n = p->get("glide_decel_mps2")) s.sas.glide_decel_mps2 = n->value_or(0.15);
+    if (const toml::node* n = p->get("arrival_margin_s")) s.sas.arrival_margin_s = n->value_or(0.0);
+    if (const toml::node* n = p->get("min_cruise_speed_mps")) s.sas.min_cruise_speed_mps = n->value_or(1.0);
+    const auto problems = s.sas.validate();
+    if (!problems.empty()) fail(f, p, "sas", problems.front());
+  }
+  if (const toml::table* p = root["paper"].as_table()) {
+    only(f, *p, "paper", {"demand_per_s", "penetration", "cars", "mismatches", "accuracy_pct", "note"});
+    s.paper.demand_per_s = numbers(f, *p, "demand_per_s", "paper");
+    s.paper.penetration = numbers(f, *p, "penetration", "paper");
+    s.paper.cars = matrix(f, *p, "cars");
+    s.paper.mismatches = matrix(f, *p, "mismatches");
+    s.paper.accuracy_pct = matrix(f, *p, "accuracy_pct");
+    if (const toml::node* n = p->get("note")) s.paper.note = n->value_or(std::string());
+  }
+  return s;
+}
+
+namespace {
+
+sim::Scenario with_demand(const sim::Scenario& base, double demand) {
+  sim::Scenario sc = base;
+  for (sim::FlowSpec& fl : sc.flows) {
+    fl.mode = sim::FlowMode::probability;
+    fl.probability_per_s = demand;
+  }
+  return sc;
+}
+
+/// Greens of a no-SAS run at the prior's demand: Algorithm B's starting distribution.
+std::vector<double> prior_greens(const StudySpec& spec, const sim::Scenario& base) {
+  if (!spec.prior_green_s.empty()) return spec.prior_green_s;
+  const sim::Scenario sc = spec.demand_per_s.empty() ? base : with_demand(base, spec.prior_demand_per_s);
+  TwinConfig cfg;
+  cfg.seed = spec.seed ^ 0x9e3779b97f4a7c15ULL;  // a stream of its own, not one of the replications
+  cfg.duration_s = spec.duration_s;
+  const RunRecord r = run_once(sc, cfg, false, {});
+  std::vector<double> g;
+  for (const sim::GreenRecord& x : r.greens) g.push_back(x.end_s - x.start_s);
+  return g;
+}
+
+}  // namespace
+
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StudyResult res;
+  res.spec = spec;
+  res.network = sim::io::load_scenario_file(spec.network);
+  res.signals = served_signals(res.network);
+  res.jobs = std::max(1u, jobs);
+  const std::vector<double> demands = spec.demand_per_s.empty() ? std::vector<double>{-1.0} : spec.demand_per_s;
+  for (std::size_t d = 0; d < demands.size(); ++d)
+    for (std::size_t p = 0; p < spec.penetration.size(); ++p)
+      for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
+        for (std::size_t k = 0; k < spec.predictors.size(); ++k) res.cells.push_back({d, p, a, k});
+  res.measures.assign(res.cells.size(), std::vector<TwinMeasures>(spec.replications));
+  const std::vector<double> prior = prior_greens(spec, res.network);
+
+  // A work item is one (demand, acceleration, replication): its no-SAS twin is shared by every
+  // penetration and predictor, since without advice the equipped flag changes nothing.
+  struct Item {
+    std::size_t demand, accel, rep;
+  };
+  std::vector<Item> items;
+  for (std::size_t d = 0; d < demands.size(); ++d)
+    for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
+      for (std::size_t r = 0; r < spec.replications; ++r) items.push_back({d, a, r});
+  std::vector<sim::Scenario> scenarios;
+  for (double d : demands) scenarios.push_back(d < 0 ? res.network : with_demand(res.network, d));
+
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex report_mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    while (true) {
+      const std::size_t i = next++;
+      if (i >= items.size()) return;
+      try {
+        const Item& it = items[i];
+        TwinConfig cfg;
+        cfg.seed = spec.seed;
+        cfg.replication = it.rep;
+        cfg.accel = spec.acceleration[it.accel];
+        cfg.accel_settings = spec.accel;
+        cfg.sas = spec.sas;
+        cfg.prior_green_s = prior;
+        cfg.duration_s = spec.duration_s;
+        const sim::Scenario& sc = scenarios[it.demand];
+        const RunRecord off = run_once(sc, cfg, false, {});
+        std::vector<double> oracle;
+        {
+          // The oracle reads the true greens of the no-SAS twin, one series per served signal.
+          for (std::size_t s = 0; s < res.signals.size(); ++s) {
+            std::vector<double> g;
+            for (std::size_t k = 0; k < off.greens.size(); ++k) {
+              if (off.greens_signal[k] != s) continue;
+              const auto c = static_cast<std::size_t>(std::max<std::int64_t>(0, off.greens[k].cycle));
+              if (g.size() <= c) g.resize(c + 1, std::numeric_limits<double>::quiet_NaN());
+              g[c] = off.greens[k].end_s - off.greens[k].start_s;
+            }
+            oracle.push_back(static_cast<double>(g.size()));
+            oracle.insert(oracle.end(), g.begin(), g.end());
+          }
+        }
+        for (std::size_t c = 0; c < res.cells.size(); ++c) {
+          const Cell& cell = res.cells[c];
+          if (cell.demand != it.demand || cell.accel != it.accel) continue;
+          TwinConfig on_cfg = cfg;
+          on_cfg.penetration = spec.penetration[cell.penetration];
+          on_cfg.predictor = spec.predictors[cell.predictor];
+          RunRecord off_flags = off;
+          const RunRecord on = run_once(sc, on_cfg, on_cfg.penetration > 0, oracle);
+          res.measures[c][it.rep] = compare(sc, on, off_flags, res.signals);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!error) error = std::current_exception();
+        next = items.size();
+      }
+      const std::size_t n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        progress(n, items.size());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < res.jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace sasim::study

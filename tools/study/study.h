@@ -1,0 +1,83 @@
+#pragma once
+// Monte-Carlo studies: a grid of demand x penetration x acceleration scenario x predictor, each
+// cell run as twin pairs over R replications, in parallel, with results independent of the
+// number of worker threads.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.h"
+#include "twin.h"
+
+namespace sasim::study {
+
+/// Reference figures from the paper for the report, keyed like the grid.
+struct PaperReference {
+  std::vector<double> demand_per_s;                 ///< rows
+  std::vector<double> penetration;                  ///< columns
+  std::vector<std::vector<double>> cars;            ///< simulated equipped cars per cell
+  std::vector<std::vector<double>> mismatches;      ///< Table II
+  std::vector<std::vector<double>> accuracy_pct;    ///< Table III style, if given
+  std::string note;
+};
+
+struct StudySpec {
+  std::string name;
+  std::filesystem::path file;
+  std::filesystem::path network;
+  std::size_t replications = 20;
+  std::uint64_t seed = 1;
+  double duration_s = -1.0;
+  std::vector<double> demand_per_s;  ///< empty: the network's own flows
+  std::vector<double> penetration{0.0};
+  std::vector<AccelScenario> acceleration{AccelScenario::fixed};
+  std::vector<sas::PredictorChoice> predictors;
+  std::vector<std::string> predictor_names;
+  AccelSettings accel;
+  sas::SasParams sas;
+  /// Algorithm B's prior: greens of a no-SAS run at this demand (same network and seed).
+  double prior_demand_per_s = 0.1;
+  std::vector<double> prior_green_s;  ///< explicit prior; overrides the pre-run when not empty
+  PaperReference paper;
+};
+
+/// Reads a study file; throws sim::io::ScenarioError with file:line: field messages.
+StudySpec load_study(const std::filesystem::path& file);
+
+/// One grid cell.
+struct Cell {
+  std::size_t demand = 0, penetration = 0, accel = 0, predictor = 0;
+};
+
+struct StudyResult {
+  StudySpec spec;
+  sim::Scenario network;
+  std::vector<std::string> signals;
+  std::vector<Cell> cells;
+  /// measures[cell][replication]
+  std::vector<std::vector<TwinMeasures>> measures;
+  double wall_s = 0.0;
+  unsigned jobs = 1;
+};
+
+/// Progress callback: items done, items total.
+using Progress = std::function<void(std::size_t, std::size_t)>;
+
+/// Runs every cell and replication on `jobs` threads.
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress);
+
+/// Writes summary.json, CSV tables and report.md into `dir` (atomically, as one set), then
+/// draws the figures with tools/plot when Python and matplotlib are available.
+void write_study(const StudyResult& r, const std::filesystem::path& dir, const std::filesystem::path& plot_script);
+
+/// Mean and half-width of the 95% confidence interval (Student t) of a sample.
+struct MeanCi {
+  double mean = 0.0;
+  double half_width = 0.0;
+  std::size_t n = 0;
+};
+MeanCi mean_ci(const std::vector<double>& xs);
+
+}  // namespace sasim::study

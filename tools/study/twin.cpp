@@ -1,0 +1,443 @@
+#include "twin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace sasim::study {
+
+const char* to_string(AccelScenario a) {
+  switch (a) {
+    case AccelScenario::fixed: return "fixed";
+    case AccelScenario::random_known: return "random_known";
+    case AccelScenario::random_unknown: return "random_unknown";
+  }
+  return "?";
+}
+
+double TwinMeasures::saving_pct(double with, double without) {
+  if (!(without > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return 100.0 * (1.0 - with / without);
+}
+
+namespace {
+
+constexpr double kAdviceHorizon_m = 2000.0;
+
+/// One served signal: an actuated time-gap signal whose actuators have counters upstream.
+struct Served {
+  int signal = 0;
+  std::string name;
+  int actuated_phase = 0;
+  std::vector<int> counters;                 // detector index per approach
+  std::vector<double> counter_to_stopline_m;  // per approach
+  std::vector<double> limit_mps;              // per approach
+  sas::SignalSetup setup;
+};
+
+/// Finds, for each time-gap signal, its actuated phase and the counter feeding each actuator:
+/// on the actuator's lane, or on a lane leading into it (for short links).
+std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim) {
+  std::vector<Served> out;
+  const auto& dets = sim.detectors();
+  const auto& lanes = sim.lanes();
+  std::unordered_map<std::string, int> det_by_id;
+  for (std::size_t d = 0; d < dets.size(); ++d) det_by_id[dets[d].id] = static_cast<int>(d);
+  // lanes feeding each lane
+  std::vector<std::vector<int>> feeders(lanes.size());
+  std::unordered_map<std::string, int> lane_by_id;
+  for (std::size_t l = 0; l < lanes.size(); ++l) lane_by_id[lanes[l].id] = static_cast<int>(l);
+  for (const sim::ConnectionSpec& c : sc.connections) {
+    const int from = lane_by_id.at(c.from_link + "_" + std::to_string(c.from_lane));
+    const int to = lane_by_id.at(c.to_link + "_" + std::to_string(c.to_lane));
+    feeders[static_cast<std::size_t>(to)].push_back(from);
+  }
+  for (std::size_t s = 0; s < sc.signals.size(); ++s) {
+    const sim::SignalSpec& sig = sc.signals[s];
+    if (sig.kind != sim::ControllerKind::time_gap) continue;
+    for (std::size_t p = 0; p < sig.phases.size(); ++p) {
+      const sim::PhaseSpec& ph = sig.phases[p];
+      if (ph.role != sim::PhaseRole::actuated || ph.actuators.empty()) continue;
+      Served sv;
+      sv.signal = sim.signal_index(sig.id);
+      sv.name = sig.id;
+      sv.actuated_phase = static_cast<int>(p);
+      sv.setup.actuated_phase = static_cast<int>(p);
+      sv.setup.phase.gap = {ph.min_dur_s, ph.max_dur_s, sig.min_gap_s, sig.green_end_rule};
+      sv.setup.phase.cycle_s = sim::effective_cycle_s(sig);
+      for (const std::string& aid : ph.actuators) {
+        const int a = det_by_id.at(aid);
+        const sim::DetectorInfo& act = dets[static_cast<std::size_t>(a)];
+        const sim::LaneInfo& al = lanes[static_cast<std::size_t>(act.lane)];
+        int counter = -1;
+        double to_actuator = 0.0;
+        for (std::size_t d = 0; d < dets.size() && counter < 0; ++d) {
+          const sim::DetectorInfo& c = dets[d];
+          if (c.role != sim::DetectorRole::counter || c.signal != act.signal) continue;
+          if (c.lane == act.lane && c.pos_m < act.pos_m) {
+            counter = static_cast<int>(d);
+            to_actuator = act.pos_m - c.pos_m;
+          } else {
+            for (int f : feeders[static_cast<std::size_t>(act.lane)]) {
+              if (c.lane == f) {
+                counter = static_cast<int>(d);
+                to_actuator = lanes[static_cast<std::size_t>(f)].length_m - c.pos_m + act.pos_m;
+              }
+            }
+          }
+        }
+        if (counter < 0) continue;
+        const int approach = static_cast<int>(sv.counters.size());
+        sv.counters.push_back(counter);
+        const double act_to_line = al.length_m - act.pos_m;
+        sv.counter_to_stopline_m.push_back(to_actuator + act_to_line);
+        sv.limit_mps.push_back(al.speed_mps);
+        sv.setup.phase.approaches.push_back({approach, to_actuator, act_to_line, al.speed_mps});
+        sv.setup.counter_to_stopline_m.push_back(to_actuator + act_to_line);
+      }
+      if (!sv.counters.empty()) out.push_back(std::move(sv));
+      break;  // the paper's model: one actuated axis per signal
+    }
+  }
+  return out;
+}
+
+class NativeHook final : public sim::StepHook {
+ public:
+  NativeHook(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle)
+      : served_(std::move(served)), cfg_(cfg), advise_(advise), layer_(setups(cfg, oracle), cfg.predictor, cfg.sas) {
+    arrivals_.resize(served_.size());
+    for (std::size_t i = 0; i < served_.size(); ++i) {
+      signal_to_served_[served_[i].signal] = i;
+      for (std::size_t a = 0; a < served_[i].counters.size(); ++a)
+        counter_[served_[i].counters[a]] = {i, static_cast<int>(a)};
+    }
+  }
+
+  void before_plan(sim::Simulation& sim) override {
+    const double now = static_cast<double>(sim.next_step());
+    for (std::size_t i = 0; i < served_.size(); ++i) {
+      const sim::SignalController& c = sim.signal(served_[i].signal);
+      layer_.observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now);
+    }
+    if (!advise_) return;
+    approaching_.clear();
+    for (const sim::VehicleView& v : sim.vehicles()) {
+      if (!v.equipped) continue;
+      const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
+      auto it = signal_to_served_.find(sig);
+      auto h = heading_.find(v.key);
+      const bool serving = it != signal_to_served_.end();
+      if (h != heading_.end() && (!serving || h->second != it->second)) {
+        layer_.crossed(v.key, h->second);
+        heading_.erase(h);
+      }
+      if (!serving) continue;
+      heading_[v.key] = it->second;
+      layer_.report_driven(v.key, v.speed_mps);
+      sas::ApproachingVehicle av;
+      av.key = v.key;
+      av.handle = v.slot;
+      av.signal = it->second;
+      av.distance_to_stopline_m = dist;
+      av.speed_mps = v.speed_mps;
+      av.speed_limit_mps = v.lane_max_mps;
+      av.accel_mps2 = v.accel_mps2;
+      av.decel_mps2 = v.decel_mps2;
+      approaching_.push_back(av);
+    }
+    for (const sas::SpeedCommand& cmd : layer_.advise(now, approaching_)) sim.command_speed(cmd.handle, cmd.speed_mps);
+  }
+
+  void after_step(sim::Simulation& sim) override {
+    bool any = false;
+    for (const sim::LoopEvent& e : sim.last_events()) any = any || (e.entered && counter_.count(e.detector));
+    if (!any) return;
+    std::unordered_map<std::uint64_t, sim::VehicleView> by_key;
+    for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = v;
+    for (const sim::LoopEvent& e : sim.last_events()) {
+      if (!e.entered) continue;
+      auto c = counter_.find(e.detector);
+      if (c == counter_.end()) continue;
+      auto v = by_key.find(e.vehicle);
+      if (v == by_key.end()) continue;
+      const auto [i, approach] = c->second;
+      const double accel = assumed_accel(v->second.accel_mps2);
+      layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, accel, advise_ && v->second.equipped);
+      const Served& s = served_[i];
+      arrivals_[i].push_back(e.time_s + s.counter_to_stopline_m[static_cast<std::size_t>(approach)] /
+                                            s.limit_mps[static_cast<std::size_t>(approach)]);
+    }
+  }
+
+  const sas::CorridorAdvisory& layer() const { return layer_; }
+  const std::vector<Served>& served() const { return served_; }
+  const std::vector<std::vector<double>>& arrivals() const { return arrivals_; }
+
+ private:
+  std::vector<sas::SignalSetup> setups(const TwinConfig& cfg, const std::vector<double>& oracle) const {
+    std::vector<sas::SignalSetup> out;
+    for (const Served& s : served_) {
+      sas::SignalSetup st = s.setup;
+      st.prior_green_s = cfg.prior_green_s;
+      // The oracle vector holds one entry per cycle for the first served signal only when a
+      // single signal is served; several signals pack their cycles signal after signal.
+      st.oracle_green_s = oracle_for(oracle, out.size());
+      out.push_back(std::move(st));
+    }
+    return out;
+  }
+  std::vector<double> oracle_for(const std::vector<double>& packed, std::size_t i) const {
+    // Packed as [n0, g..., n1, g..., ...] so each served signal gets its own series.
+    std::size_t at = 0;
+    for (std::size_t k = 0; at < packed.size(); ++k) {
+      const auto n = static_cast<std::size_t>(packed[at]);
+      if (k == i) return std::vector<double>(packed.begin() + static_cast<std::ptrdiff_t>(at + 1),
+                                             packed.begin() + static_cast<std::ptrdiff_t>(at + 1 + n));
+      at += 1 + n;
+    }
+    return {};
+  }
+  double assumed_accel(double true_accel) const {
+    switch (cfg_.accel) {
+      case AccelScenario::fixed: return true_accel;
+      case AccelScenario::random_known: return true_accel;
+      case AccelScenario::random_unknown: return cfg_.accel_settings.assumed_mps2;
+    }
+    return true_accel;
+  }
+
+  std::vector<Served> served_;
+  TwinConfig cfg_;
+  bool advise_;
+  sas::CorridorAdvisory layer_;
+  std::map<int, std::size_t> signal_to_served_;
+  std::map<int, std::pair<std::size_t, int>> counter_;
+  std::map<std::uint64_t, std::size_t> heading_;
+  std::vector<sas::ApproachingVehicle> approaching_;
+  std::vector<std::vector<double>> arrivals_;
+};
+
+sim::RunOptions run_options(const TwinConfig& cfg) {
+  sim::RunOptions ro;
+  ro.seed = cfg.seed;
+  ro.replication = cfg.replication;
+  ro.equipped_share = cfg.penetration;
+  ro.duration_s = cfg.duration_s;
+  switch (cfg.accel) {
+    case AccelScenario::fixed: ro.accel_override = {cfg.accel_settings.fixed_mps2, cfg.accel_settings.fixed_mps2}; break;
+    case AccelScenario::random_known:
+    case AccelScenario::random_unknown:
+      ro.accel_override = {cfg.accel_settings.random_min_mps2, cfg.accel_settings.random_max_mps2};
+      break;
+  }
+  return ro;
+}
+
+}  // namespace
+
+std::vector<std::string> served_signals(const sim::Scenario& sc) {
+  sim::RunOptions ro;
+  ro.duration_s = 1;
+  sim::Simulation probe(sc, ro);
+  std::vector<std::string> names;
+  for (const Served& s : discover(sc, probe)) names.push_back(s.name);
+  return names;
+}
+
+RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s) {
+  sim::Simulation sim(sc, run_options(cfg));
+  NativeHook hook(discover(sc, sim), cfg, advise, oracle_green_s);
+  sim.set_hook(&hook);
+  sim.run();
+  sim.finish();
+  RunRecord r;
+  r.trips = sim.trips();
+  for (sim::TripRecord& t : sim.unfinished_trips()) r.trips.push_back(std::move(t));
+  for (std::size_t i = 0; i < hook.served().size(); ++i) {
+    for (const sim::GreenRecord& g : sim.signal(hook.served()[i].signal).greens()) {
+      if (g.phase != hook.served()[i].actuated_phase) continue;
+      r.greens.push_back(g);
+      r.greens_signal.push_back(i);
+    }
+  }
+  r.labels = hook.layer().final_labels();
+  r.predictions = hook.layer().greens();
+  r.arrivals_s = hook.arrivals();
+  r.replans = hook.layer().total_replans();
+  r.vehicle_steps = sim.counters().vehicle_steps;
+  return r;
+}
+
+namespace {
+
+/// Packs the greens of each served signal as [n, g0, g1, ...] for the oracle.
+std::vector<double> pack_greens(const RunRecord& r, std::size_t served) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < served; ++i) {
+    std::vector<double> g;
+    for (std::size_t k = 0; k < r.greens.size(); ++k) {
+      if (r.greens_signal[k] != i) continue;
+      const auto cycle = static_cast<std::size_t>(std::max<std::int64_t>(0, r.greens[k].cycle));
+      if (g.size() <= cycle) g.resize(cycle + 1, std::numeric_limits<double>::quiet_NaN());
+      g[cycle] = r.greens[k].end_s - r.greens[k].start_s;
+    }
+    out.push_back(static_cast<double>(g.size()));
+    out.insert(out.end(), g.begin(), g.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg) {
+  const std::vector<std::string> names = served_signals(sc);
+  const RunRecord off = run_once(sc, cfg, false, {});
+  const RunRecord on = run_once(sc, cfg, true, pack_greens(off, names.size()));
+  return compare(sc, on, off, names);
+}
+
+TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off, const std::vector<std::string>& names) {
+  TwinMeasures m;
+  m.replans = on.replans;
+  m.vehicle_steps = on.vehicle_steps + off.vehicle_steps;
+  std::unordered_map<int, std::size_t> served_of_signal;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t s = 0; s < sc.signals.size(); ++s)
+      if (sc.signals[s].id == names[i]) served_of_signal[static_cast<int>(s)] = i;
+  // crossing cycle per (vehicle, served signal)
+  using CycleMap = std::unordered_map<std::uint64_t, std::vector<std::int64_t>>;
+  auto cycles_of = [&](const RunRecord& r) {
+    CycleMap c;
+    for (const sim::TripRecord& t : r.trips) {
+      auto& v = c[t.key];
+      v.assign(names.size(), -1);
+      for (const sim::SignalCrossing& x : t.crossings) {
+        auto it = served_of_signal.find(x.signal);
+        if (it != served_of_signal.end()) v[it->second] = x.cycle;
+      }
+    }
+    return c;
+  };
+  const CycleMap c_on = cycles_of(on), c_off = cycles_of(off);
+  std::unordered_map<std::uint64_t, const sim::TripRecord*> off_trip;
+  for (const sim::TripRecord& t : off.trips) off_trip[t.key] = &t;
+
+  m.signals.resize(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) m.signals[i].signal = names[i];
+  // Fuel and travel time over trips finished in both twins.
+  double tt_e_on = 0, tt_e_off = 0, tt_o_on = 0, tt_o_off = 0;
+  for (const sim::TripRecord& t : on.trips) {
+    auto it = off_trip.find(t.key);
+    if (it == off_trip.end()) continue;
+    const sim::TripRecord& u = *it->second;
+    if (t.arrival_s >= 0 && u.arrival_s >= 0) {
+      if (t.equipped) {
+        ++m.equipped;
+        m.fuel_equipped_sas_g += t.fuel_mg / 1000.0;
+        m.fuel_equipped_off_g += u.fuel_mg / 1000.0;
+        tt_e_on += t.travel_time_s;
+        tt_e_off += u.travel_time_s;
+      } else {
+        ++m.ordinary;
+        m.fuel_ordinary_sas_g += t.fuel_mg / 1000.0;
+        m.fuel_ordinary_off_g += u.fuel_mg / 1000.0;
+        tt_o_on += t.travel_time_s;
+        tt_o_off += u.travel_time_s;
+      }
+    }
+    if (!t.equipped) continue;
+    const auto& a = c_on.at(t.key);
+    const auto& b = c_off.at(t.key);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (a[i] < 0 || b[i] < 0) continue;
+      SignalMeasures& sm = m.signals[i];
+      ++sm.equipped_crossing;
+      sm.mismatches += a[i] > b[i];
+      sm.earlier += a[i] < b[i];
+    }
+  }
+  if (m.equipped) {
+    m.tt_equipped_sas_s = tt_e_on / static_cast<double>(m.equipped);
+    m.tt_equipped_off_s = tt_e_off / static_cast<double>(m.equipped);
+  }
+  if (m.ordinary) {
+    m.tt_ordinary_sas_s = tt_o_on / static_cast<double>(m.ordinary);
+    m.tt_ordinary_off_s = tt_o_off / static_cast<double>(m.ordinary);
+  }
+  // Label accuracy: PASS is right if the vehicle crossed in the labelled green; WAIT is right
+  // if even without advice it could not have (its no-SAS twin crossed later).
+  for (const sas::FinalLabel& l : on.labels) {
+    auto a = c_on.find(l.key);
+    auto b = c_off.find(l.key);
+    if (a == c_on.end() || b == c_off.end()) continue;
+    const std::int64_t ca = a->second[l.signal], cb = b->second[l.signal];
+    if (ca < 0 || cb < 0) continue;
+    SignalMeasures& sm = m.signals[l.signal];
+    ++sm.labelled;
+    if (l.label == predictor::Label::pass) {
+      if (ca == l.cycle) ++sm.correct;
+      else if (ca > l.cycle) ++sm.false_pass;
+      else ++sm.correct;  // crossed even earlier than labelled (cannot happen with cycle-locked greens)
+    } else {
+      if (cb > l.cycle) ++sm.correct;
+      else ++sm.false_wait;
+    }
+  }
+  for (SignalMeasures& sm : m.signals)
+    sm.accuracy = sm.labelled ? static_cast<double>(sm.correct) / static_cast<double>(sm.labelled)
+                              : std::numeric_limits<double>::quiet_NaN();
+  // Green-length errors of the predictors (SAS twin).
+  for (const sas::GreenOutcome& g : on.predictions) {
+    SignalMeasures& sm = m.signals[g.signal];
+    sm.err_a_s.push_back(g.algorithm_a_s - g.actual_s);
+    sm.err_b08_s.push_back(g.algorithm_b08_s - g.actual_s);
+    sm.err_b01_s.push_back(g.algorithm_b01_s - g.actual_s);
+    if (std::isfinite(g.oracle_s)) sm.err_oracle_s.push_back(g.oracle_s - g.actual_s);
+  }
+  // Termination shares, mean green and percent on green.
+  auto greens = [&](const RunRecord& r, bool sas_on) {
+    std::vector<double> sum(names.size(), 0.0);
+    for (std::size_t k = 0; k < r.greens.size(); ++k) {
+      SignalMeasures& sm = m.signals[r.greens_signal[k]];
+      const sim::GreenRecord& g = r.greens[k];
+      sum[r.greens_signal[k]] += g.end_s - g.start_s;
+      std::int64_t& omit = sas_on ? sm.omit : sm.omit_off;
+      std::int64_t& gap = sas_on ? sm.gap_out : sm.gap_out_off;
+      std::int64_t& mx = sas_on ? sm.max_out : sm.max_out_off;
+      std::int64_t& n = sas_on ? sm.greens : sm.greens_off;
+      ++n;
+      omit += g.termination == sim::Termination::omit;
+      gap += g.termination == sim::Termination::gap_out;
+      mx += g.termination == sim::Termination::max_out;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      SignalMeasures& sm = m.signals[i];
+      const std::int64_t n = sas_on ? sm.greens : sm.greens_off;
+      (sas_on ? sm.mean_green_s : sm.mean_green_off_s) = n ? sum[i] / static_cast<double>(n) : 0.0;
+      // POG per cycle: projected arrivals falling inside the cycle's green.
+      std::vector<const sim::GreenRecord*> gs;
+      for (std::size_t k = 0; k < r.greens.size(); ++k)
+        if (r.greens_signal[k] == i) gs.push_back(&r.greens[k]);
+      std::vector<std::int64_t> total(gs.size(), 0), on_green(gs.size(), 0);
+      for (double t : r.arrivals_s[i]) {
+        auto it = std::upper_bound(gs.begin(), gs.end(), t, [](double x, const sim::GreenRecord* g) { return x < g->start_s; });
+        if (it == gs.begin()) continue;
+        const std::size_t c = static_cast<std::size_t>(it - gs.begin()) - 1;
+        if (c + 1 == gs.size()) continue;  // the cycle of the last recorded green may be incomplete
+        ++total[c];
+        on_green[c] += t < gs[c]->end_s;
+      }
+      auto& pog = sas_on ? sm.pog : sm.pog_off;
+      for (std::size_t c = 0; c < gs.size(); ++c)
+        if (total[c]) pog.push_back(100.0 * static_cast<double>(on_green[c]) / static_cast<double>(total[c]));
+    }
+  };
+  greens(on, true);
+  greens(off, false);
+  return m;
+}
+
+}  // namespace sasim::study

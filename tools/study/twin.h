@@ -1,0 +1,102 @@
+#pragma once
+// Twin runs on sasim's own simulator: one scenario run with the speed advisory active on the
+// equipped vehicles and once with it off, on the same keyed random streams, then every
+// vehicle's crossing cycle compared signal by signal (ALGORITHMS.md §6).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sas/corridor_advisory.h"
+#include "sim/scenario.h"
+#include "sim/world.h"
+
+namespace sasim::study {
+
+/// How vehicles' maximum accelerations are drawn and what the predictor knows of them.
+enum class AccelScenario : std::uint8_t {
+  fixed,           ///< every vehicle 2.5 m/s^2, known
+  random_known,    ///< U[2, 3.5] per vehicle; the predictor uses each vehicle's true value
+  random_unknown,  ///< U[2, 3.5] per vehicle; the predictor assumes 2.75 for all
+};
+const char* to_string(AccelScenario a);
+
+struct AccelSettings {
+  double fixed_mps2 = 2.5;
+  double random_min_mps2 = 2.0;
+  double random_max_mps2 = 3.5;
+  double assumed_mps2 = 2.75;
+};
+
+struct TwinConfig {
+  std::uint64_t seed = 1;
+  std::uint64_t replication = 0;
+  double penetration = 0.0;  ///< share of equipped vehicles
+  AccelScenario accel = AccelScenario::fixed;
+  AccelSettings accel_settings;
+  sas::PredictorChoice predictor;
+  sas::SasParams sas;
+  std::vector<double> prior_green_s;  ///< Algorithm B's prior (empty: minDur only)
+  double duration_s = -1.0;           ///< < 0: the scenario's
+};
+
+/// One run's records, kept for the measures.
+struct RunRecord {
+  std::vector<sim::TripRecord> trips;  ///< finished and unfinished (arrival_s < 0)
+  std::vector<sim::GreenRecord> greens;  ///< actuated greens of every served signal, in order
+  std::vector<std::size_t> greens_signal;  ///< served-signal index of each entry of `greens`
+  std::vector<sas::FinalLabel> labels;
+  std::vector<sas::GreenOutcome> predictions;
+  /// Projected undelayed stop-line arrivals (counter time + distance / limit), per served signal.
+  std::vector<std::vector<double>> arrivals_s;
+  std::int64_t replans = 0;
+  std::int64_t vehicle_steps = 0;
+};
+
+/// Measures of one twin pair at one served signal.
+struct SignalMeasures {
+  std::string signal;
+  std::int64_t equipped_crossing = 0;  ///< equipped vehicles that crossed in both twins
+  std::int64_t mismatches = 0;         ///< SAS twin crossed in a later cycle than the no-SAS twin
+  std::int64_t earlier = 0;            ///< SAS twin crossed in an earlier cycle
+  std::int64_t labelled = 0;           ///< vehicles with a PASS/WAIT label at crossing
+  std::int64_t correct = 0;
+  std::int64_t false_pass = 0;         ///< told PASS, crossed in a later cycle
+  std::int64_t false_wait = 0;         ///< told WAIT, though the no-SAS twin passed in that cycle
+  double accuracy = 0.0;               ///< correct / labelled (NaN without labels)
+  // green-length errors, predicted minus actual, one per completed actuated green (SAS twin)
+  std::vector<double> err_a_s, err_b08_s, err_b01_s, err_oracle_s;
+  // phase termination counts (SAS twin, then no-SAS twin)
+  std::int64_t omit = 0, gap_out = 0, max_out = 0, greens = 0;
+  std::int64_t omit_off = 0, gap_out_off = 0, max_out_off = 0, greens_off = 0;
+  std::vector<double> pog, pog_off;  ///< percent on green per cycle
+  double mean_green_s = 0.0, mean_green_off_s = 0.0;
+};
+
+struct TwinMeasures {
+  std::vector<SignalMeasures> signals;
+  std::int64_t equipped = 0, ordinary = 0;  ///< finished in both twins
+  double fuel_equipped_sas_g = 0, fuel_equipped_off_g = 0;
+  double fuel_ordinary_sas_g = 0, fuel_ordinary_off_g = 0;
+  double tt_equipped_sas_s = 0, tt_equipped_off_s = 0;  ///< mean travel times
+  double tt_ordinary_sas_s = 0, tt_ordinary_off_s = 0;
+  std::int64_t replans = 0;
+  std::int64_t vehicle_steps = 0;
+  /// Saving in percent: 100 (1 - with / without); NaN when there is nothing to compare.
+  static double saving_pct(double with, double without);
+};
+
+/// Runs one scenario once, with the advisory layer observing (and, if `advise`, advising).
+RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s);
+
+/// Runs both twins and compares them.
+TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg);
+
+/// Compares two records (SAS twin, no-SAS twin).
+TwinMeasures compare(const sim::Scenario& sc, const RunRecord& sas_on, const RunRecord& sas_off,
+                     const std::vector<std::string>& signal_names);
+
+/// Names of the signals the advisory serves in a scenario (actuated signals with counters).
+std::vector<std::string> served_signals(const sim::Scenario& sc);
+
+}  // namespace sasim::study
