@@ -146,7 +146,9 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     view.speed_limit_mps = v.speed_limit_mps;
     view.accel_mps2 = v.accel_mps2;
     view.decel_mps2 = v.decel_mps2;
-    const std::vector<GreenWindow> w = windows(st, advice == Advice::pass);
+    // Only a WAIT about the running green rules that green out; a vehicle labelled in an
+    // earlier cycle, or not at all, may use it.
+    const std::vector<GreenWindow> w = windows(st, advice != Advice::wait);
     const double cap = t.advisor->step(view, advice, w, 1.0);
     if (std::isfinite(cap)) out.push_back({v.handle, cap});
   }

@@ -9,5 +9,6 @@ namespace sasim::cli {
 using Runner = std::function<int()>;
 
 Runner add_run_command(CLI::App& app);
+Runner add_study_command(CLI::App& app);
 
 }  // namespace sasim::cli

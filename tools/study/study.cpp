@@ -313,9 +313,13 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
           TwinConfig on_cfg = cfg;
           on_cfg.penetration = spec.penetration[cell.penetration];
           on_cfg.predictor = spec.predictors[cell.predictor];
-          RunRecord off_flags = off;
-          const RunRecord on = run_once(sc, on_cfg, on_cfg.penetration > 0, oracle);
-          res.measures[c][it.rep] = compare(sc, on, off_flags, res.signals);
+          // Without equipped vehicles the advised twin is the no-SAS twin itself.
+          if (on_cfg.penetration == 0) {
+            res.measures[c][it.rep] = compare(sc, off, off, res.signals);
+          } else {
+            const RunRecord on = run_once(sc, on_cfg, true, oracle);
+            res.measures[c][it.rep] = compare(sc, on, off, res.signals);
+          }
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
