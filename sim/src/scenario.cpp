@@ -97,6 +97,7 @@ class Checker {
       if (a && b && a->to_node != b->from_node)
         add(c.where, f, "link '" + a->id + "' ends at node '" + a->to_node + "' but '" + b->id + "' starts at '" + b->from_node + "'");
       if (!seen.insert({c.from_link, c.from_lane, c.to_link, c.to_lane}).second) add(c.where, f, "duplicate connection");
+      if (c.signal.empty() && c.signal_index >= 0) add(c.where, f + ".link_index", "given without a signal");
       if (!c.signal.empty()) {
         if (c.signal_index < 0) add(c.where, f + ".link_index", "a signalised connection needs its index in the state string");
         signal_refs_.push_back(i);
@@ -142,8 +143,8 @@ class Checker {
         const std::string pf = f + ".phases[" + std::to_string(p) + "]";
         const SourceLocation& w = ph.where.line ? ph.where : sg.where;
         if (ph.state.size() != n) add(w, pf + ".state", "has " + std::to_string(ph.state.size()) + " movements, phase 0 has " + std::to_string(n));
-        if (ph.state.find_first_not_of("rRyYgGsuoO") != std::string::npos)
-          add(w, pf + ".state", "unknown state character in '" + ph.state + "'");
+        if (ph.state.find_first_not_of("rygGsuoO") != std::string::npos)
+          add(w, pf + ".state", "unknown state character in '" + ph.state + "' (SUMO's r y g G s u o O)");
         if (ph.duration_s < 0) add(w, pf + ".duration_s", "is negative: " + num(ph.duration_s));
         if (ph.min_dur_s < 0) add(w, pf + ".min_s", "is negative: " + num(ph.min_dur_s));
         if (ph.max_dur_s < 0) add(w, pf + ".max_s", "is negative: " + num(ph.max_dur_s));
@@ -160,6 +161,8 @@ class Checker {
           actuated += ph.role == PhaseRole::actuated;
         }
         sum_dur += ph.duration_s > 0 ? ph.duration_s : ph.min_dur_s;
+        if (!ph.actuators.empty() && !(sg.kind == ControllerKind::time_gap && ph.role == PhaseRole::actuated))
+          add(w, pf + ".actuators", "only actuated phases of time_gap signals have actuators");
         for (std::size_t a = 0; a < ph.actuators.size(); ++a) {
           auto it = detectors_.find(ph.actuators[a]);
           if (it == detectors_.end()) {
@@ -175,6 +178,14 @@ class Checker {
       if (sg.cycle_s < 0) add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
       if (sg.kind == ControllerKind::fixed_time && sg.cycle_s > 0 && std::abs(sum_dur - sg.cycle_s) > 1e-9)
         add(sg.where, f + ".cycle_s", "phases last " + num(sum_dur) + " s but the cycle is " + num(sg.cycle_s) + " s");
+      if (sg.kind == ControllerKind::time_gap && !(sg.cycle_s > 0))
+        add(sg.where, f + ".cycle_s", "a time_gap signal needs its fixed cycle length");
+      if (!(cycle > 0)) add(sg.where, f + ".cycle_s", "the cycle is 0 s: give cycle_s or phase durations");
+      if (sg.kind == ControllerKind::sumo_actuated) {
+        if (!(sg.sumo.max_gap_s > 0)) add(sg.where, f + ".max_gap_s", "must be positive");
+        if (!(sg.sumo.detector_gap_s >= 0)) add(sg.where, f + ".detector_gap_s", "must not be negative");
+        if (!(sg.sumo.passing_time_s > 0)) add(sg.where, f + ".passing_time_s", "must be positive");
+      }
       if (sg.kind == ControllerKind::time_gap) {
         if (sum_min > cycle + 1e-9 || sum_max < cycle - 1e-9)
           add(sg.where, f + ".phases", "phases do not fill the cycle: their durations span [" + num(sum_min) + ", " + num(sum_max) +
@@ -206,7 +217,8 @@ class Checker {
     for (std::size_t i = 0; i < s_.vehicle_types.size(); ++i) {
       const VehicleTypeSpec& t = s_.vehicle_types[i];
       const std::string f = idx("vehicle_types", i);
-      types_.insert(t.id);
+      if (t.id.empty()) add(t.where, f + ".id", "is empty");
+      if (!types_.insert(t.id).second) add(t.where, f + ".id", "duplicate vehicle type id '" + t.id + "'");
       auto pos = [&](double x, const char* name) {
         if (!(x > 0) || !finite(x)) add(t.where, f + "." + name, "must be positive; got " + num(x));
       };
@@ -231,6 +243,8 @@ class Checker {
     for (std::size_t i = 0; i < s_.routes.size(); ++i) {
       const RouteSpec& r = s_.routes[i];
       const std::string f = idx("routes", i);
+      if (r.id.empty()) add(r.where, f + ".id", "is empty");
+      if (routes.count(r.id)) add(r.where, f + ".id", "duplicate route id '" + r.id + "'");
       routes[r.id] = &r;
       if (r.links.empty()) add(r.where, f + ".links", "a route needs at least one link");
       for (std::size_t k = 0; k < r.links.size(); ++k) {
@@ -240,11 +254,13 @@ class Checker {
           add(r.where, f + ".links", "no connection from '" + r.links[k - 1] + "' to '" + r.links[k] + "'");
         }
       }
+      if (!lanes_connect(r.links)) add(r.where, f + ".links", "no sequence of connected lanes follows this route");
     }
     for (std::size_t i = 0; i < s_.turns.size(); ++i) {
       const TurnSpec& t = s_.turns[i];
       const std::string f = idx("turns", i);
       if (!link(t.at_link)) add(t.where, f + ".at", "unknown link '" + t.at_link + "'");
+      if (turns_.count(t.at_link)) add(t.where, f + ".at", "turning fractions at '" + t.at_link + "' are given twice");
       double sum = 0;
       for (const auto& [to, frac] : t.to) {
         if (frac < 0) add(t.where, f + ".to." + to, "fraction is negative");
@@ -254,9 +270,13 @@ class Checker {
       if (t.to.empty() || std::abs(sum - 1.0) > 1e-6) add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
       turns_[t.at_link] = &t;
     }
+    std::set<std::string> flow_ids;
     for (std::size_t i = 0; i < s_.flows.size(); ++i) {
       const FlowSpec& fl = s_.flows[i];
       const std::string f = idx("flows", i);
+      if (fl.id.empty()) add(fl.where, f + ".id", "is empty");
+      if (!flow_ids.insert(fl.id).second) add(fl.where, f + ".id", "duplicate flow id '" + fl.id + "'");
+      if (fl.mode == FlowMode::probability && fl.number) add(fl.where, f + ".number", "applies to period flows only");
       if (!types_.count(fl.type)) add(fl.where, f + ".type", "unknown vehicle type '" + fl.type + "'");
       if (!link(fl.from_link)) add(fl.where, f + ".from", "unknown link '" + fl.from_link + "'");
       if (fl.mode == FlowMode::probability && (!(fl.probability_per_s >= 0) || fl.probability_per_s > 1))
@@ -277,9 +297,12 @@ class Checker {
       if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
     }
     double last_depart = -1;
+    std::set<std::string> vehicle_ids;
     for (std::size_t i = 0; i < s_.vehicles.size(); ++i) {
       const VehicleSpec& v = s_.vehicles[i];
       const std::string f = idx("vehicles", i);
+      if (v.id.empty()) add(v.where, f + ".id", "is empty");
+      if (!vehicle_ids.insert(v.id).second) add(v.where, f + ".id", "duplicate vehicle id '" + v.id + "'");
       if (!types_.count(v.type)) add(v.where, f + ".type", "unknown vehicle type '" + v.type + "'");
       auto it = routes.find(v.route);
       if (it == routes.end()) add(v.where, f + ".route", "unknown route '" + v.route + "'");
@@ -292,6 +315,24 @@ class Checker {
         if (l && v.depart_pos_m > l->length_m) add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
       }
     }
+  }
+
+  /// Whether some lane sequence follows `route` through the connections (backwards: a lane is
+  /// usable if it connects to a usable lane of the next link).
+  bool lanes_connect(const std::vector<std::string>& route) const {
+    if (route.empty()) return false;
+    const LinkSpec* last = link(route.back());
+    if (!last) return true;  // reported elsewhere
+    std::set<int> usable;
+    for (int k = 0; k < last->lanes; ++k) usable.insert(k);
+    for (std::size_t i = route.size() - 1; i-- > 0;) {
+      std::set<int> prev;
+      for (const ConnectionSpec& c : s_.connections)
+        if (c.from_link == route[i] && c.to_link == route[i + 1] && usable.count(c.to_lane)) prev.insert(c.from_lane);
+      if (prev.empty()) return false;
+      usable = std::move(prev);
+    }
+    return true;
   }
 
   /// Without explicit routes every link reachable by the turning fractions must either end

@@ -2,6 +2,7 @@
 // the figures drawn by tools/plot/plot_study.py.
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -211,7 +212,8 @@ void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std
   os << "\n  ]\n}\n";
 }
 
-void write_report(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs, bool figures) {
+void write_report(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs,
+                  const std::vector<std::string>& figures) {
   const StudySpec& sp = r.spec;
   os << "# Study " << sp.name << "\n\n"
      << "Network `" << r.network.name << "` (" << sp.network.filename().string() << "), " << sp.replications
@@ -308,13 +310,11 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
          << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " |\n";
     }
   }
-  if (figures) {
-    os << "\n## Figures\n\n![Fuel savings](figures/fuel_savings.png)\n\n![Phase termination](figures/termination.png)\n\n"
-          "![Percent on green](figures/pog.png)\n\n";
-    for (const std::string& s : r.signals) os << "![Green-length errors at " << s << "](figures/green_errors_" << s << ".png)\n\n";
-    os << "All figures are listed in `figures/index.txt`.\n";
+  if (!figures.empty()) {
+    os << "\n## Figures\n\n";
+    for (const std::string& f : figures) os << "![" << f << "](figures/" << f << ")\n\n";
   } else {
-    os << "\n(Figures were not drawn: python3 with matplotlib was not found.)\n";
+    os << "\n(Figures were not drawn: no Python 3 with matplotlib was found; install python3-matplotlib.)\n";
   }
   os << "\n## Files\n\n`cells.csv` (one row per cell and signal: every figure above with its interval), `replications.csv` "
         "(raw counts per replication), `green_errors.csv` (every green's prediction errors), `pog.csv` (per-cycle POG), "
@@ -323,12 +323,23 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
 
 }  // namespace
 
+/// A Python interpreter with matplotlib: $SASIM_PYTHON, Debian's /usr/bin/python3, or python3.
+std::string find_python() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("SASIM_PYTHON")) candidates.emplace_back(env);
+  candidates.emplace_back("/usr/bin/python3");
+  candidates.emplace_back("python3");
+  for (const std::string& py : candidates) {
+    const std::string probe = "'" + py + "' -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return py;
+  }
+  return {};
+}
+
 void write_study(const StudyResult& r, const std::filesystem::path& dir, const std::filesystem::path& plot_script) {
   std::vector<std::vector<Agg>> aggs(r.cells.size());
   for (std::size_t c = 0; c < r.cells.size(); ++c)
     for (std::size_t s = 0; s < r.signals.size(); ++s) aggs[c].push_back(aggregate(r.measures[c], s));
-  const bool can_plot = !plot_script.empty() && std::filesystem::exists(plot_script) &&
-                        std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
   {
     sim::io::AtomicFileSet files(dir);
     write_cells(files.open("cells.csv"), r, aggs);
@@ -336,13 +347,21 @@ void write_study(const StudyResult& r, const std::filesystem::path& dir, const s
     write_green_errors(files.open("green_errors.csv"), r);
     write_pog(files.open("pog.csv"), r);
     write_summary(files.open("summary.json"), r, aggs);
-    write_report(files.open("report.md"), r, aggs, can_plot);
     files.commit();
   }
-  if (can_plot) {
-    const std::string cmd = "python3 '" + plot_script.string() + "' '" + dir.string() + "' >/dev/null";
+  // Figures are drawn from the tables just written; the report then links whatever was drawn.
+  std::vector<std::string> figures;
+  const std::string py = plot_script.empty() || !std::filesystem::exists(plot_script) ? std::string() : find_python();
+  if (!py.empty()) {
+    const std::string cmd = "'" + py + "' '" + plot_script.string() + "' '" + dir.string() + "' >/dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("drawing the figures failed: " + cmd);
+    std::ifstream index(dir / "figures" / "index.txt");
+    for (std::string line; std::getline(index, line);)
+      if (!line.empty()) figures.push_back(line);
   }
+  sim::io::AtomicFileSet files(dir);
+  write_report(files.open("report.md"), r, aggs, figures);
+  files.commit();
 }
 
 }  // namespace sasim::study

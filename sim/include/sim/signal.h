@@ -118,9 +118,9 @@ double effective_cycle_s(const SignalSpec& spec);
 
 /// True for state characters that let traffic go (G, g, s, o, O).
 inline bool is_go(char c) { return c == 'G' || c == 'g' || c == 's' || c == 'o' || c == 'O'; }
-/// True for the yellow states.
-inline bool is_yellow(char c) { return c == 'y' || c == 'Y'; }
-/// True for the red states.
+/// True for the yellow state.
+inline bool is_yellow(char c) { return c == 'y'; }
+/// True for the red states (u: red-yellow, still red for the driver).
 inline bool is_red(char c) { return c == 'r' || c == 'u'; }
 
 }  // namespace sasim::sim

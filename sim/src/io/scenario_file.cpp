@@ -132,10 +132,13 @@ class Reader {
 Scenario parse(const toml::table& root, const std::string& file) {
   std::vector<ScenarioIssue> issues;
   Reader r(file, issues);
+  std::vector<std::pair<std::size_t, double>> by_distance;  // detector index, distance to the stop line
   Scenario s;
   s.source_file = file;
   r.only(root, "", {"scenario", "run", "nodes", "links", "connections", "signals", "detectors", "vehicle_types", "routes",
                     "turns", "flows", "vehicles"});
+  for (const char* key : {"scenario", "run"})
+    if (const toml::node* n = root.get(key); n && !n->is_table()) r.issue(*n, key, "expected a table ([" + std::string(key) + "])");
   if (const toml::table* t = root["scenario"].as_table()) {
     r.only(*t, "scenario", {"name", "description", "origin", "licence"});
     s.name = r.str(*t, "scenario", "name", "");
@@ -194,8 +197,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     d.pos_m = r.num(t, p, "pos_m", 0);
     if (has_dist) {
       // Resolved against the link length once links are known (below).
-      d.pos_m = -1e300;
-      d.note = "dist:" + std::to_string(r.num(t, p, "distance_to_stopline_m", 0));
+      by_distance.emplace_back(s.detectors.size(), r.num(t, p, "distance_to_stopline_m", 0));
     }
     const std::string role = r.str(t, p, "role", "loop");
     if (role == "loop") d.role = DetectorRole::loop;
@@ -204,9 +206,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     else if (role == "counter") d.role = DetectorRole::counter;
     else r.issue(t, p + ".role", "must be one of loop, stop_bar, actuator, counter; got '" + role + "'");
     d.signal = r.str(t, p, "signal", "");
-    const std::string note = r.str(t, p, "note", "");
-    if (!has_dist) d.note = note;
-    else d.note += "|" + note;
+    d.note = r.str(t, p, "note", "");
     s.detectors.push_back(d);
   });
   r.each(root, "signals", [&](const toml::table& t, const std::string& p) {
@@ -365,11 +365,8 @@ Scenario parse(const toml::table& root, const std::string& file) {
     s.vehicles.push_back(v);
   });
   // Detectors given by distance to the stop line.
-  for (DetectorSpec& d : s.detectors) {
-    if (d.pos_m != -1e300) continue;
-    const std::size_t bar = d.note.find('|');
-    const double dist = std::stod(d.note.substr(5, bar - 5));
-    d.note = d.note.substr(bar + 1);
+  for (const auto& [index, dist] : by_distance) {
+    DetectorSpec& d = s.detectors[index];
     d.pos_m = std::numeric_limits<double>::quiet_NaN();
     for (const LinkSpec& l : s.links)
       if (l.id == d.link) d.pos_m = l.length_m - dist;
