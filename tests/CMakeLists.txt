@@ -5,7 +5,7 @@ include(GoogleTest)
 # One test file per module under tests/unit; every *_test.cpp is part of the suite.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
 add_executable(sasim_unit_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(sasim_unit_tests PRIVATE sasim::sim sasim::sim_io sasim::predictor sasim::sas
+target_link_libraries(sasim_unit_tests PRIVATE sasim::sim sasim::sim_io sasim::predictor sasim::sas sasim::study
                       GTest::gtest GTest::gtest_main pugixml::pugixml)
 target_include_directories(sasim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sasim_unit_tests PRIVATE
