@@ -116,6 +116,7 @@ void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key
     t.cycle = st.cycle + 1;
   }
   t.advisor = std::make_unique<Advisor>(params_);
+  advised_.push_back(key);
   auto it = tracked_.find(key);
   if (it != tracked_.end() && it->second.advisor) retired_replans_ += it->second.advisor->replans();
   tracked_[key] = std::move(t);
@@ -150,7 +151,9 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     // earlier cycle, or not at all, may use it.
     const std::vector<GreenWindow> w = windows(st, advice != Advice::wait);
     const double cap = t.advisor->step(view, advice, w, 1.0);
-    if (std::isfinite(cap)) out.push_back({v.handle, cap});
+    // Advice at or above the limit is no advice: the driver then drives as everybody else
+    // (car following with its imperfection); only a slower plan takes over the speed.
+    if (std::isfinite(cap) && cap < v.speed_limit_mps - 1e-9) out.push_back({v.handle, cap});
   }
   return out;
 }

@@ -29,7 +29,7 @@ std::string pct(double share) { return fixed(100.0 * share, 0) + " %"; }
 
 /// Aggregates of one (cell, signal) over replications.
 struct Agg {
-  MeanCi equipped, mismatches, false_pass, accuracy, fuel_e, fuel_o, mae_a, mae_b08, mae_b01, mae_oracle, pog, pog_off, tt_e, tt_o;
+  MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01, mae_oracle, pog, pog_off, tt_e, tt_o;
   double omit = 0, gap = 0, max = 0, omit_off = 0, gap_off = 0, max_off = 0;
   double green = 0, green_off = 0;
   std::int64_t labelled = 0;
@@ -44,7 +44,7 @@ double mae(const std::vector<double>& e) {
 
 Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   Agg a;
-  std::vector<double> eq, mm, fp, acc, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to;
+  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to;
   std::int64_t n = 0, omit = 0, gap = 0, mx = 0, n_off = 0, omit_off = 0, gap_off = 0, mx_off = 0;
   double green = 0, green_off = 0;
   for (const TwinMeasures& m : reps) {
@@ -53,6 +53,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
     mm.push_back(static_cast<double>(s.mismatches));
     fp.push_back(static_cast<double>(s.false_pass));
     acc.push_back(100.0 * s.accuracy);
+    mmacc.push_back(100.0 * s.mismatch_accuracy);
+    fadv.push_back(TwinMeasures::saving_pct(m.fuel_advised_sas_g, m.fuel_advised_off_g));
     fe.push_back(TwinMeasures::saving_pct(m.fuel_equipped_sas_g, m.fuel_equipped_off_g));
     fo.push_back(TwinMeasures::saving_pct(m.fuel_ordinary_sas_g, m.fuel_ordinary_off_g));
     te.push_back(m.equipped ? m.tt_equipped_sas_s - m.tt_equipped_off_s : std::numeric_limits<double>::quiet_NaN());
@@ -82,6 +84,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   a.mismatches = mean_ci(mm);
   a.false_pass = mean_ci(fp);
   a.accuracy = mean_ci(acc);
+  a.mm_accuracy = mean_ci(mmacc);
+  a.fuel_adv = mean_ci(fadv);
   a.fuel_e = mean_ci(fe);
   a.fuel_o = mean_ci(fo);
   a.tt_e = mean_ci(te);
@@ -125,7 +129,8 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
         "mae_a_s_mean,mae_a_s_ci,mae_b08_s_mean,mae_b08_s_ci,mae_b01_s_mean,mae_b01_s_ci,mae_oracle_s_mean,mae_oracle_s_ci,"
         "omit_share_pct,gap_out_share_pct,max_out_share_pct,omit_share_off_pct,gap_out_share_off_pct,max_out_share_off_pct,"
         "pog_pct_mean,pog_pct_ci,pog_off_pct_mean,pog_off_pct_ci,mean_green_s,mean_green_off_s,"
-        "travel_time_change_equipped_s_mean,travel_time_change_ordinary_s_mean\n";
+        "travel_time_change_equipped_s_mean,travel_time_change_ordinary_s_mean,mismatch_accuracy_pct_mean,"
+        "mismatch_accuracy_pct_ci,fuel_saving_advised_pct_mean,fuel_saving_advised_pct_ci\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
@@ -138,7 +143,8 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
          << mc(a.mae_b08, 3) << ',' << mc(a.mae_b01, 3) << ',' << mc(a.mae_oracle, 3) << ',' << num(100 * a.omit, 2) << ','
          << num(100 * a.gap, 2) << ',' << num(100 * a.max, 2) << ',' << num(100 * a.omit_off, 2) << ',' << num(100 * a.gap_off, 2)
          << ',' << num(100 * a.max_off, 2) << ',' << mc(a.pog, 2) << ',' << mc(a.pog_off, 2) << ',' << num(a.green, 3) << ','
-         << num(a.green_off, 3) << ',' << num(a.tt_e.mean, 2) << ',' << num(a.tt_o.mean, 2) << '\n';
+         << num(a.green_off, 3) << ',' << num(a.tt_e.mean, 2) << ',' << num(a.tt_o.mean, 2) << ',' << mc(a.mm_accuracy, 3) << ','
+         << mc(a.fuel_adv, 2) << '\n';
     }
   }
 }
@@ -200,7 +206,8 @@ void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std
       };
       os << (s ? ", " : "") << "{\"signal\": \"" << r.signals[s] << "\", \"equipped_crossing\": " << j(a.equipped, 2)
          << ", \"mismatches\": " << j(a.mismatches, 2) << ", \"false_pass\": " << j(a.false_pass, 2)
-         << ", \"accuracy_pct\": " << j(a.accuracy, 2) << ", \"fuel_saving_equipped_pct\": " << j(a.fuel_e, 2)
+         << ", \"accuracy_pct\": " << j(a.accuracy, 2) << ", \"mismatch_accuracy_pct\": " << j(a.mm_accuracy, 3)
+         << ", \"fuel_saving_advised_pct\": " << j(a.fuel_adv, 2) << ", \"fuel_saving_equipped_pct\": " << j(a.fuel_e, 2)
          << ", \"fuel_saving_ordinary_pct\": " << j(a.fuel_o, 2) << ", \"green_mae_s\": {\"A\": " << j(a.mae_a, 3)
          << ", \"B0.8\": " << j(a.mae_b08, 3) << ", \"B0.1\": " << j(a.mae_b01, 3) << ", \"oracle\": " << j(a.mae_oracle, 3)
          << "}, \"termination_pct\": {\"omit\": " << fixed(100 * a.omit, 2) << ", \"gap_out\": " << fixed(100 * a.gap, 2)
@@ -252,32 +259,35 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     }
   if (!sp.paper.note.empty()) os << sp.paper.note << "\n\n";
   // Accuracy.
-  os << "## PASS/WAIT accuracy\n\nCorrect: PASS and crossed in the labelled green, or WAIT and the no-SAS twin could not "
-        "cross in it either. Per served signal, % of labelled equipped vehicles.\n\n| demand | SAS % | acceleration | predictor |";
-  for (const std::string& s : r.signals) os << ' ' << s << " |";
+  os << "## PASS/WAIT accuracy\n\nTwo figures per served signal: *paper*, the paper's measure, 1 - mismatches / cars "
+        "(no advised vehicle was held to a later cycle than without advice); *labels*, the strict one: PASS is correct when the "
+        "vehicle crossed in the labelled green, WAIT when its no-SAS twin could not cross in it either (% of labelled "
+        "vehicles).\n\n| demand | SAS % | acceleration | predictor |";
+  for (const std::string& s : r.signals) os << ' ' << s << " paper | " << s << " labels |";
   os << "\n|---|---|---|---|";
-  for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|";
+  for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|---|";
   os << "\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
        << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " |";
-    for (std::size_t s = 0; s < r.signals.size(); ++s) os << ' ' << ci(aggs[c][s].accuracy, 1) << " |";
+    for (std::size_t s = 0; s < r.signals.size(); ++s) os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].accuracy, 1) << " |";
     os << "\n";
   }
   // Fuel.
   os << "\n## Fuel savings\n\nHBEFA3 PC_G_EU4 fuel, summed over trips that finished in both twins. Equipped: SAS twin vs "
         "no-SAS twin; ordinary: the same vehicles in mixed traffic vs the run without SAS. Saving = 100 (1 - with / "
-        "without) %.\n\n| demand | SAS % | acceleration | predictor | equipped saving % | ordinary saving % | equipped travel time "
-        "change s |\n|---|---|---|---|---|---|---|\n";
+        "without) %. *Advised*: the equipped vehicles that crossed a counter and so received advice; *equipped*: all of "
+        "them, including those on approaches without a counter.\n\n| demand | SAS % | acceleration | predictor | advised "
+        "saving % | equipped saving % | ordinary saving % | equipped travel time change s |\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     const Agg& a = aggs[c][0];
     os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
-       << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " | " << ci(a.fuel_e, 1)
-       << " | " << (sp.penetration[cell.penetration] < 1 ? ci(a.fuel_o, 1) : "–") << " | " << ci(a.tt_e, 1) << " |\n";
+       << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " | " << ci(a.fuel_adv, 1)
+       << " | " << ci(a.fuel_e, 1) << " | " << (sp.penetration[cell.penetration] < 1 ? ci(a.fuel_o, 1) : "–") << " | " << ci(a.tt_e, 1) << " |\n";
   }
   os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % (medium), "
         "8–13.2 % (high).\n";

@@ -201,7 +201,13 @@ StudySpec load_study(const fs::path& file) {
     s.prior_green_s = numbers(f, *p, "greens_s", "prior");
   }
   if (const toml::table* p = root["sas"].as_table()) {
-    only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps"});
+    only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps", "shape_choice"});
+    if (const toml::node* n = p->get("shape_choice")) {
+      const std::string v = n->value_or(std::string());
+      if (v == "paper_order") s.sas.shape_choice = sas::ShapeChoice::paper_order;
+      else if (v == "least_fuel") s.sas.shape_choice = sas::ShapeChoice::least_fuel;
+      else fail(f, n, "sas.shape_choice", "must be paper_order or least_fuel");
+    }
     if (const toml::node* n = p->get("glide_decel_mps2")) s.sas.glide_decel_mps2 = n->value_or(0.15);
     if (const toml::node* n = p->get("arrival_margin_s")) s.sas.arrival_margin_s = n->value_or(0.0);
     if (const toml::node* n = p->get("min_cruise_speed_mps")) s.sas.min_cruise_speed_mps = n->value_or(1.0);
@@ -232,13 +238,13 @@ sim::Scenario with_demand(const sim::Scenario& base, double demand) {
 }
 
 /// Greens of a no-SAS run at the prior's demand: Algorithm B's starting distribution.
-std::vector<double> prior_greens(const StudySpec& spec, const sim::Scenario& base) {
+std::vector<double> prior_greens(const StudySpec& spec, const sim::Scenario& base, const RunOnce& run) {
   if (!spec.prior_green_s.empty()) return spec.prior_green_s;
   const sim::Scenario sc = spec.demand_per_s.empty() ? base : with_demand(base, spec.prior_demand_per_s);
   TwinConfig cfg;
   cfg.seed = spec.seed ^ 0x9e3779b97f4a7c15ULL;  // a stream of its own, not one of the replications
   cfg.duration_s = spec.duration_s;
-  const RunRecord r = run_once(sc, cfg, false, {});
+  const RunRecord r = run(sc, cfg, false, {});
   std::vector<double> g;
   for (const sim::GreenRecord& x : r.greens) g.push_back(x.end_s - x.start_s);
   return g;
@@ -247,6 +253,10 @@ std::vector<double> prior_greens(const StudySpec& spec, const sim::Scenario& bas
 }  // namespace
 
 StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress) {
+  return run_study(spec, jobs, progress, run_once);
+}
+
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyResult res;
   res.spec = spec;
@@ -259,7 +269,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
       for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
         for (std::size_t k = 0; k < spec.predictors.size(); ++k) res.cells.push_back({d, p, a, k});
   res.measures.assign(res.cells.size(), std::vector<TwinMeasures>(spec.replications));
-  const std::vector<double> prior = prior_greens(spec, res.network);
+  const std::vector<double> prior = prior_greens(spec, res.network, run);
 
   // A work item is one (demand, acceleration, replication): its no-SAS twin is shared by every
   // penetration and predictor, since without advice the equipped flag changes nothing.
@@ -291,22 +301,9 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         cfg.prior_green_s = prior;
         cfg.duration_s = spec.duration_s;
         const sim::Scenario& sc = scenarios[it.demand];
-        const RunRecord off = run_once(sc, cfg, false, {});
-        std::vector<double> oracle;
-        {
-          // The oracle reads the true greens of the no-SAS twin, one series per served signal.
-          for (std::size_t s = 0; s < res.signals.size(); ++s) {
-            std::vector<double> g;
-            for (std::size_t k = 0; k < off.greens.size(); ++k) {
-              if (off.greens_signal[k] != s) continue;
-              const auto c = static_cast<std::size_t>(std::max<std::int64_t>(0, off.greens[k].cycle));
-              if (g.size() <= c) g.resize(c + 1, std::numeric_limits<double>::quiet_NaN());
-              g[c] = off.greens[k].end_s - off.greens[k].start_s;
-            }
-            oracle.push_back(static_cast<double>(g.size()));
-            oracle.insert(oracle.end(), g.begin(), g.end());
-          }
-        }
+        const RunRecord off = run(sc, cfg, false, {});
+        // The oracle reads the true greens of the no-SAS twin, one series per served signal.
+        const std::vector<double> oracle = pack_greens(off, res.signals.size());
         for (std::size_t c = 0; c < res.cells.size(); ++c) {
           const Cell& cell = res.cells[c];
           if (cell.demand != it.demand || cell.accel != it.accel) continue;
@@ -317,7 +314,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
           if (on_cfg.penetration == 0) {
             res.measures[c][it.rep] = compare(sc, off, off, res.signals);
           } else {
-            const RunRecord on = run_once(sc, on_cfg, true, oracle);
+            const RunRecord on = run(sc, on_cfg, true, oracle);
             res.measures[c][it.rep] = compare(sc, on, off, res.signals);
           }
         }

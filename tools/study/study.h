@@ -65,8 +65,14 @@ struct StudyResult {
 /// Progress callback: items done, items total.
 using Progress = std::function<void(std::size_t, std::size_t)>;
 
-/// Runs every cell and replication on `jobs` threads.
+/// Runs one half of a twin pair on some host: (scenario, config, advise, packed oracle greens) -> record.
+using RunOnce = std::function<RunRecord(const sim::Scenario&, const TwinConfig&, bool, const std::vector<double>&)>;
+
+/// Runs every cell and replication on `jobs` threads, on sasim's own simulator.
 StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress);
+
+/// The same grid with every run made by `run` (another host; `jobs` threads call it concurrently).
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run);
 
 /// Writes summary.json, CSV tables and report.md into `dir` (atomically, as one set), then
 /// draws the figures with tools/plot when Python and matplotlib are available.

@@ -22,23 +22,7 @@ double TwinMeasures::saving_pct(double with, double without) {
   return 100.0 * (1.0 - with / without);
 }
 
-namespace {
-
-constexpr double kAdviceHorizon_m = 2000.0;
-
-/// One served signal: an actuated time-gap signal whose actuators have counters upstream.
-struct Served {
-  int signal = 0;
-  std::string name;
-  int actuated_phase = 0;
-  std::vector<int> counters;                 // detector index per approach
-  std::vector<double> counter_to_stopline_m;  // per approach
-  std::vector<double> limit_mps;              // per approach
-  sas::SignalSetup setup;
-};
-
-/// Finds, for each time-gap signal, its actuated phase and the counter feeding each actuator:
-/// on the actuator's lane, or on a lane leading into it (for short links).
+/// The counter of an actuator is on the actuator's lane, or on a lane leading into it (for short links).
 std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim) {
   std::vector<Served> out;
   const auto& dets = sim.detectors();
@@ -104,10 +88,53 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
   return out;
 }
 
+double projected_arrival_s(const Served& s, int approach, double counter_time_s) {
+  return counter_time_s + s.counter_to_stopline_m[static_cast<std::size_t>(approach)] / s.limit_mps[static_cast<std::size_t>(approach)];
+}
+
+namespace {
+
+/// Series `i` of greens packed as [n0, g..., n1, g..., ...].
+std::vector<double> oracle_for(const std::vector<double>& packed, std::size_t i) {
+  std::size_t at = 0;
+  for (std::size_t k = 0; at < packed.size(); ++k) {
+    const auto n = static_cast<std::size_t>(packed[at]);
+    if (k == i) return std::vector<double>(packed.begin() + static_cast<std::ptrdiff_t>(at + 1),
+                                           packed.begin() + static_cast<std::ptrdiff_t>(at + 1 + n));
+    at += 1 + n;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<sas::SignalSetup> advisory_setups(const std::vector<Served>& served, const TwinConfig& cfg,
+                                              const std::vector<double>& packed_oracle) {
+  std::vector<sas::SignalSetup> out;
+  for (const Served& s : served) {
+    sas::SignalSetup st = s.setup;
+    st.prior_green_s = cfg.prior_green_s;
+    st.oracle_green_s = oracle_for(packed_oracle, out.size());
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+double assumed_accel_mps2(const TwinConfig& cfg, double true_mps2) {
+  switch (cfg.accel) {
+    case AccelScenario::fixed: return true_mps2;
+    case AccelScenario::random_known: return true_mps2;
+    case AccelScenario::random_unknown: return cfg.accel_settings.assumed_mps2;
+  }
+  return true_mps2;
+}
+
+namespace {
+
 class NativeHook final : public sim::StepHook {
  public:
   NativeHook(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle)
-      : served_(std::move(served)), cfg_(cfg), advise_(advise), layer_(setups(cfg, oracle), cfg.predictor, cfg.sas) {
+      : served_(std::move(served)), cfg_(cfg), advise_(advise), layer_(advisory_setups(served_, cfg, oracle), cfg.predictor, cfg.sas) {
     arrivals_.resize(served_.size());
     for (std::size_t i = 0; i < served_.size(); ++i) {
       signal_to_served_[served_[i].signal] = i;
@@ -164,11 +191,9 @@ class NativeHook final : public sim::StepHook {
       auto v = by_key.find(e.vehicle);
       if (v == by_key.end()) continue;
       const auto [i, approach] = c->second;
-      const double accel = assumed_accel(v->second.accel_mps2);
+      const double accel = assumed_accel_mps2(cfg_, v->second.accel_mps2);
       layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, accel, advise_ && v->second.equipped);
-      const Served& s = served_[i];
-      arrivals_[i].push_back(e.time_s + s.counter_to_stopline_m[static_cast<std::size_t>(approach)] /
-                                            s.limit_mps[static_cast<std::size_t>(approach)]);
+      arrivals_[i].push_back(projected_arrival_s(served_[i], approach, e.time_s));
     }
   }
 
@@ -177,38 +202,6 @@ class NativeHook final : public sim::StepHook {
   const std::vector<std::vector<double>>& arrivals() const { return arrivals_; }
 
  private:
-  std::vector<sas::SignalSetup> setups(const TwinConfig& cfg, const std::vector<double>& oracle) const {
-    std::vector<sas::SignalSetup> out;
-    for (const Served& s : served_) {
-      sas::SignalSetup st = s.setup;
-      st.prior_green_s = cfg.prior_green_s;
-      // The oracle vector holds one entry per cycle for the first served signal only when a
-      // single signal is served; several signals pack their cycles signal after signal.
-      st.oracle_green_s = oracle_for(oracle, out.size());
-      out.push_back(std::move(st));
-    }
-    return out;
-  }
-  std::vector<double> oracle_for(const std::vector<double>& packed, std::size_t i) const {
-    // Packed as [n0, g..., n1, g..., ...] so each served signal gets its own series.
-    std::size_t at = 0;
-    for (std::size_t k = 0; at < packed.size(); ++k) {
-      const auto n = static_cast<std::size_t>(packed[at]);
-      if (k == i) return std::vector<double>(packed.begin() + static_cast<std::ptrdiff_t>(at + 1),
-                                             packed.begin() + static_cast<std::ptrdiff_t>(at + 1 + n));
-      at += 1 + n;
-    }
-    return {};
-  }
-  double assumed_accel(double true_accel) const {
-    switch (cfg_.accel) {
-      case AccelScenario::fixed: return true_accel;
-      case AccelScenario::random_known: return true_accel;
-      case AccelScenario::random_unknown: return cfg_.accel_settings.assumed_mps2;
-    }
-    return true_accel;
-  }
-
   std::vector<Served> served_;
   TwinConfig cfg_;
   bool advise_;
@@ -219,6 +212,8 @@ class NativeHook final : public sim::StepHook {
   std::vector<sas::ApproachingVehicle> approaching_;
   std::vector<std::vector<double>> arrivals_;
 };
+
+}  // namespace
 
 sim::RunOptions run_options(const TwinConfig& cfg) {
   sim::RunOptions ro;
@@ -235,8 +230,6 @@ sim::RunOptions run_options(const TwinConfig& cfg) {
   }
   return ro;
 }
-
-}  // namespace
 
 std::vector<std::string> served_signals(const sim::Scenario& sc) {
   sim::RunOptions ro;
@@ -264,6 +257,7 @@ RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, 
     }
   }
   r.labels = hook.layer().final_labels();
+  r.advised = hook.layer().advised();
   r.predictions = hook.layer().greens();
   r.arrivals_s = hook.arrivals();
   r.replans = hook.layer().total_replans();
@@ -271,9 +265,6 @@ RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, 
   return r;
 }
 
-namespace {
-
-/// Packs the greens of each served signal as [n, g0, g1, ...] for the oracle.
 std::vector<double> pack_greens(const RunRecord& r, std::size_t served) {
   std::vector<double> out;
   for (std::size_t i = 0; i < served; ++i) {
@@ -289,8 +280,6 @@ std::vector<double> pack_greens(const RunRecord& r, std::size_t served) {
   }
   return out;
 }
-
-}  // namespace
 
 TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg) {
   const std::vector<std::string> names = served_signals(sc);
@@ -385,6 +374,19 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
       if (cb > l.cycle) ++sm.correct;
       else ++sm.false_wait;
     }
+  }
+  std::unordered_map<std::uint64_t, bool> advised;
+  for (std::uint64_t k : on.advised) advised[k] = true;
+  for (const sim::TripRecord& t : on.trips) {
+    auto it = off_trip.find(t.key);
+    if (!advised.count(t.key) || it == off_trip.end() || t.arrival_s < 0 || it->second->arrival_s < 0) continue;
+    ++m.advised;
+    m.fuel_advised_sas_g += t.fuel_mg / 1000.0;
+    m.fuel_advised_off_g += it->second->fuel_mg / 1000.0;
+  }
+  for (SignalMeasures& sm : m.signals) {
+    sm.mismatch_accuracy = sm.equipped_crossing ? 1.0 - static_cast<double>(sm.mismatches) / static_cast<double>(sm.equipped_crossing)
+                                                : std::numeric_limits<double>::quiet_NaN();
   }
   for (SignalMeasures& sm : m.signals)
     sm.accuracy = sm.labelled ? static_cast<double>(sm.correct) / static_cast<double>(sm.labelled)

@@ -46,6 +46,7 @@ struct RunRecord {
   std::vector<sim::GreenRecord> greens;  ///< actuated greens of every served signal, in order
   std::vector<std::size_t> greens_signal;  ///< served-signal index of each entry of `greens`
   std::vector<sas::FinalLabel> labels;
+  std::vector<std::uint64_t> advised;  ///< equipped vehicles that received advice
   std::vector<sas::GreenOutcome> predictions;
   /// Projected undelayed stop-line arrivals (counter time + distance / limit), per served signal.
   std::vector<std::vector<double>> arrivals_s;
@@ -64,6 +65,7 @@ struct SignalMeasures {
   std::int64_t false_pass = 0;         ///< told PASS, crossed in a later cycle
   std::int64_t false_wait = 0;         ///< told WAIT, though the no-SAS twin passed in that cycle
   double accuracy = 0.0;               ///< correct / labelled (NaN without labels)
+  double mismatch_accuracy = 0.0;      ///< the paper's figure: 1 - mismatches / equipped_crossing
   // green-length errors, predicted minus actual, one per completed actuated green (SAS twin)
   std::vector<double> err_a_s, err_b08_s, err_b01_s, err_oracle_s;
   // phase termination counts (SAS twin, then no-SAS twin)
@@ -78,6 +80,8 @@ struct TwinMeasures {
   std::int64_t equipped = 0, ordinary = 0;  ///< finished in both twins
   double fuel_equipped_sas_g = 0, fuel_equipped_off_g = 0;
   double fuel_ordinary_sas_g = 0, fuel_ordinary_off_g = 0;
+  std::int64_t advised = 0;  ///< equipped vehicles that received advice and finished in both twins
+  double fuel_advised_sas_g = 0, fuel_advised_off_g = 0;
   double tt_equipped_sas_s = 0, tt_equipped_off_s = 0;  ///< mean travel times
   double tt_ordinary_sas_s = 0, tt_ordinary_off_s = 0;
   std::int64_t replans = 0;
@@ -98,5 +102,44 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& sas_on, const Run
 
 /// Names of the signals the advisory serves in a scenario (actuated signals with counters).
 std::vector<std::string> served_signals(const sim::Scenario& sc);
+
+// The pieces of the native host that another host (validation/host, SUMO through libsumo) needs
+// to feed the advisory layer exactly as the native host does.
+
+/// Distance ahead within which an equipped vehicle is advised about its next signal.
+inline constexpr double kAdviceHorizon_m = 2000.0;
+
+/// One served signal: an actuated time-gap signal whose actuators have counters upstream.
+/// Signal and detector indices are the simulator's, which for scenario detectors are their
+/// positions in `Scenario::detectors` and for signals their positions in `Scenario::signals`.
+struct Served {
+  int signal = 0;
+  std::string name;
+  int actuated_phase = 0;
+  std::vector<int> counters;                  ///< detector index per approach
+  std::vector<double> counter_to_stopline_m;  ///< per approach
+  std::vector<double> limit_mps;              ///< per approach
+  sas::SignalSetup setup;
+};
+
+/// Finds, for each time-gap signal, its actuated phase and the counter feeding each actuator.
+std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim);
+
+/// The advisory layer's setups for the served signals, with the prior of `cfg` and the oracle
+/// greens unpacked from `packed_oracle` (see pack_greens).
+std::vector<sas::SignalSetup> advisory_setups(const std::vector<Served>& served, const TwinConfig& cfg,
+                                              const std::vector<double>& packed_oracle);
+
+/// The maximum acceleration the predictor assumes for a vehicle whose true value is `true_mps2`.
+double assumed_accel_mps2(const TwinConfig& cfg, double true_mps2);
+
+/// Simulator options of one twin: seed, replication, equipped share and acceleration draw.
+sim::RunOptions run_options(const TwinConfig& cfg);
+
+/// Greens of each served signal packed as [n, g0, g1, ...], one series per signal (the oracle's input).
+std::vector<double> pack_greens(const RunRecord& r, std::size_t served);
+
+/// Projected undelayed stop-line arrival of a counter crossing: counter time + distance / limit (the POG input).
+double projected_arrival_s(const Served& s, int approach, double counter_time_s);
 
 }  // namespace sasim::study

@@ -101,6 +101,8 @@ class CorridorAdvisory {
   void crossed(std::uint64_t key, std::size_t s);
 
   const std::vector<FinalLabel>& final_labels() const { return final_labels_; }
+  /// Every equipped vehicle that received advice (crossed a counter of a served signal), in order.
+  const std::vector<std::uint64_t>& advised() const { return advised_; }
   const std::vector<GreenOutcome>& greens() const { return greens_; }
   /// Labels issued by Algorithm A (its full history), per served signal.
   const std::vector<predictor::LabelRecord>& algorithm_a_history(std::size_t s) const;
@@ -141,6 +143,7 @@ class CorridorAdvisory {
   SasParams params_;
   std::map<std::uint64_t, Tracked> tracked_;
   std::vector<FinalLabel> final_labels_;
+  std::vector<std::uint64_t> advised_;
   std::vector<GreenOutcome> greens_;
   std::int64_t retired_replans_ = 0;
 };
