@@ -1,6 +1,7 @@
 #include "predictor/algorithm_a.h"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -46,9 +47,19 @@ const ApproachSpec& AlgorithmA::approach_spec(int approach) const {
 
 void AlgorithmA::on_green_start(double time_s) { on_green_start(time_s, cycle_ + 1); }
 
-void AlgorithmA::on_green_start(double time_s, std::int64_t cycle) {
+void AlgorithmA::on_green_start(double time_s, std::int64_t cycle) { on_green_start(time_s, cycle, {}); }
+
+void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::vector<int>& queued) {
   // Counter records live for one cycle only (paper, Sec. II-A).
   stored_.clear();
+  queue_tail_s_.assign(spec_.approaches.size(), -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < queued.size() && i < spec_.approaches.size(); ++i) {
+    // The n-th queued vehicle leaves the stop line about startup + n * headway into the green,
+    // T_a-i after passing the actuator.
+    if (queued[i] > 0)
+      queue_tail_s_[i] = options_.startup_lost_s + queued[i] * options_.discharge_headway_s -
+                         actuator_to_stopline_s(spec_.approaches[i]);
+  }
   cycle_ = cycle;
   green_start_s_ = time_s;
   in_green_ = true;
@@ -69,6 +80,8 @@ void AlgorithmA::on_counter(const CounterEvent& event) {
   s.vehicle = event.vehicle;
   s.approach = a.approach;
   s.t_est_s = t_count_s + t_travel_s;
+  s.t_free_s = s.t_est_s;
+  s.counter_s = t_count_s;
   s.tai_s = actuator_to_stopline_s(a);
   // A second crossing by the same vehicle in one green replaces the first estimate.
   std::erase_if(stored_, [&](const Stored& x) { return x.vehicle == event.vehicle; });
@@ -76,7 +89,29 @@ void AlgorithmA::on_counter(const CounterEvent& event) {
     return x.t_est_s != y.t_est_s ? x.t_est_s < y.t_est_s : x.vehicle < y.vehicle;
   };
   stored_.insert(std::upper_bound(stored_.begin(), stored_.end(), s, key_less), s);
+  if (options_.queue_model == QueueModel::fifo) apply_queue();
   relabel(event.vehicle, event.time_s);
+}
+
+void AlgorithmA::apply_queue() {
+  for (std::size_t ai = 0; ai < spec_.approaches.size(); ++ai) {
+    const int key = spec_.approaches[ai].approach;
+    std::vector<Stored*> mine;
+    for (Stored& x : stored_)
+      if (x.approach == key) mine.push_back(&x);
+    // First in, first out: the order of counter crossings is the order at the actuator.
+    std::stable_sort(mine.begin(), mine.end(), [](const Stored* x, const Stored* y) {
+      return x->counter_s != y->counter_s ? x->counter_s < y->counter_s : x->vehicle < y->vehicle;
+    });
+    double prev = ai < queue_tail_s_.size() ? queue_tail_s_[ai] : -std::numeric_limits<double>::infinity();
+    for (Stored* x : mine) {
+      x->t_est_s = std::max(x->t_free_s, prev + options_.discharge_headway_s);
+      prev = x->t_est_s;
+    }
+  }
+  std::stable_sort(stored_.begin(), stored_.end(), [](const Stored& x, const Stored& y) {
+    return x.t_est_s != y.t_est_s ? x.t_est_s < y.t_est_s : x.vehicle < y.vehicle;
+  });
 }
 
 void AlgorithmA::relabel(std::uint64_t subject, double now_s) {

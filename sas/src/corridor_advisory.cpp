@@ -8,13 +8,18 @@
 
 namespace sasim::sas {
 
-CorridorAdvisory::CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params)
-    : choice_(choice), params_(params) {
+CorridorAdvisory::CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params,
+                                   AdvisoryOptions options)
+    : choice_(choice), params_(params), options_(options) {
   for (SignalSetup& s : setups) {
     SignalState st;
     st.a = std::make_unique<predictor::AlgorithmA>(s.phase, choice.a_options);
     st.b = std::make_unique<predictor::AlgorithmB>(s.phase.gap.min_dur_s, s.prior_green_s);
     st.oracle = std::make_unique<predictor::OraclePredictor>(s.oracle_green_s);
+    st.in_segment.assign(s.phase.approaches.size(), 0);
+    st.entered.assign(s.phase.approaches.size(), 0);
+    st.left.assign(s.phase.approaches.size(), 0);
+    s.counts_queue.resize(s.phase.approaches.size(), false);
     st.setup = std::move(s);
     signals_.push_back(std::move(st));
   }
@@ -52,7 +57,11 @@ void CorridorAdvisory::observe_signal(std::size_t s, const SignalObservation& ob
     st.in_green = true;
     st.green_start_s = obs.phase_start_s;
     st.cycle = obs.cycle;
-    st.a->on_green_start(obs.phase_start_s, obs.cycle);
+    // Vehicles still between counter and stop line at green start form the queue ahead.
+    std::vector<int> queued(st.in_segment.size(), 0);
+    for (std::size_t a = 0; a < queued.size(); ++a)
+      if (st.setup.counts_queue[a]) queued[a] = std::max(0, st.in_segment[a]);
+    st.a->on_green_start(obs.phase_start_s, obs.cycle, queued);
     st.b_prediction_s = st.b->predict_green_s(choice_.eta);
     st.b08_s = st.b->predict_green_s(0.8);
     st.b01_s = st.b->predict_green_s(0.1);
@@ -100,10 +109,14 @@ predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_
 void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps,
                                   double accel_mps2, bool equipped) {
   SignalState& st = signals_.at(s);
+  ++st.in_segment.at(static_cast<std::size_t>(approach));
+  const std::int64_t sequence = st.entered.at(static_cast<std::size_t>(approach))++;
   if (st.in_green) st.a->on_counter({key, approach, time_s, speed_mps, accel_mps2});
   if (!equipped) return;
   Tracked t;
   t.signal = s;
+  t.approach = approach;
+  t.sequence = sequence;
   t.counter_time_s = time_s;
   t.issued_at_s = time_s;
   if (st.in_green) {
@@ -120,6 +133,20 @@ void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key
   auto it = tracked_.find(key);
   if (it != tracked_.end() && it->second.advisor) retired_replans_ += it->second.advisor->replans();
   tracked_[key] = std::move(t);
+}
+
+void CorridorAdvisory::on_stop_line(std::size_t s, int approach) {
+  SignalState& st = signals_.at(s);
+  --st.in_segment.at(static_cast<std::size_t>(approach));
+  ++st.left.at(static_cast<std::size_t>(approach));
+}
+
+double CorridorAdvisory::queue_delay_s(const SignalState& st, const Tracked& t) const {
+  const auto a = static_cast<std::size_t>(t.approach);
+  if (!options_.queue_aware_targets || !st.setup.counts_queue[a]) return 0.0;
+  const std::int64_t ahead = std::max<std::int64_t>(0, t.sequence - st.left[a]);
+  if (ahead == 0) return 0.0;
+  return options_.startup_lost_s + static_cast<double>(ahead) * options_.discharge_headway_s;
 }
 
 std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const ApproachingVehicle> vehicles) {
@@ -140,6 +167,11 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     Advice advice = Advice::none;
     const bool about_running_green = st.in_green && t.cycle == st.cycle && t.label.has_value();
     if (about_running_green) advice = *t.label == predictor::Label::pass ? Advice::pass : Advice::wait;
+    // A vehicle the predictor has no label for in this green (it crossed the counter before the
+    // green began, or was labelled for an earlier green it missed: typically queued) is not held
+    // back from the green it is queued for. Holding it would leave gaps at the actuator and end
+    // the green early (beyond the paper, which leaves congestion out).
+    if (st.in_green && !about_running_green) advice = Advice::pass;
     VehicleView view;
     view.time_s = now_s;
     view.distance_to_stopline_m = v.distance_to_stopline_m;
@@ -149,11 +181,25 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     view.decel_mps2 = v.decel_mps2;
     // Only a WAIT about the running green rules that green out; a vehicle labelled in an
     // earlier cycle, or not at all, may use it.
-    const std::vector<GreenWindow> w = windows(st, advice != Advice::wait);
+    std::vector<GreenWindow> w = windows(st, advice != Advice::wait);
+    if (advice != Advice::pass) {
+      // Aim behind the queue ahead: its vehicles leave the stop line one discharge headway apart.
+      const double delay = queue_delay_s(st, t);
+      std::vector<GreenWindow> shifted;
+      for (GreenWindow g : w) {
+        // Only a green still to come: in a running one the queue is already moving.
+        if (g.start_s > now_s) g.start_s = std::min(g.start_s + delay, g.end_s);
+        shifted.push_back(g);
+      }
+      w = std::move(shifted);
+    }
+    // A vehicle its leader held below the plan in the last step follows car following until the
+    // plan is again the slower of the two (paper: "switch from SAS to the car-following model").
+    const bool held = t.advisor->constrained();
     const double cap = t.advisor->step(view, advice, w, 1.0);
     // Advice at or above the limit is no advice: the driver then drives as everybody else
     // (car following with its imperfection); only a slower plan takes over the speed.
-    if (std::isfinite(cap) && cap < v.speed_limit_mps - 1e-9) out.push_back({v.handle, cap});
+    if (!held && std::isfinite(cap) && cap < v.speed_limit_mps - 1e-9) out.push_back({v.handle, cap});
   }
   return out;
 }

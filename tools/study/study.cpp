@@ -163,6 +163,10 @@ StudySpec load_study(const fs::path& file) {
         sas::PredictorChoice c;
         if (v == "A") {
           c.kind = sas::PredictorKind::algorithm_a;
+        } else if (v == "Aq") {
+          // Algorithm A with the first-in-first-out queue model (an extension of the paper).
+          c.kind = sas::PredictorKind::algorithm_a;
+          c.a_options.queue_model = predictor::QueueModel::fifo;
         } else if (v == "oracle") {
           c.kind = sas::PredictorKind::oracle;
         } else if (v.size() > 1 && v[0] == 'B') {
@@ -174,7 +178,7 @@ StudySpec load_study(const fs::path& file) {
           }
           if (!(c.eta >= 0 && c.eta <= 1)) fail(f, &e, "grid.predictor", "eta must lie in [0, 1]");
         } else {
-          fail(f, &e, "grid.predictor", "must be A, B<eta> or oracle; got '" + v + "'");
+          fail(f, &e, "grid.predictor", "must be A, Aq, B<eta> or oracle; got '" + v + "'");
         }
         s.predictors.push_back(c);
         s.predictor_names.push_back(v);

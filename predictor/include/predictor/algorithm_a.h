@@ -31,12 +31,22 @@ enum class SortScope : std::uint8_t {
 };
 
 /// Readings of the paper that a study may vary; the defaults are the paper's.
+/// How the travel time to the actuator accounts for the vehicles ahead. (extension beyond the paper)
+enum class QueueModel : std::uint8_t {
+  none,  ///< the paper: every vehicle accelerates to the limit and cruises, whatever is ahead
+  fifo,  ///< vehicles of an approach reach the actuator in counter order, at least a discharge
+         ///< headway apart, behind the queue that stood between counter and stop line at green start
+};
+
 struct AlgorithmAOptions {
   SortScope sort_scope = SortScope::phase;                ///< how estimates are grouped into chains
   OverspeedTravel overspeed = OverspeedTravel::own_speed;  ///< travel time of a vehicle at or above SL
   /// true: every counter event re-labels every stored vehicle (labels follow the chain); false:
   /// a vehicle is labelled once, when it crosses the counter, and keeps that label.
   bool relabel_stored = true;
+  QueueModel queue_model = QueueModel::none;  ///< the paper's free-flow estimate by default
+  double discharge_headway_s = 2.0;           ///< fifo: least time between two actuations of an approach
+  double startup_lost_s = 2.0;                ///< fifo: delay before the first queued vehicle moves at green
 };
 
 /// The actuated phase being predicted.
@@ -79,6 +89,9 @@ class AlgorithmA {
   void on_green_start(double time_s);
   /// As above, with the host's own cycle index (later starts count on from it).
   void on_green_start(double time_s, std::int64_t cycle);
+  /// Green start with the number of vehicles standing between counter and stop line on each
+  /// approach (by approach key order of the spec); used by QueueModel::fifo.
+  void on_green_start(double time_s, std::int64_t cycle, const std::vector<int>& queued);
   /// The actuated green ended (yellow starts): later counter crossings get no prediction.
   void on_green_end(double time_s);
   /// A counter crossing. During the green it stores T_est, re-labels and records every label or
@@ -115,6 +128,8 @@ class AlgorithmA {
     std::uint64_t vehicle = 0;
     int approach = 0;
     double t_est_s = 0;
+    double t_free_s = 0;      ///< the paper's free-flow estimate
+    double counter_s = 0;     ///< counter time since green start (FIFO order)
     double tai_s = 0;
     std::optional<Label> label;
     double green_estimate_s = 0;
@@ -122,10 +137,13 @@ class AlgorithmA {
 
   const ApproachSpec& approach_spec(int approach) const;
   void relabel(std::uint64_t new_vehicle, double now_s);
+  /// QueueModel::fifo: pushes estimates back behind the vehicles ahead on the same approach.
+  void apply_queue();
 
   PhaseSpec spec_;
   AlgorithmAOptions options_;
   std::vector<Stored> stored_;  // sorted by (t_est_s, vehicle)
+  std::vector<double> queue_tail_s_;  // per approach (spec order): actuator time of the last queued vehicle
   std::vector<LabelRecord> history_;
   double green_start_s_ = 0;
   double green_estimate_s_ = 0;

@@ -27,11 +27,25 @@ struct PredictorChoice {
   predictor::AlgorithmAOptions a_options;
 };
 
+/// How the layer turns green windows into arrival targets.
+struct AdvisoryOptions {
+  /// Aim at the moment the queue ahead has cleared the stop line rather than at the green start
+  /// (an extension beyond the paper, which aims at the green start: behind a queue that makes an
+  /// advised vehicle arrive early and stop, or hold back and waste the green). Needs stop-bar
+  /// counts (SignalSetup::counts_queue); approaches without them aim at the green start.
+  bool queue_aware_targets = true;
+  double startup_lost_s = 2.0;       ///< before the first queued vehicle crosses
+  double discharge_headway_s = 2.0;  ///< between queued vehicles crossing the stop line
+};
+
 /// One actuated signal served by the layer.
 struct SignalSetup {
   int actuated_phase = 0;       ///< index of the actuated green in the signal's program
   predictor::PhaseSpec phase;   ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
   std::vector<double> counter_to_stopline_m;  ///< per approach
+  /// Per approach: whether the host reports stop-line crossings (a stop-bar loop), so that the
+  /// vehicles standing between counter and stop line can be counted for the queue model.
+  std::vector<bool> counts_queue;
   std::vector<double> prior_green_s;          ///< Algorithm B's prior (past green lengths)
   std::vector<double> oracle_green_s;         ///< by cycle: the greens of the no-SAS twin (oracle only)
 };
@@ -84,7 +98,8 @@ struct GreenOutcome {
 
 class CorridorAdvisory {
  public:
-  CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params = {});
+  CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params = {},
+                   AdvisoryOptions options = {});
 
   /// The state of served signal `s` at the start of step `now_s` (after it switched).
   void observe_signal(std::size_t s, const SignalObservation& obs, double now_s);
@@ -92,6 +107,8 @@ class CorridorAdvisory {
   /// counts (the infrastructure sees all of them); `accel_mps2` is what the predictor assumes.
   void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double accel_mps2,
                   bool equipped);
+  /// A vehicle's front reached the stop-bar loop of approach `approach` of signal `s` (every vehicle).
+  void on_stop_line(std::size_t s, int approach);
   /// Speed commands for this step. Vehicles that have not crossed a counter of their signal
   /// yet get none.
   std::vector<SpeedCommand> advise(double now_s, std::span<const ApproachingVehicle> vehicles);
@@ -117,6 +134,8 @@ class CorridorAdvisory {
     std::int64_t cycle = 0;
     double issued_at_s = 0.0;
     double counter_time_s = 0.0;
+    int approach = 0;
+    std::int64_t sequence = 0;  ///< position among the approach's counter crossings
     std::unique_ptr<Advisor> advisor;
   };
   struct SignalState {
@@ -129,18 +148,23 @@ class CorridorAdvisory {
     std::int64_t cycle = -1;
     double cycle_start_s = 0.0;
     double b_prediction_s = 0.0;  ///< at the chosen eta, for the running green
+    std::vector<int> in_segment;  ///< per approach: vehicles between counter and stop line
+    std::vector<std::int64_t> entered, left;  ///< per approach: counter and stop-line crossings so far
     double b08_s = 0.0, b01_s = 0.0;
   };
 
   /// Predicted length of the running green of signal s.
   double predicted_green_s(const SignalState& st) const;
   std::vector<GreenWindow> windows(const SignalState& st, bool include_current) const;
+  /// Time after a green's start until the vehicles now ahead of `t` have crossed the stop line.
+  double queue_delay_s(const SignalState& st, const Tracked& t) const;
   predictor::Label label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
                              double limit_mps, double accel_mps2, double now_s) const;
 
   std::vector<SignalState> signals_;
   PredictorChoice choice_;
   SasParams params_;
+  AdvisoryOptions options_;
   std::map<std::uint64_t, Tracked> tracked_;
   std::vector<FinalLabel> final_labels_;
   std::vector<std::uint64_t> advised_;
