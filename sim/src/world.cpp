@@ -22,6 +22,9 @@ constexpr double kNumericalEpsSpeed = 0.1 * kNumericalEps / kDt;
 constexpr double kStopLineGap_m = 1.0;       // DIST_TO_STOPLINE_EXPECT_PRIORITY
 constexpr double kLookAheadLengths = 5.0;    // CRLL_LOOK_AHEAD
 constexpr int kSumoLaneRngs = 64;            // --thread-rngs
+// Critical gap of a permissive movement: a priority vehicle closer (in time) to its stop line
+// than this blocks it. 4 s is within the usual 4-5 s range for permitted left turns.
+constexpr double kGapAcceptance_s = 4.0;
 
 struct RtConn {
   int from_lane = -1;
@@ -29,6 +32,7 @@ struct RtConn {
   int signal = -1;
   int sig_index = -1;
   std::vector<int> merge_peers;  // other connections into the same lane
+  std::vector<int> yields_to;    // priority movements this one must find a gap in
 };
 
 struct RtLane {
@@ -189,6 +193,7 @@ struct Simulation::Impl {
       lanes[rc.from_lane].out.push_back(id);
       links[link_index.at(c.from_link)].sink = false;
       rc.sig_index = c.signal_index;
+      rc.yields_to = c.yields_to;
       conns.push_back(std::move(rc));
     }
     for (std::size_t a = 0; a < conns.size(); ++a)
@@ -386,6 +391,14 @@ struct Simulation::Impl {
         e.closed_at_lane_end = first;
         return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       }
+      // A permissive movement waits at its line for a gap in the streams it yields to.
+      if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() && (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) &&
+          can_brake_before_stop_line && !gap_available(conn)) {
+        // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
+        const double stop_dist = std::max(0.0, seen - kPositionEps_m);
+        e.closed_at_lane_end = false;
+        return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      }
       if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
         v = std::min(v, merge_speed(e, conn, seen));
       const bool set_request = v > kNumericalEpsSpeed;
@@ -408,6 +421,32 @@ struct Simulation::Impl {
     return v;
   }
 
+  /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
+  /// vehicles that would reach their stop line within the critical gap (and of vehicles still
+  /// clearing it). Start-of-step states only, so the order of evaluation does not matter.
+  bool gap_available(int conn) const {
+    for (int f : conns[static_cast<std::size_t>(conn)].yields_to) {
+      const RtConn& fc = conns[static_cast<std::size_t>(f)];
+      const char fs = link_state(f);
+      if (fs != 'G') continue;  // only a priority stream that currently has right of way
+      const RtLane& fl = lanes[static_cast<std::size_t>(fc.from_lane)];
+      if (fl.partial >= 0) {
+        const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
+        if (w.lane == fc.to_lane) return false;  // a foe is still crossing
+      }
+      for (int s : fl.vehicles) {
+        const RtVeh& w = veh[static_cast<std::size_t>(s)];
+        if (w.ri + 1 >= static_cast<int>(w.route.size())) break;
+        const int next = w.lanes[static_cast<std::size_t>(w.ri + 1)];
+        if (next >= 0 && next != fc.to_lane) break;  // the front vehicle turns elsewhere
+        const double dist = fl.length_m - w.pos_m;
+        if (dist < kGapAcceptance_s * std::max(w.speed_mps, 0.1) + kPositionEps_m) return false;
+        break;
+      }
+    }
+    return true;
+  }
+
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
   double merge_speed(const RtVeh& e, int conn, double seen) const {
@@ -416,6 +455,8 @@ struct Simulation::Impl {
     for (int peer : c.merge_peers) {
       const RtConn& pc = conns[static_cast<std::size_t>(peer)];
       if (!is_go(link_state(peer))) continue;
+      // A priority stream does not zip with a movement that has to yield to it.
+      if (std::find(pc.yields_to.begin(), pc.yields_to.end(), conn) != pc.yields_to.end()) continue;
       const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
       for (int s : pl.vehicles) {
         const RtVeh& w = veh[static_cast<std::size_t>(s)];
