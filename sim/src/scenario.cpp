@@ -104,6 +104,22 @@ class Checker {
       }
       if (a && b) successors_[a->id].insert(b->id);
     }
+    // Yielding is a relation between movements that meet at one junction.
+    for (std::size_t i = 0; i < s_.connections.size(); ++i) {
+      const ConnectionSpec& c = s_.connections[i];
+      const std::string f = idx("connections", i) + ".yields_to";
+      const LinkSpec* a = link(c.from_link);
+      for (int j : c.yields_to) {
+        if (j < 0 || j >= static_cast<int>(s_.connections.size())) {
+          add(c.where, f, "index " + std::to_string(j) + " is not a connection");
+        } else if (static_cast<std::size_t>(j) == i) {
+          add(c.where, f, "a movement cannot yield to itself");
+        } else if (const LinkSpec* b = link(s_.connections[static_cast<std::size_t>(j)].from_link); a && b && a->to_node != b->to_node) {
+          add(c.where, f, "connection " + std::to_string(j) + " does not meet it: it enters node '" + b->to_node + "', this one '" +
+                              a->to_node + "'");
+        }
+      }
+    }
   }
 
   void check_detectors() {

@@ -45,6 +45,7 @@ struct ConnectionSpec {
   std::string signal;    ///< controlling signal id; empty for an uncontrolled movement
   int signal_index = -1; ///< position of this movement in the signal's state string
   char direction = 's';  ///< r, s, l or t (turn-around); informational
+  std::vector<int> yields_to;  ///< indices (into Scenario::connections) of the priority movements this one yields to
   SourceLocation where;
 };
 

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 
 namespace sasim::sim::io {
@@ -170,8 +172,16 @@ Scenario parse(const toml::table& root, const std::string& file) {
     l.where = r.at(t);
     s.links.push_back(l);
   });
+  // Movement references "<from link>_<lane>><to link>_<lane>", resolved once all connections are read.
+  struct YieldRefs {
+    std::size_t connection;
+    std::string path;
+    const toml::node* at;
+    std::vector<std::string> refs;
+  };
+  std::vector<YieldRefs> yield_refs;
   r.each(root, "connections", [&](const toml::table& t, const std::string& p) {
-    r.only(t, p, {"from", "from_lane", "to", "to_lane", "signal", "link_index", "dir"});
+    r.only(t, p, {"from", "from_lane", "to", "to_lane", "signal", "link_index", "dir", "yields_to"});
     ConnectionSpec c;
     c.from_link = r.str(t, p, "from", "", true);
     c.from_lane = static_cast<int>(r.integer(t, p, "from_lane", 0));
@@ -183,8 +193,43 @@ Scenario parse(const toml::table& root, const std::string& file) {
     if (dir.size() != 1 || std::string("srlt").find(dir[0]) == std::string::npos) r.issue(t, p + ".dir", "must be one of s, r, l, t");
     c.direction = dir.empty() ? 's' : dir[0];
     c.where = r.at(t);
+    if (const toml::node* y = t.get("yields_to"))
+      yield_refs.push_back({s.connections.size(), p + ".yields_to", y, r.strings(t, p, "yields_to")});
     s.connections.push_back(c);
   });
+  {
+    std::map<std::tuple<std::string, int, std::string, int>, int> by_lanes;
+    for (std::size_t i = 0; i < s.connections.size(); ++i) {
+      const ConnectionSpec& c = s.connections[i];
+      by_lanes.emplace(std::make_tuple(c.from_link, c.from_lane, c.to_link, c.to_lane), static_cast<int>(i));
+    }
+    // A lane is named <link>_<index>; the index follows the last underscore.
+    auto split_lane = [](const std::string& lane, std::string& link, int& index) {
+      const auto us = lane.rfind('_');
+      if (us == std::string::npos || us == 0 || us + 1 == lane.size()) return false;
+      if (lane.find_first_not_of("0123456789", us + 1) != std::string::npos) return false;
+      link = lane.substr(0, us);
+      index = std::stoi(lane.substr(us + 1));
+      return true;
+    };
+    for (const YieldRefs& y : yield_refs) {
+      for (const std::string& ref : y.refs) {
+        const auto gt = ref.rfind('>');
+        std::string from, to;
+        int from_lane = 0, to_lane = 0;
+        if (gt == std::string::npos || !split_lane(ref.substr(0, gt), from, from_lane) || !split_lane(ref.substr(gt + 1), to, to_lane)) {
+          r.issue(*y.at, y.path, "'" + ref + "' is not a movement <from link>_<lane>><to link>_<lane>");
+          continue;
+        }
+        auto it = by_lanes.find({from, from_lane, to, to_lane});
+        if (it == by_lanes.end()) {
+          r.issue(*y.at, y.path, "no connection '" + ref + "'");
+          continue;
+        }
+        s.connections[y.connection].yields_to.push_back(it->second);
+      }
+    }
+  }
   r.each(root, "detectors", [&](const toml::table& t, const std::string& p) {
     r.only(t, p, {"id", "link", "lane", "pos_m", "distance_to_stopline_m", "role", "signal", "note"});
     DetectorSpec d;
