@@ -35,6 +35,8 @@ std::vector<std::string> validate(const PhaseSpec& spec) {
 AlgorithmA::AlgorithmA(PhaseSpec spec, AlgorithmAOptions options) : spec_(std::move(spec)), options_(options) {
   const std::vector<std::string> errors = validate(spec_);
   if (!errors.empty()) throw std::invalid_argument("AlgorithmA: " + errors.front());
+  ratios_.resize(spec_.approaches.size());
+  scale_.assign(spec_.approaches.size(), 1.0);
   green_estimate_s_ = sim::replay_time_gap_chain({}, spec_.gap).green_s;
 }
 
@@ -70,12 +72,50 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
 
 void AlgorithmA::on_green_end(double /*time_s*/) { in_green_ = false; }
 
+std::size_t approach_index(const PhaseSpec& spec, int approach) {
+  for (std::size_t i = 0; i < spec.approaches.size(); ++i)
+    if (spec.approaches[i].approach == approach) return i;
+  throw std::out_of_range("AlgorithmA: unknown approach " + std::to_string(approach));
+}
+
+double AlgorithmA::travel_scale(int approach) const { return scale_[approach_index(spec_, approach)]; }
+
+void AlgorithmA::on_actuator(std::uint64_t vehicle, int approach, double time_s) {
+  if (!options_.calibrate_travel) return;
+  const std::size_t ai = approach_index(spec_, approach);
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    const Pending& p = pending_[k];
+    if (p.vehicle != vehicle || p.approach != approach) continue;
+    const double ratio = (time_s - p.counter_time_s) / p.travel_s;
+    pending_.erase(pending_.begin() + static_cast<std::ptrdiff_t>(k));
+    // Only vehicles told PASS drive freely: a WAIT may have been advised to slow down, and one
+    // counted before the green stood in the red queue.
+    const std::optional<Label> l = label(vehicle);
+    if (!l || *l != Label::pass) return;
+    // Vehicles held up by a queue say nothing about free driving; the queue model handles those.
+    if (!(ratio > 0.5 && ratio < 1.5)) return;
+    auto& r = ratios_[ai];
+    r.push_back(ratio);
+    if (r.size() > options_.calibration_window) r.erase(r.begin());
+    std::vector<double> sorted = r;
+    std::sort(sorted.begin(), sorted.end());
+    scale_[ai] = sorted[sorted.size() / 2];
+    return;
+  }
+}
+
 void AlgorithmA::on_counter(const CounterEvent& event) {
   const ApproachSpec& a = approach_spec(event.approach);
+  const double raw_travel_s =
+      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.accel_mps2, options_.overspeed);
+  if (options_.calibrate_travel && raw_travel_s > 0) {
+    // Every vehicle calibrates, whether or not it is predicted (it may be counted at red).
+    std::erase_if(pending_, [&](const Pending& p) { return p.vehicle == event.vehicle || event.time_s - p.counter_time_s > 300.0; });
+    pending_.push_back({event.vehicle, event.approach, event.time_s, raw_travel_s});
+  }
   if (!in_green_) return;  // outside the green the residual to the next green is known exactly
   const double t_count_s = event.time_s - green_start_s_;
-  const double t_travel_s =
-      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.accel_mps2, options_.overspeed);
+  const double t_travel_s = raw_travel_s * (options_.calibrate_travel ? scale_[approach_index(spec_, event.approach)] : 1.0);
   Stored s;
   s.vehicle = event.vehicle;
   s.approach = a.approach;

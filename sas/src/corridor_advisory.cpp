@@ -135,6 +135,10 @@ void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key
   tracked_[key] = std::move(t);
 }
 
+void CorridorAdvisory::on_actuator(std::size_t s, int approach, std::uint64_t key, double time_s) {
+  signals_.at(s).a->on_actuator(key, approach, time_s);
+}
+
 void CorridorAdvisory::on_stop_line(std::size_t s, int approach) {
   SignalState& st = signals_.at(s);
   --st.in_segment.at(static_cast<std::size_t>(approach));

@@ -133,7 +133,7 @@ TEST(Study, RejectsAStudyWithAnUnknownPredictor) {
     load_study(file);
     ADD_FAILURE() << "accepted predictor C";
   } catch (const sim::io::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, B<eta> or oracle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, Ac, Aqc, B<eta> or oracle"), std::string::npos) << e.what();
   }
   fs::remove_all(tmp);
 }

@@ -163,10 +163,12 @@ StudySpec load_study(const fs::path& file) {
         sas::PredictorChoice c;
         if (v == "A") {
           c.kind = sas::PredictorKind::algorithm_a;
-        } else if (v == "Aq") {
-          // Algorithm A with the first-in-first-out queue model (an extension of the paper).
+        } else if (v == "Aq" || v == "Ac" || v == "Aqc") {
+          // Algorithm A extended beyond the paper: q, the first-in-first-out queue model; c,
+          // travel times calibrated on what the actuators measure.
           c.kind = sas::PredictorKind::algorithm_a;
-          c.a_options.queue_model = predictor::QueueModel::fifo;
+          if (v.find('q') != std::string::npos) c.a_options.queue_model = predictor::QueueModel::fifo;
+          if (v.find('c') != std::string::npos) c.a_options.calibrate_travel = true;
         } else if (v == "oracle") {
           c.kind = sas::PredictorKind::oracle;
         } else if (v.size() > 1 && v[0] == 'B') {
@@ -178,7 +180,7 @@ StudySpec load_study(const fs::path& file) {
           }
           if (!(c.eta >= 0 && c.eta <= 1)) fail(f, &e, "grid.predictor", "eta must lie in [0, 1]");
         } else {
-          fail(f, &e, "grid.predictor", "must be A, Aq, B<eta> or oracle; got '" + v + "'");
+          fail(f, &e, "grid.predictor", "must be A, Aq, Ac, Aqc, B<eta> or oracle; got '" + v + "'");
         }
         s.predictors.push_back(c);
         s.predictor_names.push_back(v);

@@ -79,6 +79,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
         for (std::size_t d = 0; d < dets.size(); ++d)
           if (dets[d].role == sim::DetectorRole::stop_bar && dets[d].lane == act.lane && dets[d].pos_m > act.pos_m) bar = static_cast<int>(d);
         sv.stop_bars.push_back(bar);
+        sv.actuators.push_back(a);
         sv.setup.counts_queue.push_back(bar >= 0);
         const double act_to_line = al.length_m - act.pos_m;
         sv.counter_to_stopline_m.push_back(to_actuator + act_to_line);
@@ -146,6 +147,7 @@ class NativeHook final : public sim::StepHook {
       for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
         counter_[served_[i].counters[a]] = {i, static_cast<int>(a)};
         if (served_[i].stop_bars[a] >= 0) stop_bar_[served_[i].stop_bars[a]] = {i, static_cast<int>(a)};
+        actuator_[served_[i].actuators[a]] = {i, static_cast<int>(a)};
       }
     }
   }
@@ -190,6 +192,8 @@ class NativeHook final : public sim::StepHook {
       if (!e.entered) continue;
       auto b = stop_bar_.find(e.detector);
       if (b != stop_bar_.end()) layer_.on_stop_line(b->second.first, b->second.second);
+      auto a = actuator_.find(e.detector);
+      if (a != actuator_.end()) layer_.on_actuator(a->second.first, a->second.second, e.vehicle, e.time_s);
     }
     bool any = false;
     for (const sim::LoopEvent& e : sim.last_events()) any = any || (e.entered && counter_.count(e.detector));
@@ -219,7 +223,7 @@ class NativeHook final : public sim::StepHook {
   bool advise_;
   sas::CorridorAdvisory layer_;
   std::map<int, std::size_t> signal_to_served_;
-  std::map<int, std::pair<std::size_t, int>> counter_, stop_bar_;
+  std::map<int, std::pair<std::size_t, int>> counter_, stop_bar_, actuator_;
   std::map<std::uint64_t, std::size_t> heading_;
   std::vector<sas::ApproachingVehicle> approaching_;
   std::vector<std::vector<double>> arrivals_;

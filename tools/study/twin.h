@@ -118,6 +118,7 @@ struct Served {
   int actuated_phase = 0;
   std::vector<int> counters;                  ///< detector index per approach
   std::vector<int> stop_bars;                 ///< stop-bar detector per approach, -1 if none
+  std::vector<int> actuators;                 ///< actuator detector per approach
   std::vector<double> counter_to_stopline_m;  ///< per approach
   std::vector<double> limit_mps;              ///< per approach
   sas::SignalSetup setup;

@@ -47,6 +47,11 @@ struct AlgorithmAOptions {
   QueueModel queue_model = QueueModel::none;  ///< the paper's free-flow estimate by default
   double discharge_headway_s = 2.0;           ///< fifo: least time between two actuations of an approach
   double startup_lost_s = 2.0;                ///< fifo: delay before the first queued vehicle moves at green
+  /// Scale travel times by what the actuator has been observing: the median ratio of measured to
+  /// estimated counter-to-actuator times of recent free-flowing vehicles (drivers who dawdle, or
+  /// drive below the limit, arrive later than the paper's formula says). (extension beyond the paper)
+  bool calibrate_travel = false;
+  std::size_t calibration_window = 31;  ///< recent vehicles in the median, per approach
 };
 
 /// The actuated phase being predicted.
@@ -98,6 +103,10 @@ class AlgorithmA {
   /// green estimate that changed; outside the green it is ignored. Throws std::out_of_range for an
   /// unknown approach key.
   void on_counter(const CounterEvent& event);
+  /// A vehicle's front reached the actuator of `approach` (used by calibrate_travel).
+  void on_actuator(std::uint64_t vehicle, int approach, double time_s);
+  /// Current travel-time scale of an approach (1 without calibration).
+  double travel_scale(int approach) const;
 
   /// Current label of a vehicle, if it was labelled in this cycle.
   std::optional<Label> label(std::uint64_t vehicle) const;
@@ -143,7 +152,16 @@ class AlgorithmA {
   PhaseSpec spec_;
   AlgorithmAOptions options_;
   std::vector<Stored> stored_;  // sorted by (t_est_s, vehicle)
-  std::vector<double> queue_tail_s_;  // per approach (spec order): actuator time of the last queued vehicle
+  std::vector<double> queue_tail_s_;
+  struct Pending {
+    std::uint64_t vehicle;
+    int approach;
+    double counter_time_s;
+    double travel_s;  ///< unscaled estimate
+  };
+  std::vector<Pending> pending_;                 // counted, not yet at the actuator
+  std::vector<std::vector<double>> ratios_;      // per approach (spec order): recent measured / estimated
+  std::vector<double> scale_;                    // per approach: current median ratio  // per approach (spec order): actuator time of the last queued vehicle
   std::vector<LabelRecord> history_;
   double green_start_s_ = 0;
   double green_estimate_s_ = 0;

@@ -107,6 +107,8 @@ class CorridorAdvisory {
   /// counts (the infrastructure sees all of them); `accel_mps2` is what the predictor assumes.
   void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double accel_mps2,
                   bool equipped);
+  /// A vehicle's front reached the actuator of approach `approach` of signal `s` (every vehicle).
+  void on_actuator(std::size_t s, int approach, std::uint64_t key, double time_s);
   /// A vehicle's front reached the stop-bar loop of approach `approach` of signal `s` (every vehicle).
   void on_stop_line(std::size_t s, int approach);
   /// Speed commands for this step. Vehicles that have not crossed a counter of their signal
