@@ -1,0 +1,115 @@
+// Algorithm A's extensions beyond the paper: the first-in-first-out queue model and the travel
+// times calibrated on actuator measurements.
+#include <gtest/gtest.h>
+
+#include "predictor/algorithm_a.h"
+
+namespace sasim::predictor {
+namespace {
+
+// Table I phase 0: SL 12.5 m/s, counter 125 m before the actuator (10 s at SL), actuator 75 m
+// before the stop line (T_a-i 6 s, T_th 33 s).
+constexpr double kSl = 12.5;
+constexpr double kGreenStart = 100.0;
+
+PhaseSpec phase() {
+  PhaseSpec spec;
+  spec.gap = sim::TimeGapParams{39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
+  spec.cycle_s = 90.0;
+  spec.approaches = {{0, 125.0, 75.0, kSl}, {1, 125.0, 75.0, kSl}};
+  return spec;
+}
+
+CounterEvent at_limit(std::uint64_t vehicle, double counter_s, int approach = 0) {
+  return {vehicle, approach, kGreenStart + counter_s, kSl, 2.5};
+}
+
+TEST(AlgorithmAQueue, VehiclesOfOneApproachKeepADischargeHeadway) {
+  AlgorithmAOptions o;
+  o.queue_model = QueueModel::fifo;
+  o.discharge_headway_s = 2.0;
+  AlgorithmA a(phase(), o);
+  a.on_green_start(kGreenStart, 1, {0, 0});
+  a.on_counter(at_limit(1, 10.0));
+  a.on_counter(at_limit(2, 10.5));     // free estimate 20.5, but it cannot pass vehicle 1
+  a.on_counter(at_limit(3, 10.5, 1));  // another approach: not behind vehicle 1
+  EXPECT_DOUBLE_EQ(*a.t_est_s(1), 20.0);
+  EXPECT_DOUBLE_EQ(*a.t_est_s(2), 22.0);
+  EXPECT_DOUBLE_EQ(*a.t_est_s(3), 20.5);
+}
+
+TEST(AlgorithmAQueue, AQueueAtGreenStartDelaysTheFirstCountedVehicle) {
+  AlgorithmAOptions o;
+  o.queue_model = QueueModel::fifo;
+  o.discharge_headway_s = 2.0;
+  o.startup_lost_s = 2.0;
+  AlgorithmA a(phase(), o);
+  // 15 vehicles stood between counter and stop line: the last leaves the line at 2 + 30 = 32 s,
+  // so it passed the actuator at 26 s; the next one follows 2 s later.
+  a.on_green_start(kGreenStart, 1, {15, 0});
+  a.on_counter(at_limit(1, 2.0));
+  EXPECT_DOUBLE_EQ(*a.t_est_s(1), 28.0);
+  // The same vehicle under the paper's estimate would be at the actuator at 12 s.
+  AlgorithmA paper(phase());
+  paper.on_green_start(kGreenStart, 1);
+  paper.on_counter(at_limit(1, 2.0));
+  EXPECT_DOUBLE_EQ(*paper.t_est_s(1), 12.0);
+}
+
+TEST(AlgorithmAQueue, TheQueueTurnsAPassIntoAWait) {
+  AlgorithmAOptions o;
+  o.queue_model = QueueModel::fifo;
+  AlgorithmA queued(phase(), o), paper(phase());
+  queued.on_green_start(kGreenStart, 1, {20, 0});
+  paper.on_green_start(kGreenStart, 1);
+  // Free flow says 30 s at the actuator (below T_th: PASS); behind 20 queued vehicles it is 38 s.
+  queued.on_counter(at_limit(1, 20.0));
+  paper.on_counter(at_limit(1, 20.0));
+  EXPECT_EQ(paper.label(1), Label::pass);
+  EXPECT_EQ(queued.label(1), Label::wait);
+}
+
+TEST(AlgorithmACalibration, LearnsTheMedianRatioOfPassVehicles) {
+  AlgorithmAOptions o;
+  o.calibrate_travel = true;
+  AlgorithmA a(phase(), o);
+  a.on_green_start(kGreenStart, 1);
+  EXPECT_DOUBLE_EQ(a.travel_scale(0), 1.0);
+  // Five PASS vehicles take 11 s instead of the estimated 10 s; one takes 12.5 s.
+  for (std::uint64_t v = 1; v <= 6; ++v) {
+    const double counter = static_cast<double>(v);
+    a.on_counter(at_limit(v, counter));
+    ASSERT_EQ(a.label(v), Label::pass);
+    a.on_actuator(v, 0, kGreenStart + counter + (v == 6 ? 12.5 : 11.0));
+  }
+  EXPECT_NEAR(a.travel_scale(0), 1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(a.travel_scale(1), 1.0);  // per approach
+  a.on_counter(at_limit(7, 8.0));
+  EXPECT_NEAR(*a.t_est_s(7), 8.0 + 11.0, 1e-9);
+}
+
+TEST(AlgorithmACalibration, IgnoresWaitVehiclesAndQueuedOnes) {
+  AlgorithmAOptions o;
+  o.calibrate_travel = true;
+  AlgorithmA a(phase(), o);
+  a.on_green_start(kGreenStart, 1);
+  // A WAIT vehicle (estimate 40 s > T_th + minGap) may have been told to slow down.
+  a.on_counter(at_limit(1, 30.0));
+  ASSERT_EQ(a.label(1), Label::wait);
+  a.on_actuator(1, 0, kGreenStart + 30.0 + 14.0);
+  // A PASS vehicle held up 3x longer than estimated stood in a queue.
+  a.on_counter(at_limit(2, 5.0));
+  a.on_actuator(2, 0, kGreenStart + 5.0 + 30.0);
+  EXPECT_DOUBLE_EQ(a.travel_scale(0), 1.0);
+}
+
+TEST(AlgorithmACalibration, OffByDefault) {
+  AlgorithmA a(phase());
+  a.on_green_start(kGreenStart, 1);
+  a.on_counter(at_limit(1, 1.0));
+  a.on_actuator(1, 0, kGreenStart + 1.0 + 12.0);
+  EXPECT_DOUBLE_EQ(a.travel_scale(0), 1.0);
+}
+
+}  // namespace
+}  // namespace sasim::predictor
