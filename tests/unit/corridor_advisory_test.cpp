@@ -1,0 +1,114 @@
+// The host-agnostic advisory layer, driven by hand: signal observations, counter crossings and
+// vehicle kinematics in, speed commands and records out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sas/corridor_advisory.h"
+
+namespace sasim::sas {
+namespace {
+
+// Table I phase 0 on one approach: counter 320 m before the actuator, actuator 80 m before the
+// stop line (T_a-i 6 s), limit 13.89 m/s, cycle 90 s.
+SignalSetup simple_setup() {
+  SignalSetup s;
+  s.actuated_phase = 0;
+  s.phase.gap = {39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
+  s.phase.cycle_s = 90.0;
+  s.phase.approaches = {{0, 320.0, 80.0, 13.89}};
+  s.counter_to_stopline_m = {400.0};
+  s.counts_queue = {false};
+  s.prior_green_s = {39, 39, 42, 45};
+  return s;
+}
+
+ApproachingVehicle at(std::uint64_t key, double dist, double speed) {
+  ApproachingVehicle v;
+  v.key = key;
+  v.handle = static_cast<int>(key);
+  v.signal = 0;
+  v.distance_to_stopline_m = dist;
+  v.speed_mps = speed;
+  v.speed_limit_mps = 13.89;
+  v.accel_mps2 = 2.5;
+  v.decel_mps2 = 4.5;
+  return v;
+}
+
+void green_from(CorridorAdvisory& l, double start, std::int64_t cycle, double now) {
+  l.observe_signal(0, {0, start, cycle, start}, now);
+}
+
+TEST(CorridorAdvisory, PassDrivesFreeWaitIsSlowedTowardTheNextGreen) {
+  CorridorAdvisory l({simple_setup()}, {});
+  green_from(l, 0.0, 0, 5.0);
+  // Vehicle 1 at the counter 5 s into the green: actuator at about 28 s < T_th = 33: PASS.
+  l.on_counter(0, 0, 1, 5.0, 13.89, 2.5, true);
+  // Vehicle 2 at 20 s: actuator at about 43 s, beyond the window [33, 36]: WAIT.
+  green_from(l, 0.0, 0, 20.0);
+  l.on_counter(0, 0, 2, 20.0, 13.89, 2.5, true);
+  const std::vector<ApproachingVehicle> vs = {at(1, 190.0, 13.89), at(2, 400.0, 13.89)};
+  const std::vector<SpeedCommand> cmds = l.advise(20.0, vs);
+  ASSERT_EQ(cmds.size(), 1u) << "PASS gets no command: it drives as everybody does";
+  EXPECT_EQ(cmds[0].handle, 2);
+  EXPECT_LT(cmds[0].speed_mps, 13.89);
+  // Reaching the line at the next green start (90 s) from 400 m takes ~5.7 m/s on average.
+  EXPECT_GT(cmds[0].speed_mps, 3.0);
+}
+
+TEST(CorridorAdvisory, CountedAtRedIsNotHeldBackOnceItsGreenRuns) {
+  CorridorAdvisory l({simple_setup()}, {});
+  l.observe_signal(0, {2, 45.0, 0, 0.0}, 60.0);  // N-S green of cycle 0
+  l.on_counter(0, 0, 7, 60.0, 13.89, 2.5, true);
+  std::vector<ApproachingVehicle> vs = {at(7, 380.0, 13.89)};
+  const auto during_red = l.advise(60.0, vs);
+  ASSERT_EQ(during_red.size(), 1u) << "aims at the next green start";
+  EXPECT_LT(during_red[0].speed_mps, 13.89);
+  green_from(l, 90.0, 1, 90.0);
+  vs[0] = at(7, 120.0, 8.0);
+  EXPECT_TRUE(l.advise(90.0, vs).empty()) << "its own green has started: no advice holds it";
+}
+
+TEST(CorridorAdvisory, KeepsTheFinalLabelAndTheGreenOutcome) {
+  CorridorAdvisory l({simple_setup()}, {});
+  green_from(l, 0.0, 0, 10.0);
+  l.on_counter(0, 0, 1, 10.0, 13.89, 2.5, true);   // actuator ~33.1: starts a chain
+  l.on_counter(0, 0, 2, 11.5, 13.89, 2.5, false);  // ~34.6: extends it
+  l.crossed(1, 0);
+  ASSERT_EQ(l.final_labels().size(), 1u);
+  EXPECT_EQ(l.final_labels()[0].label, predictor::Label::pass);
+  EXPECT_EQ(l.final_labels()[0].cycle, 0);
+  // The green ends at 41 s (the controller's own rule); the N-S phase begins.
+  l.observe_signal(0, {1, 41.0, 0, 0.0}, 41.0);
+  ASSERT_EQ(l.greens().size(), 1u);
+  const GreenOutcome& g = l.greens()[0];
+  EXPECT_DOUBLE_EQ(g.actual_s, 41.0);
+  // Algorithm A: last chain member at ~34.6 s + T_a-i 6 = 40.6, rounded up to 41.
+  EXPECT_DOUBLE_EQ(g.algorithm_a_s, 41.0);
+  // Algorithm B from the prior {39, 39, 42, 45}: eta 0.8 -> 45, eta 0.1 -> 39.
+  EXPECT_DOUBLE_EQ(g.algorithm_b08_s, 45.0);
+  EXPECT_DOUBLE_EQ(g.algorithm_b01_s, 39.0);
+}
+
+TEST(CorridorAdvisory, AQueueAheadDelaysTheTargetOfALaterGreen) {
+  SignalSetup s = simple_setup();
+  s.counts_queue = {true};
+  AdvisoryOptions plain;
+  plain.queue_aware_targets = false;
+  CorridorAdvisory aware({s}, {}), paper({s}, {}, {}, plain);
+  for (CorridorAdvisory* l : {&aware, &paper}) {
+    l->observe_signal(0, {2, 45.0, 0, 0.0}, 50.0);
+    // Ten vehicles are counted and still between counter and stop line; vehicle 11 follows.
+    for (std::uint64_t k = 1; k <= 11; ++k) l->on_counter(0, 0, k, 50.0 + static_cast<double>(k), 13.89, 2.5, k == 11);
+  }
+  const std::vector<ApproachingVehicle> vs = {at(11, 390.0, 13.89)};
+  const auto a = aware.advise(61.0, vs), p = paper.advise(61.0, vs);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(p.size(), 1u);
+  // Behind the queue it aims 2 + 10 x 2 = 22 s after the green start: a slower approach.
+  EXPECT_LT(a[0].speed_mps, p[0].speed_mps);
+}
+
+}  // namespace
+}  // namespace sasim::sas
