@@ -35,6 +35,6 @@ if(SASIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(SASIM_BUILD_VALIDATION)
-  add_subdirectory(validation)
-endif()
+# The SUMO cross-check library is part of `sasim validate`; validation/ builds the libsumo host
+# only with SASIM_BUILD_VALIDATION.
+add_subdirectory(validation)

@@ -339,12 +339,13 @@ class SumoActuatedController final : public SignalController {
   std::int64_t latest_ms(std::int64_t now_ms) const {
     const std::size_t p = static_cast<std::size_t>(phase_);
     if (latest_end_ms_[p] < 0) return -1;
-    const std::int64_t tic = time_in_cycle_ms(now_ms);
+    // The bound is the first time after the phase start at which the cycle time reaches the
+    // latest end: in the next cycle when the phase started after it. It is measured from the
+    // start because in coordinated mode the cycle time wraps around while the phase runs.
     const std::int64_t start_tic = time_in_cycle_ms(phase_start_ms_);
-    std::int64_t left = latest_end_ms_[p] - tic;
-    // A phase that started after its latest end in this cycle runs to the next cycle's.
-    if (start_tic > latest_end_ms_[p]) left += cycle_ms_;
-    return std::max<std::int64_t>(0, left);
+    std::int64_t until = latest_end_ms_[p] - start_tic;
+    if (until < 0) until += cycle_ms_;
+    return std::max<std::int64_t>(0, until - (now_ms - phase_start_ms_));
   }
 
   void finish_phase(std::int64_t now_ms, Termination how) {

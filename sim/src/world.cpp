@@ -45,6 +45,7 @@ struct RtLane {
   int partial = -1;           // vehicle whose back still covers this lane's end
   std::vector<int> detectors; // sorted by position
   int sumo_rng = 0;
+  int sumo_index = 0;  // position in netconvert's lane order
 };
 
 struct RtLink {
@@ -92,6 +93,10 @@ struct RtVeh {
   double v_plan = 0.0;
   double v_next = 0.0;
   bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
+  int start_lane = -1;  // lane at the start of the step (SUMO's active-lane bookkeeping)
+  // Committed to a yellow it can no longer brake for: the least speed that carries the front
+  // POSITION_EPS past that line this step (capped at the speed planned up to it); 0 otherwise.
+  double pass_min_mps = 0.0;
   double command = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -135,6 +140,13 @@ struct Simulation::Impl {
   std::vector<TripRecord> trips;
   std::vector<TrajectoryRow> traj;
   std::vector<std::mt19937> lane_rngs;
+  // SUMO moves (and dawdles) vehicles lane by lane in its list of active lanes: a lane joins
+  // the end of the list when it gains vehicles after being empty (lanes joining in the same
+  // step in netconvert order) and leaves it when its own vehicles have all left or arrived.
+  // Lanes sharing a random-number generator therefore draw in this order, not in lane order.
+  std::vector<int> active_lanes;
+  std::vector<char> lane_active;
+  std::vector<int> joining_lanes;
   std::mt19937 flow_rng, parse_rng;
   StepHook* hook = nullptr;
   Counters count;
@@ -183,7 +195,10 @@ struct Simulation::Impl {
       const std::string& lb = sc.links[static_cast<std::size_t>(lane_info[b].link)].id;
       return la != lb ? la < lb : lane_info[a].index < lane_info[b].index;
     });
-    for (std::size_t n = 0; n < order.size(); ++n) lanes[order[n]].sumo_rng = static_cast<int>(n % kSumoLaneRngs);
+    for (std::size_t n = 0; n < order.size(); ++n) {
+      lanes[order[n]].sumo_rng = static_cast<int>(n % kSumoLaneRngs);
+      lanes[order[n]].sumo_index = static_cast<int>(n);
+    }
 
     for (const ConnectionSpec& c : sc.connections) {
       RtConn rc;
@@ -359,6 +374,7 @@ struct Simulation::Impl {
     double seen_non_internal = 0.0;
     bool first = true;
     e.closed_at_lane_end = false;
+    e.pass_min_mps = 0.0;
     // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
     while (true) {
       if (leader >= 0) {
@@ -391,6 +407,9 @@ struct Simulation::Impl {
         e.closed_at_lane_end = first;
         return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       }
+      // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
+      // dawdling may not leave it short of the line (seen in SUMO: speed seen + 0.1 exactly).
+      if (is_yellow(state) && e.pass_min_mps == 0.0) e.pass_min_mps = std::min(seen + kPositionEps_m, v);
       // A permissive movement waits at its line for a gap in the streams it yields to.
       if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() && (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) &&
           can_brake_before_stop_line && !gap_available(conn)) {
@@ -498,25 +517,17 @@ struct Simulation::Impl {
       }
     }
     // 3. Finalize: bounds, dawdling (one draw per vehicle, also when commanded), command.
-    for (std::size_t l = 0; l < lanes.size(); ++l) {
-      for (int s : lanes[l].vehicles) {
-        RtVeh& v = veh[static_cast<std::size_t>(s)];
-        const double r = dawdle_draw(v);
-        const double lm = lane_max(v, v.lane);
-        const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.v_plan, lm, kDt);
-        double vn = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
-        if (!std::isnan(v.command)) {
-          vn = std::max(b.min_mps, std::min({v.command, v.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
-          v.command = std::numeric_limits<double>::quiet_NaN();
-        }
-        // SUMO snaps speeds below NUMERICAL_EPS_SPEED to a standstill (MSVehicle::executeMove).
-        v.v_next = vn < kNumericalEpsSpeed ? 0.0 : vn;
-      }
+    if (opt.rng == RngMode::sumo) {
+      join_active_lanes();
+      for (int l : active_lanes) finalize_lane(l);
+    } else {
+      for (std::size_t l = 0; l < lanes.size(); ++l) finalize_lane(static_cast<int>(l));
     }
     // 4. Move, detect, account.
     move_all(k);
     // 5. Arrivals.
     arrivals(k);
+    if (opt.rng == RngMode::sumo) leave_active_lanes();
     // 6. Insertion.
     insertion(k);
     // 7. Outputs.
@@ -526,6 +537,65 @@ struct Simulation::Impl {
     events_all.insert(events_all.end(), events_step.begin(), events_step.end());
     ++step;
     if (hook) hook->after_step(*outer);
+  }
+
+  /// Bounds, dawdling (one draw per vehicle, also when commanded) and commands of one lane's
+  /// vehicles, front to back.
+  void finalize_lane(int l) {
+    for (int s : lanes[static_cast<std::size_t>(l)].vehicles) {
+      RtVeh& v = veh[static_cast<std::size_t>(s)];
+      v.start_lane = v.lane;
+      const double r = dawdle_draw(v);
+      const double lm = lane_max(v, v.lane);
+      const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.v_plan, lm, kDt);
+      double vn = std::max({b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt), v.pass_min_mps});
+      if (!std::isnan(v.command)) {
+        vn = std::max(b.min_mps, std::min({v.command, v.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
+        v.command = std::numeric_limits<double>::quiet_NaN();
+      }
+      // SUMO snaps speeds below NUMERICAL_EPS_SPEED to a standstill (MSVehicle::executeMove).
+      v.v_next = vn < kNumericalEpsSpeed ? 0.0 : vn;
+    }
+  }
+
+  /// Lanes that gained vehicles last step join the active list, in netconvert order.
+  void join_active_lanes() {
+    if (lane_active.empty()) lane_active.assign(lanes.size(), 0);
+    if (joining_lanes.empty()) return;
+    std::sort(joining_lanes.begin(), joining_lanes.end(), [&](int a, int b) {
+      return lanes[static_cast<std::size_t>(a)].sumo_index < lanes[static_cast<std::size_t>(b)].sumo_index;
+    });
+    for (int l : joining_lanes) {
+      lane_active[static_cast<std::size_t>(l)] = 1;
+      active_lanes.push_back(l);
+    }
+    joining_lanes.clear();
+  }
+
+  void mark_joining(int l) {
+    if (lane_active.empty()) lane_active.assign(lanes.size(), 0);
+    char& a = lane_active[static_cast<std::size_t>(l)];
+    if (a != 0) return;
+    a = 2;
+    joining_lanes.push_back(l);
+  }
+
+  /// After the moves and arrivals: a lane none of whose own vehicles is left drops out (and
+  /// rejoins at the end if others entered it); empty lanes that received vehicles join.
+  void leave_active_lanes() {
+    std::size_t kept = 0;
+    for (int l : active_lanes) {
+      bool own = false;
+      for (int s : lanes[static_cast<std::size_t>(l)].vehicles) own = own || veh[static_cast<std::size_t>(s)].start_lane == l;
+      if (own) {
+        active_lanes[kept++] = l;
+        continue;
+      }
+      lane_active[static_cast<std::size_t>(l)] = 0;
+      if (!lanes[static_cast<std::size_t>(l)].vehicles.empty()) mark_joining(l);
+    }
+    active_lanes.resize(kept);
+    for (const MoveEntry& en : scratch_entries) mark_joining(en.lane);
   }
 
   void move_all(std::int64_t k) {
@@ -882,6 +952,7 @@ struct Simulation::Impl {
         v.inserted = true;
         v.depart_s = static_cast<double>(k);
         ln.vehicles.push_back(slot);
+        if (opt.rng == RngMode::sumo) mark_joining(lane);
         ++count.inserted;
         --pending_count;
         queue.pop_front();

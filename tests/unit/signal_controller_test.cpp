@@ -409,5 +409,32 @@ TEST(SumoActuatedController, CoordinatedSaturatedEndsAtLatestEnd) {
   EXPECT_EQ(ends[2], 160.0);
 }
 
+// A green that starts after its latest end in the cycle (cycle second 55 > 30) must end at the
+// next cycle's latest end, 35 s later, even though the cycle time wraps to 0 while it runs
+// (SUMO 1.15 ends it there; found in validation/scenarios/corridor-3-actuated.toml).
+TEST(SumoActuatedController, CoordinatedGreenStartedAfterLatestEndStopsAtNextCyclesLatestEnd) {
+  SignalSpec s = sumo_coordinated();
+  s.cycle_s = 60.0;
+  s.phases[0].earliest_end_s = -1.0;
+  s.phases[2] = fixed_phase("r", 22);
+  auto c = make_controller(s, one_loop_for(0, 3), 1.0);
+  Driver d(*c, 1);
+  d.loop_states = [](std::int64_t, std::vector<LoopState>& loops) {
+    loops[0].vehicles_on = 1;
+    loops[0].last_enter_s = 0.0;
+  };
+  const auto sw = d.run(170);
+  const auto starts = times_entering(sw, 0);
+  const auto ends = times_entering(sw, 1);
+  ASSERT_GE(starts.size(), 3u);
+  ASSERT_GE(ends.size(), 3u);
+  EXPECT_EQ(starts[0], 22.0);  // the starting red runs its full 22 s
+  EXPECT_EQ(ends[0], 40.0);    // cycle second 30
+  EXPECT_EQ(starts[1], 65.0);  // cycle second 55, after the latest end
+  EXPECT_EQ(ends[1], 100.0);   // the next cycle's second 30, not the maximum (105)
+  EXPECT_EQ(starts[2], 125.0);
+  EXPECT_EQ(ends[2], 160.0);
+}
+
 }  // namespace
 }  // namespace sasim::sim

@@ -117,7 +117,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, SumoReference,
                                            Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
                                            Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                                            Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"},
-                                           Case{"actuated_single", "run"}),
+                                           Case{"actuated_single", "run"}, Case{"yellow_commit", "onset"},
+                                           Case{"yellow_commit", "staggered"}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

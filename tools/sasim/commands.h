@@ -10,5 +10,8 @@ using Runner = std::function<int()>;
 
 Runner add_run_command(CLI::App& app);
 Runner add_study_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
+Runner add_validate_command(CLI::App& app);
+Runner add_import_command(CLI::App& app);
 
 }  // namespace sasim::cli

@@ -8,10 +8,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const sasim::cli::Runner run = sasim::cli::add_run_command(app);
   const sasim::cli::Runner study = sasim::cli::add_study_command(app);
+  const sasim::cli::Runner export_sumo = sasim::cli::add_export_command(app);
+  const sasim::cli::Runner validate = sasim::cli::add_validate_command(app);
+  const sasim::cli::Runner import_sumo = sasim::cli::add_import_command(app);
   CLI11_PARSE(app, argc, argv);
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("study")) return study();
+    if (app.got_subcommand("export-sumo")) return export_sumo();
+    if (app.got_subcommand("validate")) return validate();
+    if (app.got_subcommand("import-sumo")) return import_sumo();
   } catch (const std::exception& e) {
     std::cerr << "sasim: " << e.what() << '\n';
     return 1;

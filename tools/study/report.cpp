@@ -1,9 +1,11 @@
 // Study outputs: CSV tables, summary.json and report.md (the paper's tables beside ours), then
 // the figures drawn by tools/plot/plot_study.py.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -219,6 +221,219 @@ void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std
   os << "\n  ]\n}\n";
 }
 
+/// The complex-network layout: per intersection in the paper's numbering, the Table III
+/// accuracies beside ours, green-length errors of A and B, fuel savings by demand level, phase
+/// termination and POG.
+void write_intersections(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
+  const StudySpec& sp = r.spec;
+  const PaperReference& pr = sp.paper;
+  auto predictor = [&](const std::string& name) -> int {
+    for (std::size_t k = 0; k < sp.predictor_names.size(); ++k)
+      if (sp.predictor_names[k] == name) return static_cast<int>(k);
+    return -1;
+  };
+  auto accel_index = [&](AccelScenario a) -> int {
+    for (std::size_t k = 0; k < sp.acceleration.size(); ++k)
+      if (sp.acceleration[k] == a) return static_cast<int>(k);
+    return -1;
+  };
+  auto pen_index = [&](double p) -> int { return match(sp.penetration, p); };
+  auto cell_of = [&](int pen, int acc, int pred) -> int {
+    for (std::size_t c = 0; c < r.cells.size(); ++c)
+      if (r.cells[c].demand == 0 && static_cast<int>(r.cells[c].penetration) == pen && static_cast<int>(r.cells[c].accel) == acc &&
+          static_cast<int>(r.cells[c].predictor) == pred)
+        return static_cast<int>(c);
+    return -1;
+  };
+  auto served_index = [&](const std::string& id) -> int {
+    for (std::size_t s = 0; s < r.signals.size(); ++s)
+      if (r.signals[s] == id) return static_cast<int>(s);
+    return -1;
+  };
+  // Rows: the paper's intersections in order, then served signals the paper does not number.
+  struct Row {
+    std::string label, level;
+    int paper = -1, signal = -1;
+  };
+  std::vector<Row> rows;
+  for (std::size_t k = 0; k < pr.intersections.size(); ++k)
+    rows.push_back({std::to_string(k + 1), k < pr.demand_level.size() ? pr.demand_level[k] : "", static_cast<int>(k), served_index(pr.intersections[k])});
+  for (std::size_t s = 0; s < r.signals.size(); ++s)
+    if (std::find(pr.intersections.begin(), pr.intersections.end(), r.signals[s]) == pr.intersections.end())
+      rows.push_back({"–", "", -1, static_cast<int>(s)});
+  auto name = [&](const Row& row) { return row.signal >= 0 ? "`" + r.signals[static_cast<std::size_t>(row.signal)] + "`" : std::string("(not served)"); };
+  const int a_pred = predictor("A");
+
+  os << "## Per intersection (paper Table III layout)\n\nIntersections in the paper's numbering; *level* is the paper's row "
+        "colour (free, moderate, congested traffic). PASS accuracy with Algorithm A advising: *ours* is the paper's measure, "
+        "1 − mismatches / equipped crossings, mean ± 95 % CI over replications; *labels* the strict per-label accuracy.\n\n"
+        "| # | signal | level | acceleration |";
+  for (double p : pr.table3_penetration) os << " paper " << pct(p) << " | ours " << pct(p) << " | labels " << pct(p) << " |";
+  os << "\n|---|---|---|---|";
+  for (std::size_t i = 0; i < pr.table3_penetration.size(); ++i) os << "---|---|---|";
+  os << "\n";
+  std::vector<double> ours_all, paper_all;
+  std::map<std::string, std::vector<double>> ours_level, paper_level;
+  for (const Row& row : rows) {
+    for (std::size_t ai = 0; ai < pr.table3_acceleration.size(); ++ai) {
+      const int acc = accel_index(pr.table3_acceleration[ai]);
+      if (acc < 0) continue;
+      os << "| " << row.label << " | " << name(row) << " | " << (row.level.empty() ? "–" : row.level) << " | " << to_string(pr.table3_acceleration[ai]) << " |";
+      for (std::size_t pi = 0; pi < pr.table3_penetration.size(); ++pi) {
+        const int c = cell_of(pen_index(pr.table3_penetration[pi]), acc, a_pred);
+        const bool have_paper = row.paper >= 0 && static_cast<std::size_t>(row.paper) < pr.table3_pct.size();
+        const double paper = have_paper ? pr.table3_pct[static_cast<std::size_t>(row.paper)][ai][pi] : std::numeric_limits<double>::quiet_NaN();
+        os << ' ' << (have_paper ? fixed(paper, 1) : std::string("–")) << " |";
+        if (c < 0 || row.signal < 0) {
+          os << " – | – |";
+          continue;
+        }
+        const Agg& a = aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)];
+        os << ' ' << ci(a.mm_accuracy, 1) << " | " << ci(a.accuracy, 1) << " |";
+        if (have_paper && std::isfinite(a.mm_accuracy.mean)) {
+          ours_all.push_back(a.mm_accuracy.mean);
+          paper_all.push_back(paper);
+          ours_level[row.level].push_back(a.mm_accuracy.mean);
+          paper_level[row.level].push_back(paper);
+        }
+      }
+      os << "\n";
+    }
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double t = 0;
+    for (double x : v) t += x;
+    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : t / static_cast<double>(v.size());
+  };
+  auto worst = [](const std::vector<double>& v) { return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end()); };
+  os << "\nOver the paper's nine intersections and the cells above: ours worst " << num(worst(ours_all), 1) << " %, mean "
+     << num(mean(ours_all), 1) << " %; the paper worst " << num(worst(paper_all), 1) << " %, mean " << num(mean(paper_all), 1) << " %.";
+  for (const char* level : {"low", "medium", "high"})
+    if (ours_level.count(level))
+      os << " " << level << " demand: ours " << num(mean(ours_level[level]), 1) << " %, paper " << num(mean(paper_level[level]), 1) << " %.";
+  os << "\n\n";
+
+  // Green-length errors: MAE per acceleration scenario at the highest penetration, and histograms.
+  const int top = static_cast<int>(sp.penetration.size()) - 1;
+  os << "### Green-length error, Algorithm A against Algorithm B\n\nMean absolute error (s) of the predicted phase-0 green, "
+        "predicted minus actual, SAS " << pct(sp.penetration[static_cast<std::size_t>(top)]) << " with Algorithm A advising (B's "
+        "predictions are made alongside in the same runs).\n\n| # | signal |";
+  for (const AccelScenario a : sp.acceleration) os << " A " << to_string(a) << " | B η=0.8 | B η=0.1 |";
+  os << "\n|---|---|";
+  for (std::size_t i = 0; i < sp.acceleration.size(); ++i) os << "---|---|---|";
+  os << "\n";
+  for (const Row& row : rows) {
+    if (row.signal < 0) continue;
+    os << "| " << row.label << " | " << name(row) << " |";
+    for (std::size_t acc = 0; acc < sp.acceleration.size(); ++acc) {
+      const int c = cell_of(top, static_cast<int>(acc), a_pred);
+      if (c < 0) {
+        os << " – | – | – |";
+        continue;
+      }
+      const Agg& a = aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)];
+      os << ' ' << ci(a.mae_a, 2) << " | " << ci(a.mae_b08, 2) << " | " << ci(a.mae_b01, 2) << " |";
+    }
+    os << "\n";
+  }
+  const std::vector<double> edges{-10, -6, -3, 3, 6, 10};
+  os << "\nError histograms (share of greens, %, all acceleration scenarios pooled, same cells): bins of predicted minus "
+        "actual in s.\n\n| # | method | ≤ −10 | (−10, −6] | (−6, −3] | (−3, 3) | [3, 6) | [6, 10) | ≥ 10 | greens |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& row : rows) {
+    if (row.signal < 0) continue;
+    for (int method = 0; method < 3; ++method) {
+      std::vector<double> bins(edges.size() + 1, 0.0);
+      double n = 0;
+      for (std::size_t acc = 0; acc < sp.acceleration.size(); ++acc) {
+        const int c = cell_of(top, static_cast<int>(acc), a_pred);
+        if (c < 0) continue;
+        for (const TwinMeasures& m : r.measures[static_cast<std::size_t>(c)]) {
+          const SignalMeasures& sm = m.signals.at(static_cast<std::size_t>(row.signal));
+          const std::vector<double>& e = method == 0 ? sm.err_a_s : method == 1 ? sm.err_b08_s : sm.err_b01_s;
+          for (double x : e) {
+            if (!std::isfinite(x)) continue;
+            std::size_t b = 0;
+            while (b < edges.size() && (b < 3 ? x > edges[b] : x >= edges[b])) ++b;
+            bins[b] += 1;
+            n += 1;
+          }
+        }
+      }
+      os << "| " << row.label << " | " << (method == 0 ? "A" : method == 1 ? "B η=0.8" : "B η=0.1") << " |";
+      for (double b : bins) os << ' ' << (n > 0 ? fixed(100.0 * b / n, 1) : std::string("–")) << " |";
+      os << ' ' << fixed(n, 0) << " |\n";
+    }
+  }
+
+  // Fuel by demand level.
+  os << "\n### Fuel savings by demand level, Algorithm A against Algorithm B\n\nEquipped vehicles that crossed the "
+        "intersection and finished in both twins, whole-trip HBEFA3 fuel, saving 100 (1 − SAS twin / no-SAS twin) %, mean ± "
+        "95 % CI over replications and acceleration scenarios. Trips cross several intersections, so the columns of one "
+        "row share vehicles.\n\n| level | # | signal |";
+  std::vector<int> preds;
+  for (const char* n : {"A", "B0.8", "B0.1", "oracle"})
+    if (predictor(n) >= 0) preds.push_back(predictor(n));
+  std::vector<int> pens;
+  for (std::size_t p = 0; p < sp.penetration.size(); ++p)
+    if (sp.penetration[p] > 0) pens.push_back(static_cast<int>(p));
+  for (int p : pens)
+    for (int k : preds) os << ' ' << sp.predictor_names[static_cast<std::size_t>(k)] << ' ' << pct(sp.penetration[static_cast<std::size_t>(p)]) << " |";
+  os << "\n|---|---|---|";
+  for (std::size_t i = 0; i < pens.size() * preds.size(); ++i) os << "---|";
+  os << "\n";
+  auto saving = [&](int signal, int pen, int pred) {
+    std::vector<double> v;
+    for (std::size_t acc = 0; acc < sp.acceleration.size(); ++acc) {
+      const int c = cell_of(pen, static_cast<int>(acc), pred);
+      if (c < 0) continue;
+      for (const auto& rep : r.crossing_fuel_g[static_cast<std::size_t>(c)]) {
+        if (rep.empty()) continue;
+        const auto& f = rep[static_cast<std::size_t>(signal)];
+        v.push_back(TwinMeasures::saving_pct(f[0], f[1]));
+      }
+    }
+    return mean_ci(v);
+  };
+  for (const char* level : {"low", "medium", "high", ""}) {
+    for (const Row& row : rows) {
+      if (row.level != level || row.signal < 0) continue;
+      os << "| " << (row.level.empty() ? "–" : row.level) << " | " << row.label << " | " << name(row) << " |";
+      for (int p : pens)
+        for (int k : preds) os << ' ' << ci(saving(row.signal, p, k), 1) << " |";
+      os << "\n";
+    }
+  }
+  os << "\nPaper (Fig. comFuel): Algorithm A saves more than B on average, B with η = 0.1 much less, B with η = 0.8 "
+        "similar to A; up to 29 / 18 / 7 % at low / medium / high demand.\n";
+
+  // Termination and POG.
+  const int fixed_acc = accel_index(AccelScenario::fixed) >= 0 ? accel_index(AccelScenario::fixed) : 0;
+  os << "\n### Phase termination and percent on green\n\nPhase 0 (the predicted green) of each intersection, acceleration `"
+     << to_string(sp.acceleration[static_cast<std::size_t>(fixed_acc)]) << "`, Algorithm A: termination shares and mean green "
+        "without SAS; POG (share of undelayed stop-line arrivals inside the green, mean over cycles) by SAS penetration.\n\n"
+        "| # | signal | omit % | gap-out % | max-out % | mean green s |";
+  for (double p : sp.penetration) os << " POG " << pct(p) << " |";
+  os << "\n|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < sp.penetration.size(); ++i) os << "---|";
+  os << "\n";
+  for (const Row& row : rows) {
+    if (row.signal < 0) continue;
+    const int c0 = cell_of(0, fixed_acc, a_pred);
+    if (c0 < 0) continue;
+    const Agg& a = aggs[static_cast<std::size_t>(c0)][static_cast<std::size_t>(row.signal)];
+    os << "| " << row.label << " | " << name(row) << " | " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap_off, 1) << " | "
+       << fixed(100 * a.max_off, 1) << " | " << fixed(a.green_off, 1) << " |";
+    for (std::size_t p = 0; p < sp.penetration.size(); ++p) {
+      const int c = cell_of(static_cast<int>(p), fixed_acc, a_pred);
+      os << ' ' << (c < 0 ? std::string("–") : ci(aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)].pog, 1)) << " |";
+    }
+    os << "\n";
+  }
+  os << "\n";
+  if (!pr.note.empty()) os << pr.note << "\n\n";
+}
+
 void write_report(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs,
                   const std::vector<std::string>& figures) {
   const StudySpec& sp = r.spec;
@@ -229,7 +444,10 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   os << ".\n\nEvery figure is the mean over replications with the half-width of its 95 % confidence interval (Student t). "
         "Counts are per replication (one simulated "
      << (sp.duration_s > 0 ? fixed(sp.duration_s / 3600.0, 2) : fixed(r.network.run.duration_s / 3600.0, 2)) << " h).\n\n";
+  const bool per_intersection = !sp.paper.intersections.empty();
+  if (per_intersection) write_intersections(os, r, aggs);
   // Table II layout: mismatches.
+  if (!per_intersection) {
   os << "## Mismatches (paper Table II)\n\nA mismatch: the SAS twin crosses in a later cycle than the no-SAS twin. "
         "*cars*: equipped vehicles that crossed in both twins.\n\n";
   for (std::size_t a = 0; a < sp.acceleration.size(); ++a)
@@ -258,6 +476,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
       os << "\n";
     }
   if (!sp.paper.note.empty()) os << sp.paper.note << "\n\n";
+  }
   // Accuracy.
   os << "## PASS/WAIT accuracy\n\nTwo figures per served signal: *paper*, the paper's measure, 1 - mismatches / cars "
         "(no advised vehicle was held to a later cycle than without advice); *labels*, the strict one: PASS is correct when the "
@@ -291,6 +510,10 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   }
   os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % (medium), "
         "8–13.2 % (high).\n";
+  // The per-cell tables of every signal; with the per-intersection layout they are in cells.csv.
+  if (per_intersection) {
+    os << "\nPer-cell green-length errors, termination shares and POG of every signal are in `cells.csv`.\n";
+  } else {
   // Green errors.
   os << "\n## Green-length prediction error\n\nMean absolute error, predicted minus actual green, over completed actuated "
         "greens of the SAS twin (errors under 3 s are what the paper calls insignificant).\n\n| demand | SAS % | acceleration | "
@@ -319,6 +542,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
          << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | "
          << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " |\n";
     }
+  }
   }
   if (!figures.empty()) {
     os << "\n## Figures\n\n";

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <unordered_map>
 #include <toml++/toml.h>
 
 #include "sim/io/scenario_file.h"
@@ -40,24 +41,48 @@ std::vector<double> numbers(const std::string& file, const toml::table& t, const
   return out;
 }
 
-std::vector<std::vector<double>> matrix(const std::string& file, const toml::table& t, const char* key) {
+std::vector<std::vector<double>> matrix_of(const std::string& file, const toml::node* n, const std::string& field) {
   std::vector<std::vector<double>> out;
-  const toml::node* n = t.get(key);
   if (!n) return out;
   const toml::array* a = n->as_array();
-  if (!a) fail(file, n, std::string("paper.") + key, "expected an array of rows");
+  if (!a) fail(file, n, field, "expected an array of rows");
   for (const toml::node& row : *a) {
     const toml::array* r = row.as_array();
-    if (!r) fail(file, &row, std::string("paper.") + key, "expected a row (array of numbers)");
+    if (!r) fail(file, &row, field, "expected a row (array of numbers)");
     std::vector<double> v;
     for (const toml::node& e : *r) {
       auto x = e.value<double>();
-      if (!x) fail(file, &e, std::string("paper.") + key, "expected a number");
+      if (!x) fail(file, &e, field, "expected a number");
       v.push_back(*x);
     }
     out.push_back(v);
   }
   return out;
+}
+
+std::vector<std::vector<double>> matrix(const std::string& file, const toml::table& t, const char* key) {
+  return matrix_of(file, t.get(key), std::string("paper.") + key);
+}
+
+std::vector<std::string> strings(const std::string& file, const toml::table& t, const char* key, const std::string& path) {
+  std::vector<std::string> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(file, n, path + "." + key, "expected an array of strings");
+  for (const toml::node& e : *a) {
+    auto v = e.value<std::string>();
+    if (!v) fail(file, &e, path + "." + key, "expected a string");
+    out.push_back(*v);
+  }
+  return out;
+}
+
+AccelScenario accel_scenario(const std::string& file, const toml::node* at, const std::string& v) {
+  if (v == "fixed") return AccelScenario::fixed;
+  if (v == "random_known") return AccelScenario::random_known;
+  if (v == "random_unknown") return AccelScenario::random_unknown;
+  fail(file, at, "acceleration", "must be fixed, random_known or random_unknown; got '" + v + "'");
 }
 
 void only(const std::string& file, const toml::table& t, const std::string& path, std::initializer_list<const char*> known) {
@@ -221,13 +246,34 @@ StudySpec load_study(const fs::path& file) {
     if (!problems.empty()) fail(f, p, "sas", problems.front());
   }
   if (const toml::table* p = root["paper"].as_table()) {
-    only(f, *p, "paper", {"demand_per_s", "penetration", "cars", "mismatches", "accuracy_pct", "note"});
+    only(f, *p, "paper", {"demand_per_s", "penetration", "cars", "mismatches", "accuracy_pct", "note", "intersections", "demand_level",
+                          "table3_penetration", "table3_acceleration", "table3_pct"});
     s.paper.demand_per_s = numbers(f, *p, "demand_per_s", "paper");
     s.paper.penetration = numbers(f, *p, "penetration", "paper");
     s.paper.cars = matrix(f, *p, "cars");
     s.paper.mismatches = matrix(f, *p, "mismatches");
     s.paper.accuracy_pct = matrix(f, *p, "accuracy_pct");
     if (const toml::node* n = p->get("note")) s.paper.note = n->value_or(std::string());
+    s.paper.intersections = strings(f, *p, "intersections", "paper");
+    s.paper.demand_level = strings(f, *p, "demand_level", "paper");
+    for (const std::string& d : s.paper.demand_level)
+      if (d != "low" && d != "medium" && d != "high") fail(f, p->get("demand_level"), "paper.demand_level", "must be low, medium or high; got '" + d + "'");
+    if (!s.paper.demand_level.empty() && s.paper.demand_level.size() != s.paper.intersections.size())
+      fail(f, p->get("demand_level"), "paper.demand_level", "needs one level per intersection");
+    s.paper.table3_penetration = numbers(f, *p, "table3_penetration", "paper");
+    for (const std::string& a : strings(f, *p, "table3_acceleration", "paper")) s.paper.table3_acceleration.push_back(accel_scenario(f, p->get("table3_acceleration"), a));
+    if (const toml::node* n = p->get("table3_pct")) {
+      const toml::array* a = n->as_array();
+      if (!a) fail(f, n, "paper.table3_pct", "expected one array of rows per intersection");
+      for (const toml::node& m : *a) s.paper.table3_pct.push_back(matrix_of(f, &m, "paper.table3_pct"));
+      if (s.paper.table3_pct.size() != s.paper.intersections.size())
+        fail(f, n, "paper.table3_pct", "needs one block per intersection (" + std::to_string(s.paper.intersections.size()) + ")");
+      for (const auto& block : s.paper.table3_pct) {
+        if (block.size() != s.paper.table3_acceleration.size()) fail(f, n, "paper.table3_pct", "needs one row per table3_acceleration");
+        for (const auto& row : block)
+          if (row.size() != s.paper.table3_penetration.size()) fail(f, n, "paper.table3_pct", "needs one value per table3_penetration");
+      }
+    }
   }
   return s;
 }
@@ -275,6 +321,31 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
       for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
         for (std::size_t k = 0; k < spec.predictors.size(); ++k) res.cells.push_back({d, p, a, k});
   res.measures.assign(res.cells.size(), std::vector<TwinMeasures>(spec.replications));
+  res.crossing_fuel_g.assign(res.cells.size(), std::vector<std::vector<std::array<double, 2>>>(spec.replications));
+  // Served-signal index of each scenario signal (-1: not served), for the crossing records.
+  std::vector<int> served_of(res.network.signals.size(), -1);
+  for (std::size_t i = 0; i < res.network.signals.size(); ++i)
+    for (std::size_t k = 0; k < res.signals.size(); ++k)
+      if (res.network.signals[i].id == res.signals[k]) served_of[i] = static_cast<int>(k);
+  auto crossing_fuel = [&](const RunRecord& on, const RunRecord& off) {
+    std::vector<std::array<double, 2>> out(res.signals.size(), {0.0, 0.0});
+    std::unordered_map<std::uint64_t, const sim::TripRecord*> off_trip;
+    for (const sim::TripRecord& t : off.trips) off_trip[t.key] = &t;
+    for (const sim::TripRecord& t : on.trips) {
+      if (!t.equipped || t.arrival_s < 0) continue;
+      auto it = off_trip.find(t.key);
+      if (it == off_trip.end() || it->second->arrival_s < 0) continue;
+      std::vector<bool> seen(res.signals.size(), false);
+      for (const sim::SignalCrossing& x : t.crossings) {
+        const int k = x.signal >= 0 && static_cast<std::size_t>(x.signal) < served_of.size() ? served_of[static_cast<std::size_t>(x.signal)] : -1;
+        if (k < 0 || seen[static_cast<std::size_t>(k)]) continue;
+        seen[static_cast<std::size_t>(k)] = true;
+        out[static_cast<std::size_t>(k)][0] += t.fuel_mg / 1000.0;
+        out[static_cast<std::size_t>(k)][1] += it->second->fuel_mg / 1000.0;
+      }
+    }
+    return out;
+  };
   const std::vector<double> prior = prior_greens(spec, res.network, run);
 
   // A work item is one (demand, acceleration, replication): its no-SAS twin is shared by every
@@ -319,9 +390,11 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
           // Without equipped vehicles the advised twin is the no-SAS twin itself.
           if (on_cfg.penetration == 0) {
             res.measures[c][it.rep] = compare(sc, off, off, res.signals);
+            res.crossing_fuel_g[c][it.rep] = crossing_fuel(off, off);
           } else {
             const RunRecord on = run(sc, on_cfg, true, oracle);
             res.measures[c][it.rep] = compare(sc, on, off, res.signals);
+            res.crossing_fuel_g[c][it.rep] = crossing_fuel(on, off);
           }
         }
       } catch (...) {

@@ -2,6 +2,7 @@
 // Monte-Carlo studies: a grid of demand x penetration x acceleration scenario x predictor, each
 // cell run as twin pairs over R replications, in parallel, with results independent of the
 // number of worker threads.
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -21,6 +22,14 @@ struct PaperReference {
   std::vector<std::vector<double>> mismatches;      ///< Table II
   std::vector<std::vector<double>> accuracy_pct;    ///< Table III style, if given
   std::string note;
+  /// Per-intersection layout (the paper's Table III, complex network): the paper's
+  /// intersection k + 1 is served signal `intersections[k]`, of demand level `demand_level[k]`
+  /// (low, medium or high: the row colour in the paper).
+  std::vector<std::string> intersections;
+  std::vector<std::string> demand_level;
+  std::vector<double> table3_penetration;          ///< columns of table3_pct
+  std::vector<AccelScenario> table3_acceleration;  ///< rows of each intersection in table3_pct
+  std::vector<std::vector<std::vector<double>>> table3_pct;  ///< [intersection][acceleration][penetration]
 };
 
 struct StudySpec {
@@ -58,6 +67,9 @@ struct StudyResult {
   std::vector<Cell> cells;
   /// measures[cell][replication]
   std::vector<std::vector<TwinMeasures>> measures;
+  /// Fuel in g of the equipped vehicles that crossed each served signal and finished in both
+  /// twins, whole trips: crossing_fuel_g[cell][replication][signal] = {SAS twin, no-SAS twin}.
+  std::vector<std::vector<std::vector<std::array<double, 2>>>> crossing_fuel_g;
   double wall_s = 0.0;
   unsigned jobs = 1;
 };

@@ -1,0 +1,660 @@
+#include "sumo_host.h"
+
+#include <libsumo/libsumo.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <pugixml.hpp>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "sim/io/sumo_export.h"
+#include "sim/rng.h"
+#include "sim/signal.h"
+#include "sim/time_gap_rule.h"
+
+namespace sasim::validation {
+
+std::optional<std::uint64_t> vehicle_key(const sim::Scenario& sc, const std::string& sumo_id) {
+  for (std::size_t i = 0; i < sc.vehicles.size(); ++i)
+    if (sc.vehicles[i].id == sumo_id) return (sim::kExplicitVehicleFlow << 40) | i;
+  const std::size_t dot = sumo_id.rfind('.');
+  if (dot == std::string::npos || dot + 1 == sumo_id.size()) return std::nullopt;
+  const std::string flow = sumo_id.substr(0, dot);
+  std::uint64_t index = 0;
+  for (std::size_t i = dot + 1; i < sumo_id.size(); ++i) {
+    if (sumo_id[i] < '0' || sumo_id[i] > '9') return std::nullopt;
+    index = index * 10 + static_cast<std::uint64_t>(sumo_id[i] - '0');
+  }
+  for (std::size_t f = 0; f < sc.flows.size(); ++f)
+    if (sc.flows[f].id == flow) return (static_cast<std::uint64_t>(f) << 40) | index;
+  return std::nullopt;
+}
+
+VehicleTraits vehicle_traits(const sim::RunOptions& ro, const sim::VehicleTypeSpec& type, std::uint64_t key) {
+  // The same streams and the same arithmetic as the native simulator's vehicle creation.
+  VehicleTraits t;
+  const sim::AccelSpec& acc = ro.accel_override.min_mps2 <= ro.accel_override.max_mps2 ? ro.accel_override : type.accel;
+  if (acc.is_fixed()) {
+    t.accel_mps2 = acc.min_mps2;
+  } else {
+    const double u = sim::keyed_uniform({ro.seed, ro.replication, key, sim::Purpose::accel}, 0);
+    t.accel_mps2 = acc.min_mps2 + u * (acc.max_mps2 - acc.min_mps2);
+  }
+  t.equipped = ro.equipped_share > 0.0 &&
+               sim::keyed_uniform({ro.seed, ro.replication, key, sim::Purpose::equipped}, 0) < ro.equipped_share;
+  return t;
+}
+
+std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication) {
+  // SUMO takes a non-negative int; a mixed value keeps nearby replications' streams unrelated.
+  return static_cast<std::uint32_t>(sim::mix64(sim::mix64(seed ^ 0x53554d4fULL) ^ replication) & 0x7fffffffULL);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using study::Served;
+
+/// SUMO and netconvert look up their schemas and data under SUMO_HOME; Debian installs them here.
+void ensure_sumo_home() {
+  if (!std::getenv("SUMO_HOME") && fs::exists("/usr/share/sumo")) ::setenv("SUMO_HOME", "/usr/share/sumo", 0);
+}
+
+/// A folder of the caller's, or a temporary one removed with this object.
+class WorkDir {
+ public:
+  explicit WorkDir(const fs::path& chosen) : path_(chosen), owned_(chosen.empty()) {
+    if (owned_) {
+      std::string tmpl = (fs::temp_directory_path() / "sasim_sumo_XXXXXX").string();
+      if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a temporary folder");
+      path_ = tmpl;
+    }
+    fs::create_directories(path_);
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    if (owned_) fs::remove_all(path_, ec);
+  }
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+  bool owned_;
+};
+
+/// A vehicle SUMO has inserted and not yet arrived.
+struct Live {
+  std::string id;
+  std::uint64_t key = 0;
+  VehicleTraits traits;
+  double decel_mps2 = 4.5;
+  std::vector<std::string> route;
+  int route_index = 0;
+  int lane_index = 0;
+  double pos_m = 0.0;
+  double speed_mps = 0.0;
+  std::size_t trip = 0;  ///< index into the trip records
+  // where the vehicle was when the last step began
+  std::size_t start_link = 0;
+  int start_lane = 0;
+  double start_pos_m = 0.0;
+};
+
+/// One run of a scenario in SUMO, stepped by the host.
+class SumoRun {
+ public:
+  SumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
+          const SumoHostOptions& options)
+      : sc_(sc), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
+    ensure_sumo_home();
+    for (const sim::SignalSpec& s : sc_.signals)
+      if (s.kind == sim::ControllerKind::sumo_actuated)
+        throw std::invalid_argument("signal " + s.id + ": the SUMO host runs sasim's time-gap and fixed-time controllers; "
+                                    "a SUMO-actuated signal is SUMO's own logic and needs no host");
+    {
+      // Served signals and their detector indices exactly as the native host finds them.
+      sim::RunOptions probe_options = ro_;
+      probe_options.duration_s = 1;
+      const sim::Simulation probe(sc_, probe_options);
+      served_ = study::discover(sc_, probe);
+    }
+    layer_.emplace(study::advisory_setups(served_, cfg_, oracle), cfg_.predictor, cfg_.sas);
+    arrivals_.resize(served_.size());
+    for (std::size_t i = 0; i < served_.size(); ++i) {
+      signal_to_served_[served_[i].signal] = i;
+      for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
+        counter_[served_[i].counters[a]] = {i, static_cast<int>(a)};
+        if (a < served_[i].stop_bars.size() && served_[i].stop_bars[a] >= 0)
+          stop_bar_[served_[i].stop_bars[a]] = {i, static_cast<int>(a)};
+      }
+    }
+    build_controllers();
+    const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
+    steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));
+    export_inputs(duration);
+    for (std::size_t t = 0; t < sc_.vehicle_types.size(); ++t) type_index_[sc_.vehicle_types[t].id] = t;
+    for (std::size_t c = 0; c < sc_.connections.size(); ++c) {
+      const sim::ConnectionSpec& cs = sc_.connections[c];
+      conn_by_lane_[cs.from_link + "_" + std::to_string(cs.from_lane) + ">" + cs.to_link] = c;
+      conn_by_link_.emplace(cs.from_link + ">" + cs.to_link, c);  // the first movement between two links
+    }
+    for (std::size_t l = 0; l < sc_.links.size(); ++l) {
+      link_length_[sc_.links[l].id] = sc_.links[l].length_m;
+      link_index_[sc_.links[l].id] = l;
+    }
+  }
+
+  study::RunRecord run(SumoRunStats* stats) {
+    const auto t0 = std::chrono::steady_clock::now();
+    load();
+    for (std::int64_t k = 0; k < steps_; ++k) step(k);
+    for (auto& c : controllers_) c->finish(static_cast<double>(steps_));
+    libsumo::Simulation::close();
+    loaded_ = false;
+    study::RunRecord r = record();
+    stats_.steps = steps_;
+    stats_.commanded_vehicles = static_cast<std::int64_t>(ever_commanded_.size());
+    stats_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stats) *stats = stats_;
+    return r;
+  }
+
+  ~SumoRun() {
+    if (loaded_) {
+      try {
+        libsumo::Simulation::close();
+      } catch (...) {
+      }
+    }
+  }
+
+ private:
+  void build_controllers() {
+    std::unordered_map<std::string, int> det_index;
+    for (std::size_t d = 0; d < sc_.detectors.size(); ++d) det_index[sc_.detectors[d].id] = static_cast<int>(d);
+    std::unordered_map<std::string, const sim::LinkSpec*> links;
+    for (const sim::LinkSpec& l : sc_.links) links[l.id] = &l;
+    for (const sim::SignalSpec& s : sc_.signals) {
+      sim::ControllerWiring w;
+      w.phase_detectors.resize(s.phases.size());
+      if (s.kind == sim::ControllerKind::time_gap)
+        for (std::size_t p = 0; p < s.phases.size(); ++p)
+          for (const std::string& a : s.phases[p].actuators) w.phase_detectors[p].push_back(det_index.at(a));
+      // T_a-i = ceil(D / SL), D the loop's distance to the stop line, SL its link's limit.
+      for (const sim::DetectorSpec& d : sc_.detectors) {
+        const sim::LinkSpec& l = *links.at(d.link);
+        w.detector_tai_s.push_back(sim::ceil_to_step_s((l.length_m - d.pos_m) / l.speed_limit_mps));
+      }
+      controllers_.push_back(sim::make_controller(s, w, 1.0));
+    }
+    loops_.assign(sc_.detectors.size(), sim::LoopState{});
+    on_loop_.assign(sc_.detectors.size(), {});
+  }
+
+  /// SUMO's inputs from sasim's exporter: the network without internal links, a placeholder
+  /// program per signal with sasim's link indices, loops at sasim's detector positions and the
+  /// flows with one route distribution each, so SUMO names vehicles "<flow>.<n>" as sasim does.
+  void export_inputs(double duration_s) {
+    sim::io::SumoExportOptions eo;
+    eo.base = "host";
+    eo.seed = sumo_seed(cfg_.seed, cfg_.replication);
+    eo.duration_s = duration_s;
+    eo.tls_outputs = false;  // the controller's own records are the green times
+    eo.loop_period_s = std::max(1.0, duration_s);
+    eo.time_to_teleport_s = -1.0;  // sasim never teleports a waiting vehicle
+    eo.collision_action = options_.collision_action;
+    const sim::io::SumoExport e = sim::io::export_sumo(sc_, eo);
+    sim::io::write_sumo_export(e, work_.path(), true);
+    sumo_config_ = work_.path() / e.sumo_config;
+    trip_file_ = work_.path() / e.tripinfo_file;
+  }
+
+  void load() {
+    std::error_code ec;
+    fs::remove(trip_file_, ec);
+    libsumo::Simulation::load({"-c", sumo_config_.string(), "--xml-validation", "never", "--no-warnings", "true",
+                               "--duration-log.disable", "true"});
+    loaded_ = true;
+    // SUMO's link order for each signal, so the controller's state string can be permuted.
+    sumo_link_.assign(sc_.signals.size(), {});
+    for (std::size_t s = 0; s < sc_.signals.size(); ++s) {
+      const std::string& id = sc_.signals[s].id;
+      const std::size_t width = sc_.signals[s].phases.front().state.size();
+      std::vector<int>& perm = sumo_link_[s];
+      perm.assign(width, -1);
+      const auto links = libsumo::TrafficLight::getControlledLinks(id);
+      for (const sim::ConnectionSpec& c : sc_.connections) {
+        if (c.signal != id) continue;
+        const std::string from = c.from_link + "_" + std::to_string(c.from_lane);
+        const std::string to = c.to_link + "_" + std::to_string(c.to_lane);
+        for (std::size_t j = 0; j < links.size(); ++j)
+          for (const libsumo::TraCILink& l : links[j])
+            if (l.fromLane == from && l.toLane == to) perm[static_cast<std::size_t>(c.signal_index)] = static_cast<int>(j);
+      }
+      if (links.size() != width || std::find(perm.begin(), perm.end(), -1) != perm.end())
+        throw std::runtime_error("signal " + id + ": SUMO's controlled links do not match the scenario's movements");
+    }
+    sumo_state_.assign(sc_.signals.size(), std::string());
+  }
+
+  void step(std::int64_t k) {
+    const double now = static_cast<double>(k);
+    // 1. Controllers decide from what the loops saw up to the end of the previous step.
+    const sim::DetectorInput in{loops_, events_};
+    for (std::size_t s = 0; s < controllers_.size(); ++s) {
+      controllers_[s]->begin_step(k, in);
+      const std::string& st = controllers_[s]->state();
+      std::string sumo(st.size(), 'r');
+      for (std::size_t i = 0; i < st.size(); ++i) sumo[static_cast<std::size_t>(sumo_link_[s][i])] = st[i];
+      if (sumo != sumo_state_[s]) {
+        libsumo::TrafficLight::setRedYellowGreenState(sc_.signals[s].id, sumo);
+        sumo_state_[s] = sumo;
+      }
+      stats_.state_mismatches += libsumo::TrafficLight::getRedYellowGreenState(sc_.signals[s].id) != sumo;
+    }
+    // 2. The advisory sees the signals as switched, then advises (as the native before_plan).
+    for (std::size_t i = 0; i < served_.size(); ++i) {
+      const sim::SignalController& c = *controllers_[static_cast<std::size_t>(served_[i].signal)];
+      layer_->observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now);
+    }
+    if (advise_) advise(now);
+    // 3. SUMO moves every vehicle through step k.
+    vehicle_steps_ += static_cast<std::int64_t>(live_.size());
+    libsumo::Simulation::step();
+    if (libsumo::Simulation::getTime() != now + 1.0)
+      throw std::runtime_error("SUMO's clock is at " + std::to_string(libsumo::Simulation::getTime()) + " after step " +
+                               std::to_string(k));
+    stats_.collisions += libsumo::Simulation::getCollidingVehiclesNumber();
+    stats_.teleports += libsumo::Simulation::getStartingTeleportNumber();
+    stats_.emergency_stops += libsumo::Simulation::getEmergencyStoppingVehiclesNumber();
+    // 4. Read the movement back: arrivals, positions and crossings, insertions, detectors.
+    for (const std::string& id : libsumo::Simulation::getArrivedIDList()) arrive(id, k);
+    for (auto& [id, v] : live_) observe(v, k);
+    for (const std::string& id : libsumo::Simulation::getDepartedIDList()) depart(id);
+    read_detectors(k);
+    after_step();
+  }
+
+  /// Speed commands for equipped vehicles heading for a served signal (the native host's
+  /// before_plan, with libsumo's next-signal query in place of the simulator's).
+  void advise(double now) {
+    approaching_.clear();
+    handles_.clear();
+    // In the native host's order (lanes in scenario order, front first), so that the advisory
+    // sees the same sequence of calls on both hosts.
+    struct Order {
+      std::size_t link;
+      int lane;
+      double pos_m;
+      const Live* v;
+    };
+    std::vector<Order> order;
+    for (const auto& [key, id] : equipped_live_) {
+      const Live& v = live_.at(id);
+      order.push_back({link_index_.at(v.route[static_cast<std::size_t>(v.route_index)]), v.lane_index, v.pos_m, &v});
+    }
+    std::sort(order.begin(), order.end(), [](const Order& a, const Order& b) {
+      if (a.link != b.link) return a.link < b.link;
+      if (a.lane != b.lane) return a.lane < b.lane;
+      return a.pos_m > b.pos_m;
+    });
+    for (const Order& o : order) {
+      const Live& v = *o.v;
+      const std::uint64_t key = v.key;
+      const std::string& id = v.id;
+      const auto next = libsumo::Vehicle::getNextTLS(id);
+      int sig = -1;
+      double dist = std::numeric_limits<double>::infinity();
+      if (!next.empty() && next.front().dist <= study::kAdviceHorizon_m) {
+        sig = signal_index(next.front().id);
+        dist = next.front().dist;
+      }
+      auto it = signal_to_served_.find(sig);
+      auto h = heading_.find(key);
+      const bool serving = it != signal_to_served_.end();
+      if (h != heading_.end() && (!serving || h->second != it->second)) {
+        layer_->crossed(key, h->second);
+        heading_.erase(h);
+      }
+      if (!serving) continue;
+      heading_[key] = it->second;
+      layer_->report_driven(key, v.speed_mps);
+      sas::ApproachingVehicle av;
+      av.key = key;
+      av.handle = static_cast<int>(handles_.size());
+      av.signal = it->second;
+      av.distance_to_stopline_m = dist;
+      av.speed_mps = v.speed_mps;
+      av.speed_limit_mps = libsumo::Vehicle::getAllowedSpeed(id);
+      av.accel_mps2 = v.traits.accel_mps2;
+      av.decel_mps2 = v.decel_mps2;
+      handles_.push_back(id);
+      approaching_.push_back(av);
+    }
+    std::set<std::string> commanded;
+    for (const sas::SpeedCommand& cmd : layer_->advise(now, approaching_)) {
+      const std::string& id = handles_.at(static_cast<std::size_t>(cmd.handle));
+      // Speed mode 31 (SUMO's default) keeps the command within safe speed, acceleration and
+      // deceleration, as the native host's command does; the command holds until released.
+      libsumo::Vehicle::setSpeed(id, std::max(0.0, cmd.speed_mps));
+      commanded.insert(id);
+      ever_commanded_.insert(id);
+      ++stats_.commands;
+    }
+    for (const std::string& id : commanded_)
+      if (!commanded.count(id) && live_.count(id)) {
+        libsumo::Vehicle::setSpeed(id, -1);
+        ++stats_.releases;
+      }
+    commanded_ = std::move(commanded);
+  }
+
+  int signal_index(const std::string& tls) const {
+    for (std::size_t s = 0; s < sc_.signals.size(); ++s)
+      if (sc_.signals[s].id == tls) return static_cast<int>(s);
+    return -1;
+  }
+
+  void depart(const std::string& id) {
+    const auto key = vehicle_key(sc_, id);
+    if (!key) throw std::runtime_error("SUMO inserted vehicle '" + id + "', which the scenario does not define");
+    const std::uint64_t flow = *key >> 40;
+    const std::string& type =
+        flow == sim::kExplicitVehicleFlow ? sc_.vehicles[*key & ((std::uint64_t{1} << 40) - 1)].type : sc_.flows[flow].type;
+    const sim::VehicleTypeSpec& ty = sc_.vehicle_types[type_index_.at(type)];
+    Live v;
+    v.id = id;
+    v.key = *key;
+    v.traits = vehicle_traits(ro_, ty, *key);
+    v.decel_mps2 = ty.krauss.decel_mps2;
+    // Inserted at the end of this step, the vehicle first moves in the next one: an
+    // acceleration set now governs its whole trip, as sasim's drawn value does.
+    if (v.traits.accel_mps2 != ty.krauss.accel_mps2) libsumo::Vehicle::setAccel(id, v.traits.accel_mps2);
+    v.route = libsumo::Vehicle::getRoute(id);
+    v.route_index = libsumo::Vehicle::getRouteIndex(id);
+    v.lane_index = libsumo::Vehicle::getLaneIndex(id);
+    v.pos_m = libsumo::Vehicle::getLanePosition(id);
+    v.speed_mps = libsumo::Vehicle::getSpeed(id);
+    sim::TripRecord t;
+    t.id = id;
+    t.key = *key;
+    t.type = type;
+    t.equipped = v.traits.equipped;
+    t.accel_mps2 = v.traits.accel_mps2;
+    v.trip = trips_.size();
+    trips_.push_back(std::move(t));
+    if (v.traits.equipped) equipped_live_[*key] = id;
+    live_[id] = std::move(v);
+    ++stats_.inserted;
+  }
+
+  void arrive(const std::string& id, std::int64_t k) {
+    auto it = live_.find(id);
+    if (it == live_.end()) return;
+    Live& v = it->second;
+    // A vehicle may reach the end of its route in the step it crosses its last junction.
+    cross(v, static_cast<int>(v.route.size()) - 1, v.speed_mps, k);
+    equipped_live_.erase(v.key);
+    live_.erase(it);
+    ++stats_.arrived;
+  }
+
+  void observe(Live& v, std::int64_t k) {
+    v.start_link = link_index_.at(v.route[static_cast<std::size_t>(v.route_index)]);
+    v.start_lane = v.lane_index;
+    v.start_pos_m = v.pos_m;
+    const int ri = libsumo::Vehicle::getRouteIndex(v.id);
+    const double speed = libsumo::Vehicle::getSpeed(v.id);
+    if (ri > v.route_index) cross(v, ri, speed, k);
+    v.route_index = ri;
+    v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
+    v.pos_m = libsumo::Vehicle::getLanePosition(v.id);
+    v.speed_mps = speed;
+  }
+
+  /// The scenario movement from `from` (lane `lane`, or any lane when it is not known) to `to`.
+  std::optional<std::size_t> connection(const std::string& from, int lane, const std::string& to) const {
+    if (lane >= 0)
+      if (auto c = conn_by_lane_.find(from + "_" + std::to_string(lane) + ">" + to); c != conn_by_lane_.end()) return c->second;
+    if (auto c = conn_by_link_.find(from + ">" + to); c != conn_by_link_.end()) return c->second;
+    return std::nullopt;
+  }
+
+  /// Records the signalised stop lines between v's last route position and route index `to`,
+  /// timed as the native simulator times them: k + (distance to the line) / (new speed).
+  void cross(Live& v, int to, double speed, std::int64_t k) {
+    double seen = link_length_.at(v.route[static_cast<std::size_t>(v.route_index)]) - v.pos_m;
+    for (int r = v.route_index; r < to; ++r) {
+      const std::string& from = v.route[static_cast<std::size_t>(r)];
+      const std::string& next = v.route[static_cast<std::size_t>(r + 1)];
+      if (const auto c = connection(from, r == v.route_index ? v.lane_index : -1, next)) {
+        const sim::ConnectionSpec& cs = sc_.connections[*c];
+        if (!cs.signal.empty()) {
+          const int s = signal_index(cs.signal);
+          const sim::SignalController& ctl = *controllers_[static_cast<std::size_t>(s)];
+          sim::SignalCrossing x;
+          x.signal = s;
+          x.time_s = static_cast<double>(k) + std::min(1.0, std::max(0.0, speed > 0 ? seen / speed : 1.0));
+          x.cycle = ctl.cycle_index();
+          x.phase = ctl.phase();
+          x.state = ctl.link_state(cs.signal_index);
+          stats_.red_crossings += sim::is_red(x.state);
+          ++stats_.crossings;
+          trips_[v.trip].crossings.push_back(x);
+        }
+      }
+      seen += link_length_.at(next);
+    }
+  }
+
+  /// Loop entries and exits of movement step k from SUMO's per-step vehicle data, whose times
+  /// are already sasim's (step label k plus the fraction of the step, checked against the
+  /// vehicles' positions); a vehicle standing on a loop is reported again each step and is
+  /// passed on once. Events are listed in the order the native simulator detects them (entries
+  /// by the vehicle's lane at the step's start in scenario order, front vehicle first; then
+  /// exits by loop, in order of entry), so that equal times keep the native host's order.
+  void read_detectors(std::int64_t k) {
+    struct Entry {
+      std::size_t link;
+      int lane;
+      double pos_m;
+      double det_pos_m;
+      sim::LoopEvent e;
+    };
+    struct Exit {
+      std::size_t det;
+      std::uint64_t seq;
+      sim::LoopEvent e;
+    };
+    std::vector<Entry> entries;
+    std::vector<Exit> exits;
+    for (std::size_t d = 0; d < sc_.detectors.size(); ++d) {
+      auto& on = on_loop_[d];
+      for (const libsumo::TraCIVehicleData& vd : libsumo::InductionLoop::getVehicleData(sc_.detectors[d].id)) {
+        auto v = live_.find(vd.id);
+        const auto key = vehicle_key(sc_, vd.id);
+        if (!key) continue;
+        const double speed = v != live_.end() ? v->second.speed_mps : 0.0;
+        if (vd.entryTime >= 0 && !on.count(vd.id)) {
+          on[vd.id] = ++entry_seq_;
+          const Live* lv = v != live_.end() ? &v->second : nullptr;
+          entries.push_back({lv ? lv->start_link : 0, lv ? lv->start_lane : 0, lv ? lv->start_pos_m : 0.0, sc_.detectors[d].pos_m,
+                             {static_cast<int>(d), *key, vd.entryTime, speed, true}});
+        }
+        if (vd.leaveTime >= 0 && on.count(vd.id)) {
+          exits.push_back({d, on[vd.id], {static_cast<int>(d), *key, vd.leaveTime, speed, false}});
+          on.erase(vd.id);
+        }
+      }
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      if (a.link != b.link) return a.link < b.link;
+      if (a.lane != b.lane) return a.lane < b.lane;
+      if (a.pos_m != b.pos_m) return a.pos_m > b.pos_m;
+      return a.det_pos_m < b.det_pos_m;
+    });
+    std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.det != b.det ? a.det < b.det : a.seq < b.seq; });
+    events_.clear();
+    for (const Entry& x : entries) events_.push_back(x.e);
+    for (const Exit& x : exits) events_.push_back(x.e);
+    std::stable_sort(events_.begin(), events_.end(), [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
+    for (const sim::LoopEvent& e : events_) {
+      if (e.time_s < static_cast<double>(k) - 1e-9 || e.time_s > static_cast<double>(k) + 1.0 + 1e-9)
+        throw std::runtime_error("detector event at " + std::to_string(e.time_s) + " outside movement step " + std::to_string(k));
+      sim::LoopState& ls = loops_[static_cast<std::size_t>(e.detector)];
+      if (e.entered) {
+        ++ls.vehicles_on;
+        ls.last_enter_s = e.time_s;
+      } else {
+        --ls.vehicles_on;
+        ls.last_leave_s = e.time_s;
+      }
+    }
+  }
+
+  /// Counter and stop-bar events to the advisory (the native host's after_step).
+  void after_step() {
+    for (const sim::LoopEvent& e : events_) {
+      if (!e.entered) continue;
+      auto b = stop_bar_.find(e.detector);
+      if (b != stop_bar_.end()) layer_->on_stop_line(b->second.first, b->second.second);
+    }
+    for (const sim::LoopEvent& e : events_) {
+      if (!e.entered) continue;
+      auto c = counter_.find(e.detector);
+      if (c == counter_.end()) continue;
+      const auto id = key_to_live(e.vehicle);
+      if (!id) continue;
+      const Live& v = live_.at(*id);
+      const auto [i, approach] = c->second;
+      layer_->on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, study::assumed_accel_mps2(cfg_, v.traits.accel_mps2),
+                         advise_ && v.traits.equipped);
+      arrivals_[i].push_back(study::projected_arrival_s(served_[i], approach, e.time_s));
+      ++stats_.counter_events;
+    }
+  }
+
+  std::optional<std::string> key_to_live(std::uint64_t key) const {
+    const std::uint64_t flow = key >> 40, index = key & ((std::uint64_t{1} << 40) - 1);
+    const std::string id =
+        flow == sim::kExplicitVehicleFlow ? sc_.vehicles[index].id : sc_.flows[flow].id + "." + std::to_string(index);
+    if (!live_.count(id)) return std::nullopt;
+    return id;
+  }
+
+  /// The run's record: trips from SUMO's tripinfo (fuel, times, waiting) joined with the
+  /// host's crossings and draws, greens from the controllers, labels from the advisory.
+  study::RunRecord record() {
+    pugi::xml_document doc;
+    if (!doc.load_file(trip_file_.c_str())) throw std::runtime_error("cannot read SUMO's tripinfo " + trip_file_.string());
+    std::unordered_map<std::string, std::size_t> by_id;
+    for (std::size_t i = 0; i < trips_.size(); ++i) by_id[trips_[i].id] = i;
+    for (const pugi::xml_node ti : doc.child("tripinfos").children("tripinfo")) {
+      auto it = by_id.find(ti.attribute("id").value());
+      if (it == by_id.end()) continue;
+      sim::TripRecord& t = trips_[it->second];
+      t.depart_s = ti.attribute("depart").as_double();
+      t.depart_delay_s = ti.attribute("departDelay").as_double();
+      const double arrival = ti.attribute("arrival").as_double(-1.0);
+      t.arrival_s = arrival >= 0 ? arrival : -1.0;
+      t.travel_time_s = arrival >= 0 ? ti.attribute("duration").as_double() : 0.0;
+      t.route_length_m = ti.attribute("routeLength").as_double();
+      t.waiting_time_s = ti.attribute("waitingTime").as_double();
+      t.waiting_count = ti.attribute("waitingCount").as_int();
+      t.time_loss_s = ti.attribute("timeLoss").as_double();
+      t.speed_factor = ti.attribute("speedFactor").as_double(1.0);
+      t.fuel_mg = ti.child("emissions").attribute("fuel_abs").as_double();
+    }
+    study::RunRecord r;
+    r.trips = trips_;
+    for (std::size_t i = 0; i < served_.size(); ++i)
+      for (const sim::GreenRecord& g : controllers_[static_cast<std::size_t>(served_[i].signal)]->greens()) {
+        if (g.phase != served_[i].actuated_phase) continue;
+        r.greens.push_back(g);
+        r.greens_signal.push_back(i);
+      }
+    r.labels = layer_->final_labels();
+    r.advised = layer_->advised();
+    r.predictions = layer_->greens();
+    r.arrivals_s = arrivals_;
+    r.replans = layer_->total_replans();
+    r.vehicle_steps = vehicle_steps_;
+    return r;
+  }
+
+  const sim::Scenario& sc_;
+  study::TwinConfig cfg_;
+  sim::RunOptions ro_;
+  bool advise_;
+  SumoHostOptions options_;
+  WorkDir work_;
+  fs::path sumo_config_, trip_file_;
+  bool loaded_ = false;
+  std::int64_t steps_ = 0;
+
+  std::vector<Served> served_;
+  std::optional<sas::CorridorAdvisory> layer_;
+  std::map<int, std::size_t> signal_to_served_;
+  std::map<int, std::pair<std::size_t, int>> counter_, stop_bar_;
+  std::map<std::uint64_t, std::size_t> heading_;
+  std::vector<sas::ApproachingVehicle> approaching_;
+  std::vector<std::string> handles_;
+  std::vector<std::vector<double>> arrivals_;
+
+  std::vector<std::unique_ptr<sim::SignalController>> controllers_;
+  std::vector<std::vector<int>> sumo_link_;  ///< per signal: SUMO link index of each sasim movement
+  std::vector<std::string> sumo_state_;
+  std::vector<sim::LoopState> loops_;
+  std::vector<std::map<std::string, std::uint64_t>> on_loop_;  ///< per loop: vehicles on it, by entry sequence
+  std::uint64_t entry_seq_ = 0;
+  std::vector<sim::LoopEvent> events_;
+
+  std::unordered_map<std::string, std::size_t> type_index_, conn_by_lane_, conn_by_link_;
+  std::unordered_map<std::string, double> link_length_;
+  std::unordered_map<std::string, std::size_t> link_index_;
+  std::map<std::string, Live> live_;
+  std::map<std::uint64_t, std::string> equipped_live_;
+  std::set<std::string> commanded_, ever_commanded_;
+  std::vector<sim::TripRecord> trips_;
+  SumoRunStats stats_;
+  std::int64_t vehicle_steps_ = 0;  ///< vehicles moved, summed over steps (as the native counter)
+};
+
+}  // namespace
+
+study::RunRecord run_once_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise,
+                               const std::vector<double>& oracle_green_s, const SumoHostOptions& options, SumoRunStats* stats) {
+  SumoRun run(sc, cfg, advise, oracle_green_s, options);
+  return run.run(stats);
+}
+
+study::TwinMeasures run_twin_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg, const SumoHostOptions& options,
+                                  study::RunRecord* sas_on, study::RunRecord* sas_off, SumoRunStats* stats_on,
+                                  SumoRunStats* stats_off) {
+  const std::vector<std::string> names = study::served_signals(sc);
+  study::TwinConfig off_cfg = cfg;
+  off_cfg.penetration = 0.0;  // as in the studies: without advice the equipped flag changes nothing
+  // Each twin in a folder of its own when the caller keeps the files.
+  SumoHostOptions off_options = options, on_options = options;
+  if (!options.work_dir.empty()) {
+    off_options.work_dir = options.work_dir / "no-sas";
+    on_options.work_dir = options.work_dir / "sas";
+  }
+  const study::RunRecord off = run_once_sumo(sc, off_cfg, false, {}, off_options, stats_off);
+  const study::RunRecord on = run_once_sumo(sc, cfg, true, study::pack_greens(off, names.size()), on_options, stats_on);
+  study::TwinMeasures m = study::compare(sc, on, off, names);
+  if (sas_on) *sas_on = on;
+  if (sas_off) *sas_off = off;
+  return m;
+}
+
+}  // namespace sasim::validation
