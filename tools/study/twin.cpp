@@ -1,5 +1,7 @@
 #include "twin.h"
 
+#include "advisory_driver.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -137,96 +139,44 @@ double assumed_accel_mps2(const TwinConfig& cfg, double true_mps2) {
 
 namespace {
 
+/// The native host: sasim's simulator feeding the shared advisory driver.
 class NativeHook final : public sim::StepHook {
  public:
   NativeHook(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle)
-      : served_(std::move(served)), cfg_(cfg), advise_(advise), layer_(advisory_setups(served_, cfg, oracle), cfg.predictor, cfg.sas) {
-    arrivals_.resize(served_.size());
-    for (std::size_t i = 0; i < served_.size(); ++i) {
-      signal_to_served_[served_[i].signal] = i;
-      for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
-        counter_[served_[i].counters[a]] = {i, static_cast<int>(a)};
-        if (served_[i].stop_bars[a] >= 0) stop_bar_[served_[i].stop_bars[a]] = {i, static_cast<int>(a)};
-        actuator_[served_[i].actuators[a]] = {i, static_cast<int>(a)};
-      }
-    }
-  }
+      : driver_(std::move(served), cfg, advise, oracle) {}
 
   void before_plan(sim::Simulation& sim) override {
     const double now = static_cast<double>(sim.next_step());
-    for (std::size_t i = 0; i < served_.size(); ++i) {
-      const sim::SignalController& c = sim.signal(served_[i].signal);
-      layer_.observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now);
-    }
-    if (!advise_) return;
-    approaching_.clear();
+    driver_.observe(now, [&](int s) -> const sim::SignalController& { return sim.signal(s); });
+    if (!driver_.advising()) return;
+    equipped_.clear();
     for (const sim::VehicleView& v : sim.vehicles()) {
       if (!v.equipped) continue;
       const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
-      auto it = signal_to_served_.find(sig);
-      auto h = heading_.find(v.key);
-      const bool serving = it != signal_to_served_.end();
-      if (h != heading_.end() && (!serving || h->second != it->second)) {
-        layer_.crossed(v.key, h->second);
-        heading_.erase(h);
-      }
-      if (!serving) continue;
-      heading_[v.key] = it->second;
-      layer_.report_driven(v.key, v.speed_mps);
-      sas::ApproachingVehicle av;
-      av.key = v.key;
-      av.handle = v.slot;
-      av.signal = it->second;
-      av.distance_to_stopline_m = dist;
-      av.speed_mps = v.speed_mps;
-      av.speed_limit_mps = v.lane_max_mps;
-      av.accel_mps2 = v.accel_mps2;
-      av.decel_mps2 = v.decel_mps2;
-      approaching_.push_back(av);
+      equipped_.push_back({v.key, v.slot, sig, dist, v.speed_mps, v.lane_max_mps, v.accel_mps2, v.decel_mps2});
     }
-    for (const sas::SpeedCommand& cmd : layer_.advise(now, approaching_)) sim.command_speed(cmd.handle, cmd.speed_mps);
+    for (const sas::SpeedCommand& cmd : driver_.advise(now, equipped_)) sim.command_speed(cmd.handle, cmd.speed_mps);
   }
 
   void after_step(sim::Simulation& sim) override {
-    for (const sim::LoopEvent& e : sim.last_events()) {
-      if (!e.entered) continue;
-      auto b = stop_bar_.find(e.detector);
-      if (b != stop_bar_.end()) layer_.on_stop_line(b->second.first, b->second.second);
-      auto a = actuator_.find(e.detector);
-      if (a != actuator_.end()) layer_.on_actuator(a->second.first, a->second.second, e.vehicle, e.time_s);
-    }
-    bool any = false;
-    for (const sim::LoopEvent& e : sim.last_events()) any = any || (e.entered && counter_.count(e.detector));
-    if (!any) return;
-    std::unordered_map<std::uint64_t, sim::VehicleView> by_key;
-    for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = v;
-    for (const sim::LoopEvent& e : sim.last_events()) {
-      if (!e.entered) continue;
-      auto c = counter_.find(e.detector);
-      if (c == counter_.end()) continue;
-      auto v = by_key.find(e.vehicle);
-      if (v == by_key.end()) continue;
-      const auto [i, approach] = c->second;
-      const double accel = assumed_accel_mps2(cfg_, v->second.accel_mps2);
-      layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, accel, advise_ && v->second.equipped);
-      arrivals_[i].push_back(projected_arrival_s(served_[i], approach, e.time_s));
-    }
+    const std::span<const sim::LoopEvent> events = sim.last_events();
+    std::unordered_map<std::uint64_t, VehicleTraits> by_key;
+    if (driver_.needs_traits(events))
+      for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = {v.equipped, v.accel_mps2};
+    driver_.on_events(events, [&](std::uint64_t key) -> std::optional<VehicleTraits> {
+      auto it = by_key.find(key);
+      if (it == by_key.end()) return std::nullopt;
+      return it->second;
+    });
   }
 
-  const sas::CorridorAdvisory& layer() const { return layer_; }
-  const std::vector<Served>& served() const { return served_; }
-  const std::vector<std::vector<double>>& arrivals() const { return arrivals_; }
+  const sas::CorridorAdvisory& layer() const { return driver_.layer(); }
+  const std::vector<Served>& served() const { return driver_.served(); }
+  const std::vector<std::vector<double>>& arrivals() const { return driver_.arrivals(); }
 
  private:
-  std::vector<Served> served_;
-  TwinConfig cfg_;
-  bool advise_;
-  sas::CorridorAdvisory layer_;
-  std::map<int, std::size_t> signal_to_served_;
-  std::map<int, std::pair<std::size_t, int>> counter_, stop_bar_, actuator_;
-  std::map<std::uint64_t, std::size_t> heading_;
-  std::vector<sas::ApproachingVehicle> approaching_;
-  std::vector<std::vector<double>> arrivals_;
+  AdvisoryDriver driver_;
+  std::vector<EquippedVehicle> equipped_;
 };
 
 }  // namespace

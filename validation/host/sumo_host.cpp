@@ -18,6 +18,7 @@
 #include "sim/rng.h"
 #include "sim/signal.h"
 #include "sim/time_gap_rule.h"
+#include "advisory_driver.h"
 
 namespace sasim::validation {
 
@@ -125,18 +126,9 @@ class SumoRun {
       sim::RunOptions probe_options = ro_;
       probe_options.duration_s = 1;
       const sim::Simulation probe(sc_, probe_options);
-      served_ = study::discover(sc_, probe);
+      driver_.emplace(study::discover(sc_, probe), cfg_, advise_, oracle);
     }
-    layer_.emplace(study::advisory_setups(served_, cfg_, oracle), cfg_.predictor, cfg_.sas);
-    arrivals_.resize(served_.size());
-    for (std::size_t i = 0; i < served_.size(); ++i) {
-      signal_to_served_[served_[i].signal] = i;
-      for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
-        counter_[served_[i].counters[a]] = {i, static_cast<int>(a)};
-        if (a < served_[i].stop_bars.size() && served_[i].stop_bars[a] >= 0)
-          stop_bar_[served_[i].stop_bars[a]] = {i, static_cast<int>(a)};
-      }
-    }
+    for (const study::Served& sv : driver_->served()) is_counter_.insert(sv.counters.begin(), sv.counters.end());
     build_controllers();
     const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
     steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));
@@ -262,10 +254,7 @@ class SumoRun {
       stats_.state_mismatches += libsumo::TrafficLight::getRedYellowGreenState(sc_.signals[s].id) != sumo;
     }
     // 2. The advisory sees the signals as switched, then advises (as the native before_plan).
-    for (std::size_t i = 0; i < served_.size(); ++i) {
-      const sim::SignalController& c = *controllers_[static_cast<std::size_t>(served_[i].signal)];
-      layer_->observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now);
-    }
+    driver_->observe(now, [&](int s) -> const sim::SignalController& { return *controllers_[static_cast<std::size_t>(s)]; });
     if (advise_) advise(now);
     // 3. SUMO moves every vehicle through step k.
     vehicle_steps_ += static_cast<std::int64_t>(live_.size());
@@ -287,7 +276,7 @@ class SumoRun {
   /// Speed commands for equipped vehicles heading for a served signal (the native host's
   /// before_plan, with libsumo's next-signal query in place of the simulator's).
   void advise(double now) {
-    approaching_.clear();
+    equipped_.clear();
     handles_.clear();
     // In the native host's order (lanes in scenario order, front first), so that the advisory
     // sees the same sequence of calls on both hosts.
@@ -309,39 +298,23 @@ class SumoRun {
     });
     for (const Order& o : order) {
       const Live& v = *o.v;
-      const std::uint64_t key = v.key;
-      const std::string& id = v.id;
-      const auto next = libsumo::Vehicle::getNextTLS(id);
-      int sig = -1;
-      double dist = std::numeric_limits<double>::infinity();
+      const auto next = libsumo::Vehicle::getNextTLS(v.id);
+      study::EquippedVehicle ev;
+      ev.key = v.key;
+      ev.handle = static_cast<int>(handles_.size());
       if (!next.empty() && next.front().dist <= study::kAdviceHorizon_m) {
-        sig = signal_index(next.front().id);
-        dist = next.front().dist;
+        ev.next_signal = signal_index(next.front().id);
+        ev.distance_m = next.front().dist;
       }
-      auto it = signal_to_served_.find(sig);
-      auto h = heading_.find(key);
-      const bool serving = it != signal_to_served_.end();
-      if (h != heading_.end() && (!serving || h->second != it->second)) {
-        layer_->crossed(key, h->second);
-        heading_.erase(h);
-      }
-      if (!serving) continue;
-      heading_[key] = it->second;
-      layer_->report_driven(key, v.speed_mps);
-      sas::ApproachingVehicle av;
-      av.key = key;
-      av.handle = static_cast<int>(handles_.size());
-      av.signal = it->second;
-      av.distance_to_stopline_m = dist;
-      av.speed_mps = v.speed_mps;
-      av.speed_limit_mps = libsumo::Vehicle::getAllowedSpeed(id);
-      av.accel_mps2 = v.traits.accel_mps2;
-      av.decel_mps2 = v.decel_mps2;
-      handles_.push_back(id);
-      approaching_.push_back(av);
+      ev.speed_mps = v.speed_mps;
+      ev.limit_mps = libsumo::Vehicle::getAllowedSpeed(v.id);
+      ev.accel_mps2 = v.traits.accel_mps2;
+      ev.decel_mps2 = v.decel_mps2;
+      handles_.push_back(v.id);
+      equipped_.push_back(ev);
     }
     std::set<std::string> commanded;
-    for (const sas::SpeedCommand& cmd : layer_->advise(now, approaching_)) {
+    for (const sas::SpeedCommand& cmd : driver_->advise(now, equipped_)) {
       const std::string& id = handles_.at(static_cast<std::size_t>(cmd.handle));
       // Speed mode 31 (SUMO's default) keeps the command within safe speed, acceleration and
       // deceleration, as the native host's command does; the command holds until released.
@@ -521,26 +494,15 @@ class SumoRun {
     }
   }
 
-  /// Counter and stop-bar events to the advisory (the native host's after_step).
+  /// Detector events to the advisory, through the driver both hosts share.
   void after_step() {
-    for (const sim::LoopEvent& e : events_) {
-      if (!e.entered) continue;
-      auto b = stop_bar_.find(e.detector);
-      if (b != stop_bar_.end()) layer_->on_stop_line(b->second.first, b->second.second);
-    }
-    for (const sim::LoopEvent& e : events_) {
-      if (!e.entered) continue;
-      auto c = counter_.find(e.detector);
-      if (c == counter_.end()) continue;
-      const auto id = key_to_live(e.vehicle);
-      if (!id) continue;
+    driver_->on_events(events_, [&](std::uint64_t key) -> std::optional<study::VehicleTraits> {
+      const auto id = key_to_live(key);
+      if (!id) return std::nullopt;
       const Live& v = live_.at(*id);
-      const auto [i, approach] = c->second;
-      layer_->on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, study::assumed_accel_mps2(cfg_, v.traits.accel_mps2),
-                         advise_ && v.traits.equipped);
-      arrivals_[i].push_back(study::projected_arrival_s(served_[i], approach, e.time_s));
-      ++stats_.counter_events;
-    }
+      return study::VehicleTraits{v.traits.equipped, v.traits.accel_mps2};
+    });
+    for (const sim::LoopEvent& e : events_) stats_.counter_events += e.entered && is_counter_.count(e.detector);
   }
 
   std::optional<std::string> key_to_live(std::uint64_t key) const {
@@ -576,17 +538,18 @@ class SumoRun {
     }
     study::RunRecord r;
     r.trips = trips_;
-    for (std::size_t i = 0; i < served_.size(); ++i)
-      for (const sim::GreenRecord& g : controllers_[static_cast<std::size_t>(served_[i].signal)]->greens()) {
-        if (g.phase != served_[i].actuated_phase) continue;
+    const std::vector<Served>& served = driver_->served();
+    for (std::size_t i = 0; i < served.size(); ++i)
+      for (const sim::GreenRecord& g : controllers_[static_cast<std::size_t>(served[i].signal)]->greens()) {
+        if (g.phase != served[i].actuated_phase) continue;
         r.greens.push_back(g);
         r.greens_signal.push_back(i);
       }
-    r.labels = layer_->final_labels();
-    r.advised = layer_->advised();
-    r.predictions = layer_->greens();
-    r.arrivals_s = arrivals_;
-    r.replans = layer_->total_replans();
+    r.labels = driver_->layer().final_labels();
+    r.advised = driver_->layer().advised();
+    r.predictions = driver_->layer().greens();
+    r.arrivals_s = driver_->arrivals();
+    r.replans = driver_->layer().total_replans();
     r.vehicle_steps = vehicle_steps_;
     return r;
   }
@@ -601,14 +564,10 @@ class SumoRun {
   bool loaded_ = false;
   std::int64_t steps_ = 0;
 
-  std::vector<Served> served_;
-  std::optional<sas::CorridorAdvisory> layer_;
-  std::map<int, std::size_t> signal_to_served_;
-  std::map<int, std::pair<std::size_t, int>> counter_, stop_bar_;
-  std::map<std::uint64_t, std::size_t> heading_;
-  std::vector<sas::ApproachingVehicle> approaching_;
+  std::optional<study::AdvisoryDriver> driver_;
+  std::set<int> is_counter_;
+  std::vector<study::EquippedVehicle> equipped_;
   std::vector<std::string> handles_;
-  std::vector<std::vector<double>> arrivals_;
 
   std::vector<std::unique_ptr<sim::SignalController>> controllers_;
   std::vector<std::vector<int>> sumo_link_;  ///< per signal: SUMO link index of each sasim movement

@@ -1,0 +1,89 @@
+#include "advisory_driver.h"
+
+namespace sasim::study {
+
+AdvisoryDriver::AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise,
+                               const std::vector<double>& packed_oracle)
+    : served_(std::move(served)),
+      cfg_(cfg),
+      advise_(advise),
+      layer_(advisory_setups(served_, cfg, packed_oracle), cfg.predictor, cfg.sas) {
+  arrivals_.resize(served_.size());
+  for (std::size_t i = 0; i < served_.size(); ++i) {
+    signal_to_served_[served_[i].signal] = i;
+    for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
+      const std::pair<std::size_t, int> at{i, static_cast<int>(a)};
+      counter_[served_[i].counters[a]] = at;
+      if (served_[i].stop_bars[a] >= 0) stop_bar_[served_[i].stop_bars[a]] = at;
+      actuator_[served_[i].actuators[a]] = at;
+    }
+  }
+}
+
+void AdvisoryDriver::observe(double now_s, const std::function<const sim::SignalController&(int)>& signal) {
+  for (std::size_t i = 0; i < served_.size(); ++i) {
+    const sim::SignalController& c = signal(served_[i].signal);
+    layer_.observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now_s);
+  }
+}
+
+std::vector<sas::SpeedCommand> AdvisoryDriver::advise(double now_s, std::span<const EquippedVehicle> vehicles) {
+  if (!advise_) return {};
+  approaching_.clear();
+  for (const EquippedVehicle& v : vehicles) {
+    auto it = signal_to_served_.find(v.next_signal);
+    auto h = heading_.find(v.key);
+    const bool serving = it != signal_to_served_.end();
+    // The next signal changed: the vehicle has crossed the one it was advised for.
+    if (h != heading_.end() && (!serving || h->second != it->second)) {
+      layer_.crossed(v.key, h->second);
+      heading_.erase(h);
+    }
+    if (!serving) continue;
+    heading_[v.key] = it->second;
+    // Its speed now is the one it drove in the last step.
+    layer_.report_driven(v.key, v.speed_mps);
+    sas::ApproachingVehicle av;
+    av.key = v.key;
+    av.handle = v.handle;
+    av.signal = it->second;
+    av.distance_to_stopline_m = v.distance_m;
+    av.speed_mps = v.speed_mps;
+    av.speed_limit_mps = v.limit_mps;
+    av.accel_mps2 = v.accel_mps2;
+    av.decel_mps2 = v.decel_mps2;
+    approaching_.push_back(av);
+  }
+  return layer_.advise(now_s, approaching_);
+}
+
+bool AdvisoryDriver::needs_traits(std::span<const sim::LoopEvent> events) const {
+  for (const sim::LoopEvent& e : events)
+    if (e.entered && counter_.count(e.detector)) return true;
+  return false;
+}
+
+void AdvisoryDriver::on_events(std::span<const sim::LoopEvent> events,
+                               const std::function<std::optional<VehicleTraits>(std::uint64_t)>& traits) {
+  for (const sim::LoopEvent& e : events) {
+    if (!e.entered) continue;
+    if (auto b = stop_bar_.find(e.detector); b != stop_bar_.end()) layer_.on_stop_line(b->second.first, b->second.second);
+    if (auto a = actuator_.find(e.detector); a != actuator_.end())
+      layer_.on_actuator(a->second.first, a->second.second, e.vehicle, e.time_s);
+  }
+  for (const sim::LoopEvent& e : events) {
+    if (!e.entered) continue;
+    auto c = counter_.find(e.detector);
+    if (c == counter_.end()) continue;
+    const std::optional<VehicleTraits> v = traits(e.vehicle);
+    if (!v) continue;
+    const auto [i, approach] = c->second;
+    // Every vehicle counts for the predictor (the infrastructure sees them all); only equipped
+    // ones get advice.
+    layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, assumed_accel_mps2(cfg_, v->accel_mps2),
+                      advise_ && v->equipped);
+    arrivals_[i].push_back(projected_arrival_s(served_[i], approach, e.time_s));
+  }
+}
+
+}  // namespace sasim::study
