@@ -17,7 +17,8 @@ option(SASIM_WERROR "Treat warnings as errors" OFF)
 
 # Floating-point results must not depend on whether the compiler fuses a*b+c:
 # the bit-exact comparison with SUMO and the byte-identical outputs rely on it.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# sqrt and floor stay correctly rounded without errno; the flag only lets the compiler inline them.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 if(SASIM_WERROR)
   add_compile_options(-Werror)
 endif()
