@@ -55,19 +55,34 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
   // Counter records live for one cycle only (paper, Sec. II-A).
   stored_.clear();
   queue_tail_s_.assign(spec_.approaches.size(), -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < queued.size() && i < spec_.approaches.size(); ++i) {
+  for (std::size_t i = 0; i < queued.size() && i < spec_.approaches.size() && options_.queue_model == QueueModel::fifo; ++i) {
     // The n-th queued vehicle leaves the stop line about startup + n * headway into the green,
-    // T_a-i after passing the actuator.
-    if (queued[i] > 0)
-      queue_tail_s_[i] = options_.startup_lost_s + queued[i] * options_.discharge_headway_s -
-                         actuator_to_stopline_s(spec_.approaches[i]);
+    // T_a-i after passing the actuator. Those still upstream of it then actuate: they enter the
+    // chain as vehicles of their own (never labelled, the predictor has no record of them).
+    const ApproachSpec& ap = spec_.approaches[i];
+    const double tai = actuator_to_stopline_s(ap);
+    for (int j = 1; j <= queued[i]; ++j) {
+      Stored q;
+      q.vehicle = std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i * 100000 + static_cast<std::size_t>(j));
+      q.approach = ap.approach;
+      q.t_est_s = q.t_free_s = options_.startup_lost_s + j * options_.discharge_headway_s - tai;
+      q.counter_s = -std::numeric_limits<double>::infinity();
+      q.tai_s = tai;
+      q.queued = true;
+      stored_.push_back(q);
+    }
+    if (queued[i] > 0) queue_tail_s_[i] = stored_.back().t_est_s;
   }
+  std::stable_sort(stored_.begin(), stored_.end(), [](const Stored& x, const Stored& y) {
+    return x.t_est_s != y.t_est_s ? x.t_est_s < y.t_est_s : x.vehicle < y.vehicle;
+  });
   cycle_ = cycle;
   green_start_s_ = time_s;
   in_green_ = true;
   const sim::ChainOutcome empty = sim::replay_time_gap_chain({}, spec_.gap);
   green_estimate_s_ = empty.green_s;
   predicted_termination_ = empty.termination;
+  if (!stored_.empty()) relabel(0, time_s);
 }
 
 void AlgorithmA::on_green_end(double /*time_s*/) { in_green_ = false; }
@@ -138,7 +153,7 @@ void AlgorithmA::apply_queue() {
     const int key = spec_.approaches[ai].approach;
     std::vector<Stored*> mine;
     for (Stored& x : stored_)
-      if (x.approach == key) mine.push_back(&x);
+      if (x.approach == key && !x.queued) mine.push_back(&x);
     // First in, first out: the order of counter crossings is the order at the actuator.
     std::stable_sort(mine.begin(), mine.end(), [](const Stored* x, const Stored* y) {
       return x->counter_s != y->counter_s ? x->counter_s < y->counter_s : x->vehicle < y->vehicle;
@@ -195,6 +210,7 @@ void AlgorithmA::relabel(std::uint64_t subject, double now_s) {
   predicted_termination_ = termination;
   for (std::size_t k = 0; k < stored_.size(); ++k) {
     Stored& s = stored_[k];
+    if (s.queued) continue;
     const bool is_subject = s.vehicle == subject;
     if (!is_subject) {
       if (!options_.relabel_stored) continue;
@@ -208,14 +224,14 @@ void AlgorithmA::relabel(std::uint64_t subject, double now_s) {
 
 std::optional<Label> AlgorithmA::label(std::uint64_t vehicle) const {
   for (const Stored& s : stored_) {
-    if (s.vehicle == vehicle) return s.label;
+    if (s.vehicle == vehicle && !s.queued) return s.label;
   }
   return std::nullopt;
 }
 
 std::optional<double> AlgorithmA::t_est_s(std::uint64_t vehicle) const {
   for (const Stored& s : stored_) {
-    if (s.vehicle == vehicle) return s.t_est_s;
+    if (s.vehicle == vehicle && !s.queued) return s.t_est_s;
   }
   return std::nullopt;
 }

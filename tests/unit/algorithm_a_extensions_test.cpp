@@ -56,17 +56,26 @@ TEST(AlgorithmAQueue, AQueueAtGreenStartDelaysTheFirstCountedVehicle) {
   EXPECT_DOUBLE_EQ(*paper.t_est_s(1), 12.0);
 }
 
-TEST(AlgorithmAQueue, TheQueueTurnsAPassIntoAWait) {
+TEST(AlgorithmAQueue, TheQueueActuatesAndTurnsAPassIntoAWait) {
   AlgorithmAOptions o;
   o.queue_model = QueueModel::fifo;
   AlgorithmA queued(phase(), o), paper(phase());
-  queued.on_green_start(kGreenStart, 1, {20, 0});
+  // 25 vehicles stood in the red queue: the j-th passes the actuator at 2 + 2 j - 6 s, so those
+  // from j = 19 on (34, 36, ..., 44 s) form a chain that holds the green to its maximum.
+  queued.on_green_start(kGreenStart, 1, {25, 0});
   paper.on_green_start(kGreenStart, 1);
-  // Free flow says 30 s at the actuator (below T_th: PASS); behind 20 queued vehicles it is 38 s.
+  EXPECT_EQ(queued.green_estimate_s(), 48.0);
+  EXPECT_EQ(queued.predicted_termination(), sim::Termination::max_out);
+  EXPECT_EQ(paper.green_estimate_s(), 39.0);
+  // Free flow says 30 s at the actuator (below T_th: PASS); behind the queue it is 48 s, past
+  // the last actuation that counts (48 - 6 = 42 s): WAIT.
   queued.on_counter(at_limit(1, 20.0));
   paper.on_counter(at_limit(1, 20.0));
   EXPECT_EQ(paper.label(1), Label::pass);
   EXPECT_EQ(queued.label(1), Label::wait);
+  EXPECT_DOUBLE_EQ(*queued.t_est_s(1), 48.0);
+  // The queue's own vehicles are not labelled and not in the history.
+  for (const LabelRecord& r : queued.history()) EXPECT_EQ(r.vehicle, 1u);
 }
 
 TEST(AlgorithmACalibration, LearnsTheMedianRatioOfPassVehicles) {

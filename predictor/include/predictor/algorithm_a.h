@@ -142,6 +142,7 @@ class AlgorithmA {
     double tai_s = 0;
     std::optional<Label> label;
     double green_estimate_s = 0;
+    bool queued = false;  ///< a vehicle of the red queue (fifo): actuates, but is not labelled
   };
 
   const ApproachSpec& approach_spec(int approach) const;
