@@ -44,6 +44,7 @@ struct RtLane {
   std::vector<int> vehicles;  // slots, front first
   int partial = -1;           // vehicle whose back still covers this lane's end
   std::vector<int> detectors; // sorted by position
+  int claims = 0;             // vehicles that chose this lane ahead of reaching it
   int sumo_rng = 0;
   int sumo_index = 0;  // position in netconvert's lane order
 };
@@ -62,6 +63,9 @@ struct RtVeh {
   std::int64_t index_in_flow = 0;
   std::vector<int> route;      // links
   std::vector<int> lanes;      // chosen lane per route index, -1 undecided
+  // Per route index: lanes (by index within the link, as bits) from which some sequence of
+  // connections follows the rest of the route; 0 when none does (then any connected lane).
+  std::vector<std::uint64_t> usable;
   int ri = 0;
   int lane = -1;
   double pos_m = 0.0;
@@ -245,12 +249,18 @@ struct Simulation::Impl {
         place_sumo_detectors(static_cast<int>(s), w);
       }
     }
+    for (DetectorInfo& d : det_info) {
+      if (d.signal < 0) continue;
+      d.to_stop_line_m = lane_start_to_line_m(d.lane, d.signal, 0) - d.pos_m;
+    }
     for (auto& w : wiring) {
       w.detector_tai_s.assign(det_info.size(), 0.0);
       for (std::size_t d = 0; d < det_info.size(); ++d) {
         const RtLane& ln = lanes[det_info[d].lane];
-        // T_a-i = ceil(D / SL) with D the loop's distance to the stop line.
-        w.detector_tai_s[d] = std::ceil((ln.length_m - det_info[d].pos_m) / ln.speed_mps - 1e-9);
+        // T_a-i = ceil(D / SL) with D the loop's distance to the stop line, also across links
+        // when the loop sits upstream of a short approach.
+        const double dist = std::isfinite(det_info[d].to_stop_line_m) ? det_info[d].to_stop_line_m : ln.length_m - det_info[d].pos_m;
+        w.detector_tai_s[d] = std::ceil(dist / ln.speed_mps - 1e-9);
       }
     }
     for (std::size_t d = 0; d < det_info.size(); ++d) lanes[det_info[d].lane].detectors.push_back(static_cast<int>(d));
@@ -260,6 +270,19 @@ struct Simulation::Impl {
     loop_state.assign(det_info.size(), LoopState{});
     on_det.assign(det_info.size(), {});
     for (std::size_t s = 0; s < sc.signals.size(); ++s) signals.push_back(make_controller(sc.signals[s], wiring[s], kDt));
+  }
+
+  /// Length from the start of `lane` to the next stop line controlled by `signal`, following the
+  /// connections (the shortest way, a few links deep); infinity when none is reached.
+  double lane_start_to_line_m(int lane, int signal, int depth) const {
+    const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+    double best = kInf;
+    for (int c : ln.out) {
+      const RtConn& rc = conns[static_cast<std::size_t>(c)];
+      if (rc.signal == signal) return ln.length_m;
+      if (depth < 4) best = std::min(best, ln.length_m + lane_start_to_line_m(rc.to_lane, signal, depth + 1));
+    }
+    return best;
   }
 
   /// SUMO's automatic loop per incoming lane of an actuated logic (sumo-internals §4.2): at
@@ -314,26 +337,62 @@ struct Simulation::Impl {
     const RtLink& link = links[static_cast<std::size_t>(v.route[static_cast<std::size_t>(ri)])];
     const bool last = ri + 1 == static_cast<int>(v.route.size());
     const int prev_lane = ri > 0 ? v.lanes[static_cast<std::size_t>(ri - 1)] : -1;
+    const std::uint64_t usable = v.usable.empty() ? 0 : v.usable[static_cast<std::size_t>(ri)];
     int best = -1;
     std::size_t best_count = 0;
-    for (int l : link.lanes) {
-      if (prev_lane >= 0 && conn_between(prev_lane, l) < 0) continue;
-      if (!last) {
-        const int next_link = v.route[static_cast<std::size_t>(ri + 1)];
-        bool ok = false;
-        for (int c : lanes[static_cast<std::size_t>(l)].out)
-          ok = ok || lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == next_link;
-        if (!ok) continue;
-      }
-      const std::size_t n = lanes[static_cast<std::size_t>(l)].vehicles.size();
-      if (best < 0 || n < best_count) {
-        best = l;
-        best_count = n;
+    for (int pass = 0; pass < 2 && best < 0; ++pass) {
+      // First only lanes that can follow the whole remaining route; failing that, any lane
+      // that reaches the next link.
+      for (int l : link.lanes) {
+        if (prev_lane >= 0 && conn_between(prev_lane, l) < 0) continue;
+        const int index = lanes[static_cast<std::size_t>(l)].index;
+        if (pass == 0 && usable != 0 && !(usable >> index & 1)) continue;
+        if (!last) {
+          const int next_link = v.route[static_cast<std::size_t>(ri + 1)];
+          bool ok = false;
+          for (int c : lanes[static_cast<std::size_t>(l)].out)
+            ok = ok || lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == next_link;
+          if (!ok) continue;
+        }
+        // Vehicles on the lane and those that have chosen it already: choosing by occupancy
+        // alone would send every vehicle of a platoon to the same, still empty, lane.
+        const RtLane& ln = lanes[static_cast<std::size_t>(l)];
+        const std::size_t n = ln.vehicles.size() + static_cast<std::size_t>(ln.claims);
+        if (best < 0 || n < best_count) {
+          best = l;
+          best_count = n;
+        }
       }
     }
     if (best < 0) throw std::logic_error("route has no connected lane (scenario validation should have caught this)");
     chosen = best;
+    if (ri > v.ri || !v.inserted) ++lanes[static_cast<std::size_t>(best)].claims;
     return chosen;
+  }
+
+  /// Forgets the lanes a vehicle chose ahead of its position (insertion failed, or it left).
+  void release_claims(RtVeh& v, int from_ri) {
+    for (std::size_t r = static_cast<std::size_t>(std::max(0, from_ri)); r < v.lanes.size(); ++r) {
+      if (v.lanes[r] >= 0) --lanes[static_cast<std::size_t>(v.lanes[r])].claims;
+      v.lanes[r] = -1;
+    }
+  }
+
+  /// Which lanes of each route link can continue the route to its end (backwards over the
+  /// connections), as bit masks by lane index.
+  void compute_usable(RtVeh& v) {
+    const std::size_t n = v.route.size();
+    v.usable.assign(n, 0);
+    if (n == 0) return;
+    for (int l : links[static_cast<std::size_t>(v.route[n - 1])].lanes) v.usable[n - 1] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+    for (std::size_t r = n - 1; r-- > 0;) {
+      for (int l : links[static_cast<std::size_t>(v.route[r])].lanes) {
+        for (int c : lanes[static_cast<std::size_t>(l)].out) {
+          const RtLane& to = lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)];
+          if (to.link == v.route[r + 1] && (v.usable[r + 1] >> to.index & 1)) v.usable[r] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+        }
+      }
+    }
   }
 
   /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
@@ -630,6 +689,7 @@ struct Simulation::Impl {
           old_local -= from_len;
           v.lane = next;
           ++v.ri;
+          --lanes[static_cast<std::size_t>(next)].claims;
           entries_between(s, next, old_local, v.pos_m, v.ri, k);
         }
         if (v.lane != static_cast<int>(l)) {
@@ -638,7 +698,10 @@ struct Simulation::Impl {
         }
         account(v, old_speed, accounted_speed);
       }
-      ln.vehicles.erase(ln.vehicles.begin(), ln.vehicles.begin() + static_cast<std::ptrdiff_t>(leaving));
+      // Normally the leavers are the front of the lane; removing by lane keeps the list right
+      // even when a conflict let a vehicle pass another.
+      if (leaving)
+        std::erase_if(ln.vehicles, [&](int x) { return veh[static_cast<std::size_t>(x)].lane != static_cast<int>(l); });
     }
     std::stable_sort(entries.begin(), entries.end(), [](const MoveEntry& a, const MoveEntry& b) {
       return a.lane != b.lane ? a.lane < b.lane : a.pos > b.pos;
@@ -749,6 +812,9 @@ struct Simulation::Impl {
         if (v.ri + 1 != static_cast<int>(v.route.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
         ln.vehicles.erase(ln.vehicles.begin());
         trips.push_back(trip_record(v, static_cast<double>(k)));
+        std::vector<int> kept = v.lanes;
+        release_claims(v, v.ri + 1);
+        v.lanes = std::move(kept);  // the trip record is written; only the claims go
         for (auto& list : on_det)
           list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }), list.end());
         v.alive = false;
@@ -851,6 +917,7 @@ struct Simulation::Impl {
         v.route.push_back(link_index.at(l));
       v.lanes.assign(v.route.size(), -1);
     }
+    compute_usable(v);
     ++count.generated;
     const int entry = v.route.front();
     if (pending_by_link.empty()) pending_by_link.resize(links.size());
@@ -940,12 +1007,13 @@ struct Simulation::Impl {
         const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
         double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
         if (!insertion_free(v, lane, depart_pos, depart_speed)) {
-          // A blocked vehicle also blocks those behind it this step; its lane is chosen anew.
-          v.lanes[0] = -1;
+          // A blocked vehicle also blocks those behind it this step; its lanes are chosen anew.
+          release_claims(v, 0);
           break;
         }
         v.lane = lane;
         v.ri = 0;
+        --lanes[static_cast<std::size_t>(lane)].claims;  // it is on the lane now, no longer a claim
         v.pos_m = depart_pos;
         v.speed_mps = depart_speed;
         v.prev_speed_mps = depart_speed;
@@ -1069,15 +1137,25 @@ void Simulation::command_speed(int slot, double speed_mps) {
 }
 
 std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const {
-  Impl& m = *impl_;
-  RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
+  const Impl& m = *impl_;
+  const RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
   double seen = m.lanes[static_cast<std::size_t>(v.lane)].length_m - v.pos_m;
   int lane = v.lane;
   for (int ri = v.ri; ri + 1 < static_cast<int>(v.route.size()) && seen <= horizon_m; ++ri) {
-    const int next = m.lane_at(v, ri + 1);
-    const int c = m.conn_between(lane, next);
+    // Read-only: a lane not chosen yet is not chosen here (asking must not change the run), so
+    // follow any connection towards the next link; they all cross the same junction.
+    int c = -1;
+    const int decided = v.lanes[static_cast<std::size_t>(ri + 1)];
+    for (int x : m.lanes[static_cast<std::size_t>(lane)].out) {
+      const int to = m.conns[static_cast<std::size_t>(x)].to_lane;
+      if (decided >= 0 ? to == decided : m.lanes[static_cast<std::size_t>(to)].link == v.route[static_cast<std::size_t>(ri + 1)]) {
+        c = x;
+        break;
+      }
+    }
+    if (c < 0) break;
     if (m.conns[static_cast<std::size_t>(c)].signal >= 0) return {m.conns[static_cast<std::size_t>(c)].signal, seen};
-    lane = next;
+    lane = m.conns[static_cast<std::size_t>(c)].to_lane;
     seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
   }
   return {-1, std::numeric_limits<double>::infinity()};

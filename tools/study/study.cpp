@@ -289,16 +289,19 @@ sim::Scenario with_demand(const sim::Scenario& base, double demand) {
   return sc;
 }
 
-/// Greens of a no-SAS run at the prior's demand: Algorithm B's starting distribution.
-std::vector<double> prior_greens(const StudySpec& spec, const sim::Scenario& base, const RunOnce& run) {
-  if (!spec.prior_green_s.empty()) return spec.prior_green_s;
+/// Greens of a no-SAS run at the prior's demand, per served signal: Algorithm B's starting
+/// distributions. An explicit prior in the study file is used for every signal.
+std::vector<std::vector<double>> prior_greens(const StudySpec& spec, const sim::Scenario& base, const RunOnce& run,
+                                              std::size_t served) {
+  if (!spec.prior_green_s.empty()) return std::vector<std::vector<double>>(served, spec.prior_green_s);
   const sim::Scenario sc = spec.demand_per_s.empty() ? base : with_demand(base, spec.prior_demand_per_s);
   TwinConfig cfg;
   cfg.seed = spec.seed ^ 0x9e3779b97f4a7c15ULL;  // a stream of its own, not one of the replications
   cfg.duration_s = spec.duration_s;
   const RunRecord r = run(sc, cfg, false, {});
-  std::vector<double> g;
-  for (const sim::GreenRecord& x : r.greens) g.push_back(x.end_s - x.start_s);
+  std::vector<std::vector<double>> g(served);
+  for (std::size_t k = 0; k < r.greens.size(); ++k)
+    if (r.greens_signal[k] < served) g[r.greens_signal[k]].push_back(r.greens[k].end_s - r.greens[k].start_s);
   return g;
 }
 
@@ -346,7 +349,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
     }
     return out;
   };
-  const std::vector<double> prior = prior_greens(spec, res.network, run);
+  const std::vector<std::vector<double>> prior = prior_greens(spec, res.network, run, res.signals.size());
 
   // A work item is one (demand, acceleration, replication): its no-SAS twin is shared by every
   // penetration and predictor, since without advice the equipped flag changes nothing.
@@ -375,7 +378,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         cfg.accel = spec.acceleration[it.accel];
         cfg.accel_settings = spec.accel;
         cfg.sas = spec.sas;
-        cfg.prior_green_s = prior;
+        cfg.prior_green_by_signal_s = prior;
         cfg.duration_s = spec.duration_s;
         const sim::Scenario& sc = scenarios[it.demand];
         const RunRecord off = run(sc, cfg, false, {});

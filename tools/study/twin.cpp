@@ -83,7 +83,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
         sv.stop_bars.push_back(bar);
         sv.actuators.push_back(a);
         sv.setup.counts_queue.push_back(bar >= 0);
-        const double act_to_line = al.length_m - act.pos_m;
+        // Along the lanes to the stop line: the actuator may sit on a link upstream of it.
+        const double act_to_line = std::isfinite(act.to_stop_line_m) ? act.to_stop_line_m : al.length_m - act.pos_m;
         sv.counter_to_stopline_m.push_back(to_actuator + act_to_line);
         sv.limit_mps.push_back(al.speed_mps);
         sv.setup.phase.approaches.push_back({approach, to_actuator, act_to_line, al.speed_mps});
@@ -121,7 +122,11 @@ std::vector<sas::SignalSetup> advisory_setups(const std::vector<Served>& served,
   std::vector<sas::SignalSetup> out;
   for (const Served& s : served) {
     sas::SignalSetup st = s.setup;
-    st.prior_green_s = cfg.prior_green_s;
+    // A signal's own past greens where known: pooling signals of other programs would make
+    // Algorithm B predict another signal's greens.
+    st.prior_green_s = out.size() < cfg.prior_green_by_signal_s.size() && !cfg.prior_green_by_signal_s[out.size()].empty()
+                           ? cfg.prior_green_by_signal_s[out.size()]
+                           : cfg.prior_green_s;
     st.oracle_green_s = oracle_for(packed_oracle, out.size());
     out.push_back(std::move(st));
   }

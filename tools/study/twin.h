@@ -37,6 +37,8 @@ struct TwinConfig {
   sas::PredictorChoice predictor;
   sas::SasParams sas;
   std::vector<double> prior_green_s;  ///< Algorithm B's prior (empty: minDur only)
+  /// Per served signal (in discovery order): its own prior, used instead of the pooled one.
+  std::vector<std::vector<double>> prior_green_by_signal_s;
   double duration_s = -1.0;           ///< < 0: the scenario's
 };
 

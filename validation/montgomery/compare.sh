@@ -7,7 +7,8 @@
 # SUMO runs the original network (internal lanes, lane changing, teleport after 300 s as in the
 # published configuration). Writes everything into WORK (default: a folder under /tmp) and the
 # comparison into validation/montgomery/report-data.md; report.md discusses it.
-# BUILD (default: build) is the CMake build folder whose sasim and libraries are used.
+# BUILD (default: build) is the CMake build folder whose sasim and libraries are used; ALT_BUILD, if
+# set, a second build whose sasim runs the same scenarios (reported as ALT_LABEL).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -30,6 +31,10 @@ common="$data/moco.sumo115.net.xml --routes $data/moco_jtr.rou.xml --junction-la
 
 for setup in fixed actuated; do
   "$build/tools/sasim" run "$work/$setup.toml" --out "$work/sasim-$setup" --tripinfo > "$work/sasim-$setup.log"
+  # A second sasim build (e.g. with a simulator change under test) runs the same scenarios.
+  if [ -n "${ALT_BUILD:-}" ]; then
+    "$ALT_BUILD/tools/sasim" run "$work/$setup.toml" --out "$work/alt-$setup" --tripinfo > "$work/alt-$setup.log"
+  fi
 done
 
 # SUMO's own fixed-time programs; the switch times give its greens.
@@ -48,4 +53,4 @@ sumo -n "$data/moco.sumo115.net.xml" -r "$data/moco_jtr.rou.xml" -a "$work/switc
 "$work/sumo_drive" "$work/actuated.toml" "$data/moco.sumo115.net.xml" "$data/moco_jtr.rou.xml" "$work/sumo-actuated" "$end" 42 \
   > "$work/sumo-actuated.log" 2>&1
 
-python3 "$here/compare.py" "$work" "$here/report-data.md"
+python3 "$here/compare.py" "$work" "$here/report-data.md" "${ALT_LABEL:-}"

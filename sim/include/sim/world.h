@@ -3,6 +3,7 @@
 // Step order (sumo-internals §0.1): signals switch -> speeds planned from start-of-step state ->
 // dawdling -> move -> detectors -> arrivals -> insertion -> outputs.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -111,6 +112,9 @@ struct DetectorInfo {
   DetectorRole role = DetectorRole::loop;
   int signal = -1;
   bool automatic = false;  ///< placed by the SUMO-actuated rule, not by the scenario
+  /// Distance along the lanes to the stop line of `signal` (the loop may sit on an upstream
+  /// link); NaN without a signal or when no lane sequence reaches it.
+  double to_stop_line_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Called by the simulator during each step, for the predictor and advisory layers.
