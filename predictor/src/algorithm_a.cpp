@@ -36,6 +36,9 @@ AlgorithmA::AlgorithmA(PhaseSpec spec, AlgorithmAOptions options) : spec_(std::m
   const std::vector<std::string> errors = validate(spec_);
   if (!errors.empty()) throw std::invalid_argument("AlgorithmA: " + errors.front());
   ratios_.resize(spec_.approaches.size());
+  // The same bound on the green's end as the controller, from the shortest approach.
+  for (const ApproachSpec& a : spec_.approaches)
+    spec_.gap.min_actuator_to_stopline_s = std::min(spec_.gap.min_actuator_to_stopline_s, actuator_to_stopline_s(a));
   scale_.assign(spec_.approaches.size(), 1.0);
   green_estimate_s_ = sim::replay_time_gap_chain({}, spec_.gap).green_s;
 }

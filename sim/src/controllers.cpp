@@ -201,7 +201,10 @@ class TimeGapController final : public SignalController {
 
   TimeGapParams params() const {
     const PhaseInfo& info = phases_[static_cast<std::size_t>(phase_)];
-    return TimeGapParams{info.min_dur_s, planned_s_, min_gap_s_, rule_};
+    TimeGapParams p{info.min_dur_s, planned_s_, min_gap_s_, rule_};
+    for (int d : wiring_.phase_detectors[static_cast<std::size_t>(phase_)])
+      p.min_actuator_to_stopline_s = std::min(p.min_actuator_to_stopline_s, wiring_.detector_tai_s[static_cast<std::size_t>(d)]);
+    return p;
   }
 
   /// True when the running phase must end at time t; `how` gets the termination reason.
@@ -219,18 +222,19 @@ class TimeGapController final : public SignalController {
     return elapsed >= out.green_s - 1e-9 && !can_extend(out, elapsed, p);
   }
 
-  /// Whether a crossing not seen yet (at time >= elapsed) could still extend the green.
+  /// Whether a crossing not seen yet (at time >= elapsed) could still extend the green: the
+  /// chain is alive, or some approach's first-actuation window is still open (a crossing too
+  /// late for its own window does not close another's, as in the replayed rule).
   bool can_extend(const ChainOutcome& out, double elapsed, const TimeGapParams& p) const {
     const auto& dets = wiring_.phase_detectors[static_cast<std::size_t>(phase_)];
     for (int d : dets) {
       const double tai = wiring_.detector_tai_s[static_cast<std::size_t>(d)];
       const double latest_s = p.max_dur_s - tai;
+      if (elapsed > latest_s) continue;
       if (out.chain_started) {
-        if (elapsed <= acts_[out.last_in_chain].time_s + p.min_gap_s && elapsed <= latest_s) return true;
-      } else if (out.pass_count == acts_.size()) {
-        // No crossing beyond a threshold yet, so a chain may still start.
-        const double th = actuation_threshold_s(p, tai);
-        if (elapsed <= th + p.min_gap_s && elapsed <= latest_s) return true;
+        if (elapsed <= acts_[out.last_in_chain].time_s + p.min_gap_s) return true;
+      } else if (elapsed <= actuation_threshold_s(p, tai) + p.min_gap_s) {
+        return true;
       }
     }
     return false;

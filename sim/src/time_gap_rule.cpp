@@ -1,6 +1,7 @@
 #include "sim/time_gap_rule.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace sasim::sim {
@@ -86,6 +87,18 @@ ChainOutcome replay_time_gap_chain(std::span<const Actuation> xs, const TimeGapP
   }
   out.green_unrounded_s = std::min(end_s, p.max_dur_s);
   out.green_s = realised_end_s(out.green_unrounded_s, p);
+  // A controller running the rule online ends the green only once no later crossing could still
+  // extend it: minGap after the last actuation, or, without any actuation, when the window of the
+  // shortest approach closes. With T_a-i >= minGap that is never later than the end above; with
+  // shorter approaches it is, and the green lasts until the first step past that instant.
+  double decided_s = -std::numeric_limits<double>::infinity();
+  if (out.chain_started) {
+    decided_s = xs[out.last_in_chain].time_s + p.min_gap_s;
+  } else if (std::isfinite(p.min_actuator_to_stopline_s)) {
+    // A crossing too late for its own window does not close another approach's.
+    decided_s = p.min_dur_s - p.min_actuator_to_stopline_s + p.min_gap_s;
+  }
+  if (decided_s >= out.green_s - 1e-9) out.green_s = std::min(p.max_dur_s, std::floor(decided_s + 1e-9) + 1.0);
   if (out.chain_started && (maxed || out.green_s >= p.max_dur_s)) {
     out.termination = Termination::max_out;
   } else if (out.chain_started || (first_actuation < n && xs[first_actuation].time_s < out.green_s)) {

@@ -51,7 +51,17 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
       sv.name = sig.id;
       sv.actuated_phase = static_cast<int>(p);
       sv.setup.actuated_phase = static_cast<int>(p);
-      sv.setup.phase.gap = {ph.min_dur_s, ph.max_dur_s, sig.min_gap_s, sig.green_end_rule};
+      // The controller caps an actuated phase at what the cycle leaves after the minimum of every
+      // later phase; the predictor must replay the rule with the same cap.
+      double later_min_s = 0.0;
+      for (std::size_t q = p + 1; q < sig.phases.size(); ++q)
+        later_min_s += sig.phases[q].role == sim::PhaseRole::fixed ? sig.phases[q].duration_s : sig.phases[q].min_dur_s;
+      double earlier_s = 0.0;
+      for (std::size_t q = 0; q < p; ++q)
+        earlier_s += sig.phases[q].role == sim::PhaseRole::fixed ? sig.phases[q].duration_s : sig.phases[q].min_dur_s;
+      const double budget_s = sim::effective_cycle_s(sig) - earlier_s - later_min_s;
+      sv.setup.phase.gap = {ph.min_dur_s, std::min(ph.max_dur_s, std::max(ph.min_dur_s, budget_s)), sig.min_gap_s,
+                            sig.green_end_rule};
       sv.setup.phase.cycle_s = sim::effective_cycle_s(sig);
       for (const std::string& aid : ph.actuators) {
         const int a = det_by_id.at(aid);

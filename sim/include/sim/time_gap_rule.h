@@ -4,6 +4,7 @@
 // estimated crossings. Sharing one implementation is what lets the two agree exactly when the
 // estimates are exact.
 #include <cstdint>
+#include <limits>
 #include <span>
 
 namespace sasim::sim {
@@ -29,6 +30,9 @@ struct TimeGapParams {
   double max_dur_s = 48.0;  ///< maximum green
   double min_gap_s = 3.0;   ///< largest allowed gap between consecutive actuations
   GreenEndRule end_rule = GreenEndRule::last_vehicle_clears;
+  /// The shortest T_a-i among the phase's approaches: when it is below minGap the first-actuation
+  /// window stays open past minDur, and the green cannot end before it closes. Infinity: unknown.
+  double min_actuator_to_stopline_s = std::numeric_limits<double>::infinity();
 };
 
 /// One crossing of an actuator: time since green start, and that approach's actuator-to-stop-line
