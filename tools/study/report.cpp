@@ -117,6 +117,12 @@ std::string ci(const MeanCi& m, int digits) {
 
 double demand_of(const StudyResult& r, const Cell& c) { return r.spec.demand_per_s.empty() ? -1.0 : r.spec.demand_per_s[c.demand]; }
 
+/// The first columns of a table row about a cell: demand, SAS share, acceleration, predictor.
+std::string cell_row_start(const StudyResult& r, const Cell& cell) {
+  return "| " + demand_name(demand_of(r, cell)) + " | " + pct(r.spec.penetration[cell.penetration]) + " | " +
+         to_string(r.spec.acceleration[cell.accel]) + " | " + r.spec.predictor_names[cell.predictor] + " |";
+}
+
 /// Index of a paper row/column matching a value, or -1.
 int match(const std::vector<double>& v, double x) {
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -489,8 +495,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
-    os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
-       << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " |";
+    os << cell_row_start(r, cell) << "";
     for (std::size_t s = 0; s < r.signals.size(); ++s) os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].accuracy, 1) << " |";
     os << "\n";
   }
@@ -504,8 +509,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     const Agg& a = aggs[c][0];
-    os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
-       << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " | " << ci(a.fuel_adv, 1)
+    os << cell_row_start(r, cell) << " " << ci(a.fuel_adv, 1)
        << " | " << ci(a.fuel_e, 1) << " | " << (sp.penetration[cell.penetration] < 1 ? ci(a.fuel_o, 1) : "–") << " | " << ci(a.tt_e, 1) << " |\n";
   }
   os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % (medium), "
@@ -522,8 +526,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
       const Agg& a = aggs[c][s];
-      os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
-         << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " | " << r.signals[s] << " | "
+      os << cell_row_start(r, cell) << " " << r.signals[s] << " | "
          << ci(a.mae_a, 2) << " | " << ci(a.mae_b08, 2) << " | " << ci(a.mae_b01, 2) << " | " << ci(a.mae_oracle, 2) << " |\n";
     }
   }
@@ -536,8 +539,7 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
       const Agg& a = aggs[c][s];
-      os << "| " << demand_name(demand_of(r, cell)) << " | " << pct(sp.penetration[cell.penetration]) << " | "
-         << to_string(sp.acceleration[cell.accel]) << " | " << sp.predictor_names[cell.predictor] << " | " << r.signals[s] << " | "
+      os << cell_row_start(r, cell) << " " << r.signals[s] << " | "
          << fixed(100 * a.omit, 1) << " / " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap, 1) << " / "
          << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | "
          << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " |\n";
