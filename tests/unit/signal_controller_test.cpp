@@ -82,9 +82,10 @@ std::vector<double> times_entering(const std::vector<Switch>& sw, int phase) {
 
 // --------------------------------------------------------------------------- fixed time
 
+// Ids are move-assigned from std::string: g++ 12 reports a false -Wrestrict on assigning a short literal.
 SignalSpec fixed_program(double offset_s) {
   SignalSpec s;
-  s.id = "F";
+  s.id = std::string("F");
   s.kind = ControllerKind::fixed_time;
   s.offset_s = offset_s;
   s.phases = {fixed_phase("G", 20), fixed_phase("y", 3), fixed_phase("r", 27)};
@@ -145,7 +146,7 @@ TEST(FixedTimeController, RecordsEveryGreen) {
 // yellow 6, 90 s cycle. Two actuators (W and E), both 80 m = 6 s before the line.
 SignalSpec table1() {
   SignalSpec s;
-  s.id = "C";
+  s.id = std::string("C");
   s.kind = ControllerKind::time_gap;
   s.cycle_s = 90;
   s.min_gap_s = 3.0;
@@ -273,7 +274,7 @@ TEST(TimeGapController, PositiveOffsetShiftsTheCycle) {
 // One controlled movement: red 36 s, then an actuated green (min 5, max 50), yellow 3.
 SignalSpec sumo_single() {
   SignalSpec s;
-  s.id = "J";
+  s.id = std::string("J");
   s.kind = ControllerKind::sumo_actuated;
   s.phases = {fixed_phase("r", 36), ranged_phase("G", 5, 50, PhaseRole::actuated, 20), fixed_phase("y", 3)};
   s.sumo.max_gap_s = 3.0;
@@ -368,7 +369,7 @@ TEST(SumoActuatedController, OccupiedLoopMaxesOut) {
 // t = 20 mod 60 without traffic and at t = 40 mod 60 when saturated.
 SignalSpec sumo_coordinated() {
   SignalSpec s;
-  s.id = "K";
+  s.id = std::string("K");
   s.kind = ControllerKind::sumo_actuated;
   s.offset_s = 10.0;
   s.sumo.coordinated = true;

@@ -87,8 +87,9 @@ TEST(SumoExport, ActuatedProgramDetectorsTypesAndRouteDistributions) {
   int indexed = 0;
   for (const pugi::xml_node c : tll.child("tlLogics").children("connection")) {
     ++indexed;
-    if (std::string(c.attribute("from").as_string()) == "WC" && std::string(c.attribute("to").as_string()) == "CE")
+    if (std::string(c.attribute("from").as_string()) == "WC" && std::string(c.attribute("to").as_string()) == "CE") {
       EXPECT_EQ(c.attribute("linkIndex").as_int(), 4);
+    }
   }
   EXPECT_EQ(indexed, 12);
 

@@ -233,7 +233,9 @@ RunStats run_seeds(double demand, RngMode rng, MergeModel merge, std::initialize
 }
 
 void expect_invariants_hold(const RunStats& st, bool merges_may_collide = false) {
-  if (!merges_may_collide) EXPECT_EQ(st.overlap.count, 0) << st.overlap.first;
+  if (!merges_may_collide) {
+    EXPECT_EQ(st.overlap.count, 0) << st.overlap.first;
+  }
   EXPECT_EQ(st.speed_low.count, 0) << st.speed_low.first;
   EXPECT_EQ(st.speed_high.count, 0) << st.speed_high.first;
   EXPECT_EQ(st.conservation.count, 0) << st.conservation.first;

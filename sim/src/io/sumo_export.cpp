@@ -619,8 +619,8 @@ bool program_on_path(const std::string& name) {
   std::stringstream ss(path);
   std::string d;
   while (std::getline(ss, d, ':')) {
-    if (d.empty()) d = ".";
-    const fs::path p = fs::path(d) / name;
+    // An empty PATH entry means the current directory.
+    const fs::path p = (d.empty() ? fs::path(".") : fs::path(d)) / name;
     struct stat st {};
     if (::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0) return true;
   }
