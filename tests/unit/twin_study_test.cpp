@@ -3,6 +3,7 @@
 // not depend on the number of worker threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -136,6 +137,24 @@ TEST(Study, RejectsAStudyWithAnUnknownPredictor) {
     EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, Ac, Aqc, B<eta> or oracle"), std::string::npos) << e.what();
   }
   fs::remove_all(tmp);
+}
+
+// Every study the project ships loads, names a network that loads, and numbers only signals
+// that the study serves, so a typo in a study file fails here rather than after a long run.
+TEST(Study, EveryShippedStudyLoadsAndNumbersServedSignals) {
+  std::size_t studies = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(SASIM_SOURCE_DIR) / "networks/studies")) {
+    if (e.path().extension() != ".toml") continue;
+    ++studies;
+    SCOPED_TRACE(e.path().filename().string());
+    const StudySpec spec = load_study(e.path());
+    EXPECT_FALSE(spec.predictors.empty());
+    const std::vector<std::string> served = served_signals(sim::io::load_scenario_file(spec.network));
+    EXPECT_FALSE(served.empty());
+    for (const std::string& id : spec.paper.intersections)
+      EXPECT_NE(std::find(served.begin(), served.end(), id), served.end()) << id << " is not a served signal";
+  }
+  EXPECT_GE(studies, 4u);
 }
 
 }  // namespace
