@@ -173,6 +173,13 @@ class Importer {
  private:
   void warn(const std::string& s) { out_.warnings.push_back(s); }
   void note(const std::string& s) { out_.notes.push_back(s); }
+  /// One warning per file listing the elements it had that the scenario cannot hold, with counts.
+  void warn_not_represented(const std::string& path, const std::map<std::string, int>& skipped) {
+    if (skipped.empty()) return;
+    std::vector<std::string> v;
+    for (const auto& [tag, count] : skipped) v.push_back(tag + " x" + std::to_string(count));
+    warn(path + ": not represented: " + listing(v, 50));
+  }
 
   const LinkSpec* link(const std::string& id) const {
     auto it = link_index_.find(id);
@@ -290,11 +297,7 @@ class Importer {
       warn(std::to_string(dropped_connections_.size()) + " connections from or to dropped lanes dropped: " + listing(dropped_connections_));
     if (minor_uncontrolled)
       note(std::to_string(minor_uncontrolled) + " unsignalised minor connections (SUMO states m, =, s, w): their priority movements are listed in yields_to");
-    if (!skipped.empty()) {
-      std::vector<std::string> v;
-      for (const auto& [t, k] : skipped) v.push_back(t + " x" + std::to_string(k));
-      warn(f.path + ": not represented: " + listing(v, 50));
-    }
+    warn_not_represented(f.path, skipped);
     for (std::size_t i = 0; i < out_.scenario.connections.size(); ++i) {
       const ConnectionSpec& c = out_.scenario.connections[i];
       if (!link(c.from_link) || !link(c.to_link)) throw std::runtime_error(f.path + ":" + std::to_string(c.where.line) + ": connection to an unknown edge");
@@ -398,11 +401,7 @@ class Importer {
         ++skipped["<" + tag + ">"];
       }
     }
-    if (!skipped.empty()) {
-      std::vector<std::string> v;
-      for (const auto& [t, k] : skipped) v.push_back(t + " x" + std::to_string(k));
-      warn(f.path + ": not represented: " + listing(v, 50));
-    }
+    warn_not_represented(f.path, skipped);
   }
 
   // ------------------------------------------------------------------ demand
@@ -527,11 +526,7 @@ class Importer {
       }
     }
     if (depart_lane_notes) warn(std::to_string(depart_lane_notes) + " vehicles' departLane replaced by sasim's lane choice");
-    if (!skipped.empty()) {
-      std::vector<std::string> v;
-      for (const auto& [t, k] : skipped) v.push_back(t + " x" + std::to_string(k));
-      warn(f.path + ": not represented: " + listing(v, 50));
-    }
+    warn_not_represented(f.path, skipped);
   }
 
   /// Departure rule of a SUMO flow: probability, period, vehsPerHour, or `number` vehicles
@@ -587,11 +582,7 @@ class Importer {
         ++skipped["<" + tag + ">"];
       }
     }
-    if (!skipped.empty()) {
-      std::vector<std::string> v;
-      for (const auto& [t, k] : skipped) v.push_back(t + " x" + std::to_string(k));
-      warn(f.path + ": not represented: " + listing(v, 50));
-    }
+    warn_not_represented(f.path, skipped);
   }
 
   /// Turn ratios of the first interval, in jtrrouter's old format; links reachable from the
