@@ -28,6 +28,7 @@ std::vector<std::string> validate(const PhaseSpec& spec) {
     if (!(a.counter_to_actuator_m >= 0.0)) errors.push_back(name + ": counter_to_actuator_m must be >= 0");
     if (!(a.actuator_to_stopline_m >= 0.0)) errors.push_back(name + ": actuator_to_stopline_m must be >= 0");
     if (!(a.speed_limit_mps > 0.0)) errors.push_back(name + ": speed_limit_mps must be > 0");
+    if (a.lanes < 1) errors.push_back(name + ": lanes must be >= 1");
   }
   return errors;
 }
@@ -64,11 +65,12 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
     // chain as vehicles of their own (never labelled, the predictor has no record of them).
     const ApproachSpec& ap = spec_.approaches[i];
     const double tai = actuator_to_stopline_s(ap);
+    const double headway_s = options_.discharge_headway_s / ap.lanes;
     for (int j = 1; j <= queued[i]; ++j) {
       Stored q;
       q.vehicle = std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i * 100000 + static_cast<std::size_t>(j));
       q.approach = ap.approach;
-      q.t_est_s = q.t_free_s = options_.startup_lost_s + j * options_.discharge_headway_s - tai;
+      q.t_est_s = q.t_free_s = options_.startup_lost_s + j * headway_s - tai;
       q.counter_s = -std::numeric_limits<double>::infinity();
       q.tai_s = tai;
       q.queued = true;
@@ -154,6 +156,7 @@ void AlgorithmA::on_counter(const CounterEvent& event) {
 void AlgorithmA::apply_queue() {
   for (std::size_t ai = 0; ai < spec_.approaches.size(); ++ai) {
     const int key = spec_.approaches[ai].approach;
+    const double headway_s = options_.discharge_headway_s / spec_.approaches[ai].lanes;
     std::vector<Stored*> mine;
     for (Stored& x : stored_)
       if (x.approach == key && !x.queued) mine.push_back(&x);
@@ -163,7 +166,7 @@ void AlgorithmA::apply_queue() {
     });
     double prev = ai < queue_tail_s_.size() ? queue_tail_s_[ai] : -std::numeric_limits<double>::infinity();
     for (Stored* x : mine) {
-      x->t_est_s = std::max(x->t_free_s, prev + options_.discharge_headway_s);
+      x->t_est_s = std::max(x->t_free_s, prev + headway_s);
       prev = x->t_est_s;
     }
   }

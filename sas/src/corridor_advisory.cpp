@@ -150,7 +150,9 @@ double CorridorAdvisory::queue_delay_s(const SignalState& st, const Tracked& t) 
   if (!options_.queue_aware_targets || !st.setup.counts_queue[a]) return 0.0;
   const std::int64_t ahead = std::max<std::int64_t>(0, t.sequence - st.left[a]);
   if (ahead == 0) return 0.0;
-  return options_.startup_lost_s + static_cast<double>(ahead) * options_.discharge_headway_s;
+  // The queue ahead leaves over all the approach's lanes at once.
+  const int lanes = std::max(1, st.setup.phase.approaches.at(a).lanes);
+  return options_.startup_lost_s + static_cast<double>(ahead) * options_.discharge_headway_s / lanes;
 }
 
 std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const ApproachingVehicle> vehicles) {

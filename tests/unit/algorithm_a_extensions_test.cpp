@@ -56,6 +56,24 @@ TEST(AlgorithmAQueue, AQueueAtGreenStartDelaysTheFirstCountedVehicle) {
   EXPECT_DOUBLE_EQ(*paper.t_est_s(1), 12.0);
 }
 
+TEST(AlgorithmAQueue, AnApproachOverTwoLanesDischargesTwiceAsOften) {
+  AlgorithmAOptions o;
+  o.queue_model = QueueModel::fifo;
+  o.discharge_headway_s = 2.0;
+  o.startup_lost_s = 2.0;
+  PhaseSpec two_lanes = phase();
+  two_lanes.approaches[0].lanes = 2;
+  AlgorithmA a(two_lanes, o);
+  // 15 queued over two lanes: the last leaves the line at 2 + 15 s, passing the actuator 6 s earlier.
+  a.on_green_start(kGreenStart, 1, {15, 0});
+  a.on_counter(at_limit(1, 2.0));
+  a.on_counter(at_limit(2, 2.0));
+  EXPECT_DOUBLE_EQ(*a.t_est_s(1), 12.0);  // the queue tail passed at 11 s; 11 + 1 is its free estimate
+  EXPECT_DOUBLE_EQ(*a.t_est_s(2), 13.0);  // one half-headway behind vehicle 1
+  two_lanes.approaches[0].lanes = 0;
+  EXPECT_FALSE(validate(two_lanes).empty());
+}
+
 TEST(AlgorithmAQueue, TheQueueActuatesAndTurnsAPassIntoAWait) {
   AlgorithmAOptions o;
   o.queue_model = QueueModel::fifo;

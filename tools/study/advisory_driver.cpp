@@ -11,11 +11,12 @@ AdvisoryDriver::AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg
   arrivals_.resize(served_.size());
   for (std::size_t i = 0; i < served_.size(); ++i) {
     signal_to_served_[served_[i].signal] = i;
-    for (std::size_t a = 0; a < served_[i].counters.size(); ++a) {
+    for (std::size_t a = 0; a < served_[i].approaches.size(); ++a) {
       const std::pair<std::size_t, int> at{i, static_cast<int>(a)};
-      counter_[served_[i].counters[a]] = at;
-      if (served_[i].stop_bars[a] >= 0) stop_bar_[served_[i].stop_bars[a]] = at;
-      actuator_[served_[i].actuators[a]] = at;
+      const ServedApproach& ap = served_[i].approaches[a];
+      for (int d : ap.counters) counter_[d] = at;
+      for (int d : ap.stop_bars) stop_bar_[d] = at;
+      for (int d : ap.actuators) actuator_[d] = at;
     }
   }
 }

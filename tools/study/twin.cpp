@@ -63,44 +63,106 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
       sv.setup.phase.gap = {ph.min_dur_s, std::min(ph.max_dur_s, std::max(ph.min_dur_s, budget_s)), sig.min_gap_s,
                             sig.green_end_rule};
       sv.setup.phase.cycle_s = sim::effective_cycle_s(sig);
+      // Which counters feed which actuators: a counter upstream on the actuator's own lane (the
+      // first such), else the counters on the lanes leading into it (for short links).
+      struct Feed {
+        int counter = 0, actuator = 0;
+        double to_actuator_m = 0.0;
+      };
+      std::vector<Feed> feeds;
+      std::vector<int> fed_actuators;  // in the phase's order
       for (const std::string& aid : ph.actuators) {
         const int a = det_by_id.at(aid);
         const sim::DetectorInfo& act = dets[static_cast<std::size_t>(a)];
-        const sim::LaneInfo& al = lanes[static_cast<std::size_t>(act.lane)];
-        int counter = -1;
-        double to_actuator = 0.0;
-        for (std::size_t d = 0; d < dets.size() && counter < 0; ++d) {
+        const std::size_t before = feeds.size();
+        for (std::size_t d = 0; d < dets.size() && feeds.size() == before; ++d) {
           const sim::DetectorInfo& c = dets[d];
-          if (c.role != sim::DetectorRole::counter || c.signal != act.signal) continue;
-          if (c.lane == act.lane && c.pos_m < act.pos_m) {
-            counter = static_cast<int>(d);
-            to_actuator = act.pos_m - c.pos_m;
-          } else {
-            for (int f : feeders[static_cast<std::size_t>(act.lane)]) {
-              if (c.lane == f) {
-                counter = static_cast<int>(d);
-                to_actuator = lanes[static_cast<std::size_t>(f)].length_m - c.pos_m + act.pos_m;
-              }
+          if (c.role == sim::DetectorRole::counter && c.signal == act.signal && c.lane == act.lane && c.pos_m < act.pos_m)
+            feeds.push_back({static_cast<int>(d), a, act.pos_m - c.pos_m});
+        }
+        if (feeds.size() == before) {
+          for (int f : feeders[static_cast<std::size_t>(act.lane)]) {
+            for (std::size_t d = 0; d < dets.size(); ++d) {
+              const sim::DetectorInfo& c = dets[d];
+              if (c.role != sim::DetectorRole::counter || c.signal != act.signal || c.lane != f) continue;
+              feeds.push_back({static_cast<int>(d), a, lanes[static_cast<std::size_t>(f)].length_m - c.pos_m + act.pos_m});
+              break;
             }
           }
         }
-        if (counter < 0) continue;
-        const int approach = static_cast<int>(sv.counters.size());
-        sv.counters.push_back(counter);
-        int bar = -1;
-        for (std::size_t d = 0; d < dets.size(); ++d)
-          if (dets[d].role == sim::DetectorRole::stop_bar && dets[d].lane == act.lane && dets[d].pos_m > act.pos_m) bar = static_cast<int>(d);
-        sv.stop_bars.push_back(bar);
-        sv.actuators.push_back(a);
-        sv.setup.counts_queue.push_back(bar >= 0);
+        if (feeds.size() > before) fed_actuators.push_back(a);
+      }
+      // Approaches: the connected groups of counters and actuators, in the order of their first actuator.
+      std::unordered_map<int, int> group;  // detector -> approach
+      std::vector<std::vector<std::size_t>> members;  // approach -> feeds
+      for (int a : fed_actuators) {
+        if (group.count(a)) continue;
+        const int g = static_cast<int>(members.size());
+        members.emplace_back();
+        std::vector<int> frontier{a};
+        group[a] = g;
+        while (!frontier.empty()) {
+          const int x = frontier.back();
+          frontier.pop_back();
+          for (std::size_t k = 0; k < feeds.size(); ++k) {
+            const Feed& fd = feeds[k];
+            if (fd.counter != x && fd.actuator != x) continue;
+            if (std::find(members[g].begin(), members[g].end(), k) == members[g].end()) members[g].push_back(k);
+            for (int y : {fd.counter, fd.actuator})
+              if (group.emplace(y, g).second) frontier.push_back(y);
+          }
+        }
+      }
+      for (std::size_t g = 0; g < members.size(); ++g) {
+        ServedApproach ap;
+        const Feed* nearest = nullptr;
+        for (std::size_t k : members[g]) {
+          const Feed& fd = feeds[k];
+          if (std::find(ap.counters.begin(), ap.counters.end(), fd.counter) == ap.counters.end()) ap.counters.push_back(fd.counter);
+          if (!nearest || fd.to_actuator_m < nearest->to_actuator_m) nearest = &fd;
+        }
+        std::sort(ap.counters.begin(), ap.counters.end());
+        for (int a : fed_actuators)
+          if (group.at(a) == static_cast<int>(g)) ap.actuators.push_back(a);
+        // The queue between counters and stop line is known when every lane the counted vehicles
+        // can take has a stop bar of this approach (a counter upstream may also feed lanes of
+        // other movements, whose vehicles would never be seen leaving).
+        bool counts_queue = true;
+        std::vector<int> actuator_lanes;
+        for (int a : ap.actuators) {
+          const sim::DetectorInfo& act = dets[static_cast<std::size_t>(a)];
+          actuator_lanes.push_back(act.lane);
+          int bar = -1;
+          for (std::size_t d = 0; d < dets.size(); ++d)
+            if (dets[d].role == sim::DetectorRole::stop_bar && dets[d].lane == act.lane && dets[d].pos_m > act.pos_m) bar = static_cast<int>(d);
+          if (bar >= 0) ap.stop_bars.push_back(bar);
+          else counts_queue = false;
+        }
+        for (int c : ap.counters) {
+          const int from = dets[static_cast<std::size_t>(c)].lane;
+          if (std::find(actuator_lanes.begin(), actuator_lanes.end(), from) != actuator_lanes.end()) continue;  // on the actuator's lane
+          for (std::size_t l = 0; l < lanes.size(); ++l) {
+            const auto& fs = feeders[l];
+            if (std::find(fs.begin(), fs.end(), from) != fs.end() &&
+                std::find(actuator_lanes.begin(), actuator_lanes.end(), static_cast<int>(l)) == actuator_lanes.end())
+              counts_queue = false;
+          }
+        }
+        const sim::DetectorInfo& act = dets[static_cast<std::size_t>(nearest->actuator)];
+        const sim::LaneInfo& al = lanes[static_cast<std::size_t>(act.lane)];
         // Along the lanes to the stop line: the actuator may sit on a link upstream of it.
         const double act_to_line = std::isfinite(act.to_stop_line_m) ? act.to_stop_line_m : al.length_m - act.pos_m;
-        sv.counter_to_stopline_m.push_back(to_actuator + act_to_line);
-        sv.limit_mps.push_back(al.speed_mps);
-        sv.setup.phase.approaches.push_back({approach, to_actuator, act_to_line, al.speed_mps});
-        sv.setup.counter_to_stopline_m.push_back(to_actuator + act_to_line);
+        ap.counter_to_stopline_m = nearest->to_actuator_m + act_to_line;
+        ap.limit_mps = al.speed_mps;
+        const int key = static_cast<int>(g);
+        predictor::ApproachSpec spec{key, nearest->to_actuator_m, act_to_line, al.speed_mps};
+        spec.lanes = static_cast<int>(ap.actuators.size());
+        sv.setup.phase.approaches.push_back(spec);
+        sv.setup.counter_to_stopline_m.push_back(ap.counter_to_stopline_m);
+        sv.setup.counts_queue.push_back(counts_queue);
+        sv.approaches.push_back(std::move(ap));
       }
-      if (!sv.counters.empty()) out.push_back(std::move(sv));
+      if (!sv.approaches.empty()) out.push_back(std::move(sv));
       break;  // the paper's model: one actuated axis per signal
     }
   }
@@ -108,7 +170,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
 }
 
 double projected_arrival_s(const Served& s, int approach, double counter_time_s) {
-  return counter_time_s + s.counter_to_stopline_m[static_cast<std::size_t>(approach)] / s.limit_mps[static_cast<std::size_t>(approach)];
+  const ServedApproach& ap = s.approaches.at(static_cast<std::size_t>(approach));
+  return counter_time_s + ap.counter_to_stopline_m / ap.limit_mps;
 }
 
 namespace {

@@ -111,6 +111,18 @@ std::vector<std::string> served_signals(const sim::Scenario& sc);
 /// Distance ahead within which an equipped vehicle is advised about its next signal.
 inline constexpr double kAdviceHorizon_m = 2000.0;
 
+/// One approach of a served signal: counters and the actuators the counted vehicles reach. A
+/// counter on an upstream link may feed several actuator lanes, and several counter lanes one
+/// actuator lane; each connected group is one approach, so every counted vehicle is expected at
+/// the approach's actuators and leaves its queue over the approach's stop bars.
+struct ServedApproach {
+  std::vector<int> counters;   ///< counter detectors
+  std::vector<int> actuators;  ///< actuator detectors, one per lane
+  std::vector<int> stop_bars;  ///< stop-bar detectors downstream of the actuators
+  double counter_to_stopline_m = 0.0;  ///< along the nearest counter-actuator pair
+  double limit_mps = 0.0;              ///< speed limit at that actuator
+};
+
 /// One served signal: an actuated time-gap signal whose actuators have counters upstream.
 /// Signal and detector indices are the simulator's, which for scenario detectors are their
 /// positions in `Scenario::detectors` and for signals their positions in `Scenario::signals`.
@@ -118,15 +130,11 @@ struct Served {
   int signal = 0;
   std::string name;
   int actuated_phase = 0;
-  std::vector<int> counters;                  ///< detector index per approach
-  std::vector<int> stop_bars;                 ///< stop-bar detector per approach, -1 if none
-  std::vector<int> actuators;                 ///< actuator detector per approach
-  std::vector<double> counter_to_stopline_m;  ///< per approach
-  std::vector<double> limit_mps;              ///< per approach
+  std::vector<ServedApproach> approaches;  ///< keyed 0..n-1 as in `setup.phase`
   sas::SignalSetup setup;
 };
 
-/// Finds, for each time-gap signal, its actuated phase and the counter feeding each actuator.
+/// Finds, for each time-gap signal, its actuated phase and the approaches (counters feeding actuators) of it.
 std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim);
 
 /// The advisory layer's setups for the served signals, with the prior of `cfg` and the oracle

@@ -128,7 +128,8 @@ class SumoRun {
       const sim::Simulation probe(sc_, probe_options);
       driver_.emplace(study::discover(sc_, probe), cfg_, advise_, oracle);
     }
-    for (const study::Served& sv : driver_->served()) is_counter_.insert(sv.counters.begin(), sv.counters.end());
+    for (const study::Served& sv : driver_->served())
+      for (const study::ServedApproach& ap : sv.approaches) is_counter_.insert(ap.counters.begin(), ap.counters.end());
     build_controllers();
     const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
     steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));

@@ -19,6 +19,9 @@ struct ApproachSpec {
   double counter_to_actuator_m = 0;   ///< d_k: the stretch on which the travel time is estimated
   double actuator_to_stopline_m = 0;  ///< D_k: gives T_a-i and so the actuation threshold
   double speed_limit_mps = 13.89;     ///< SL_k: the speed vehicles are assumed to reach
+  /// Parallel lanes the approach's counted vehicles reach the actuators on (a counter on an
+  /// upstream link may feed several); QueueModel::fifo lets them arrive this many times as often.
+  int lanes = 1;
 };
 
 /// T_a-i = ceil(D_k / SL_k) as a whole number of seconds.
@@ -35,7 +38,8 @@ enum class SortScope : std::uint8_t {
 enum class QueueModel : std::uint8_t {
   none,  ///< the paper: every vehicle accelerates to the limit and cruises, whatever is ahead
   fifo,  ///< vehicles of an approach reach the actuator in counter order, at least a discharge
-         ///< headway apart, behind the queue that stood between counter and stop line at green start
+         ///< headway (divided by the approach's lanes) apart, behind the queue that stood
+         ///< between counter and stop line at green start
 };
 
 struct AlgorithmAOptions {
@@ -153,7 +157,7 @@ class AlgorithmA {
   PhaseSpec spec_;
   AlgorithmAOptions options_;
   std::vector<Stored> stored_;  // sorted by (t_est_s, vehicle)
-  std::vector<double> queue_tail_s_;
+  std::vector<double> queue_tail_s_;  // per approach (spec order): actuator time of the last queued vehicle
   struct Pending {
     std::uint64_t vehicle;
     int approach;
@@ -162,7 +166,7 @@ class AlgorithmA {
   };
   std::vector<Pending> pending_;                 // counted, not yet at the actuator
   std::vector<std::vector<double>> ratios_;      // per approach (spec order): recent measured / estimated
-  std::vector<double> scale_;                    // per approach: current median ratio  // per approach (spec order): actuator time of the last queued vehicle
+  std::vector<double> scale_;                    // per approach: current median ratio
   std::vector<LabelRecord> history_;
   double green_start_s_ = 0;
   double green_estimate_s_ = 0;
