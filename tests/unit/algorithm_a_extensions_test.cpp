@@ -3,22 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "predictor/algorithm_a.h"
+#include "table1_phase.h"
 
 namespace sasim::predictor {
 namespace {
 
-// Table I phase 0: SL 12.5 m/s, counter 125 m before the actuator (10 s at SL), actuator 75 m
-// before the stop line (T_a-i 6 s, T_th 33 s).
-constexpr double kSl = 12.5;
-constexpr double kGreenStart = 100.0;
-
-PhaseSpec phase() {
-  PhaseSpec spec;
-  spec.gap = sim::TimeGapParams{39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
-  spec.cycle_s = 90.0;
-  spec.approaches = {{0, 125.0, 75.0, kSl}, {1, 125.0, 75.0, kSl}};
-  return spec;
-}
+using namespace table1;
 
 CounterEvent at_limit(std::uint64_t vehicle, double counter_s, int approach = 0) {
   return {vehicle, approach, kGreenStart + counter_s, kSl, 2.5};
@@ -28,7 +18,7 @@ TEST(AlgorithmAQueue, VehiclesOfOneApproachKeepADischargeHeadway) {
   AlgorithmAOptions o;
   o.queue_model = QueueModel::fifo;
   o.discharge_headway_s = 2.0;
-  AlgorithmA a(phase(), o);
+  AlgorithmA a(table1_phase(), o);
   a.on_green_start(kGreenStart, 1, {0, 0});
   a.on_counter(at_limit(1, 10.0));
   a.on_counter(at_limit(2, 10.5));     // free estimate 20.5, but it cannot pass vehicle 1
@@ -43,14 +33,14 @@ TEST(AlgorithmAQueue, AQueueAtGreenStartDelaysTheFirstCountedVehicle) {
   o.queue_model = QueueModel::fifo;
   o.discharge_headway_s = 2.0;
   o.startup_lost_s = 2.0;
-  AlgorithmA a(phase(), o);
+  AlgorithmA a(table1_phase(), o);
   // 15 vehicles stood between counter and stop line: the last leaves the line at 2 + 30 = 32 s,
   // so it passed the actuator at 26 s; the next one follows 2 s later.
   a.on_green_start(kGreenStart, 1, {15, 0});
   a.on_counter(at_limit(1, 2.0));
   EXPECT_DOUBLE_EQ(*a.t_est_s(1), 28.0);
   // The same vehicle under the paper's estimate would be at the actuator at 12 s.
-  AlgorithmA paper(phase());
+  AlgorithmA paper(table1_phase());
   paper.on_green_start(kGreenStart, 1);
   paper.on_counter(at_limit(1, 2.0));
   EXPECT_DOUBLE_EQ(*paper.t_est_s(1), 12.0);
@@ -61,7 +51,7 @@ TEST(AlgorithmAQueue, AnApproachOverTwoLanesDischargesTwiceAsOften) {
   o.queue_model = QueueModel::fifo;
   o.discharge_headway_s = 2.0;
   o.startup_lost_s = 2.0;
-  PhaseSpec two_lanes = phase();
+  PhaseSpec two_lanes = table1_phase();
   two_lanes.approaches[0].lanes = 2;
   AlgorithmA a(two_lanes, o);
   // 15 queued over two lanes: the last leaves the line at 2 + 15 s, passing the actuator 6 s earlier.
@@ -77,7 +67,7 @@ TEST(AlgorithmAQueue, AnApproachOverTwoLanesDischargesTwiceAsOften) {
 TEST(AlgorithmAQueue, TheQueueActuatesAndTurnsAPassIntoAWait) {
   AlgorithmAOptions o;
   o.queue_model = QueueModel::fifo;
-  AlgorithmA queued(phase(), o), paper(phase());
+  AlgorithmA queued(table1_phase(), o), paper(table1_phase());
   // 25 vehicles stood in the red queue: the j-th passes the actuator at 2 + 2 j - 6 s, so those
   // from j = 19 on (34, 36, ..., 44 s) form a chain that holds the green to its maximum.
   queued.on_green_start(kGreenStart, 1, {25, 0});
@@ -99,7 +89,7 @@ TEST(AlgorithmAQueue, TheQueueActuatesAndTurnsAPassIntoAWait) {
 TEST(AlgorithmACalibration, LearnsTheMedianRatioOfPassVehicles) {
   AlgorithmAOptions o;
   o.calibrate_travel = true;
-  AlgorithmA a(phase(), o);
+  AlgorithmA a(table1_phase(), o);
   a.on_green_start(kGreenStart, 1);
   EXPECT_DOUBLE_EQ(a.travel_scale(0), 1.0);
   // Five PASS vehicles take 11 s instead of the estimated 10 s; one takes 12.5 s.
@@ -118,7 +108,7 @@ TEST(AlgorithmACalibration, LearnsTheMedianRatioOfPassVehicles) {
 TEST(AlgorithmACalibration, IgnoresWaitVehiclesAndQueuedOnes) {
   AlgorithmAOptions o;
   o.calibrate_travel = true;
-  AlgorithmA a(phase(), o);
+  AlgorithmA a(table1_phase(), o);
   a.on_green_start(kGreenStart, 1);
   // A WAIT vehicle (estimate 40 s > T_th + minGap) may have been told to slow down.
   a.on_counter(at_limit(1, 30.0));
@@ -131,7 +121,7 @@ TEST(AlgorithmACalibration, IgnoresWaitVehiclesAndQueuedOnes) {
 }
 
 TEST(AlgorithmACalibration, OffByDefault) {
-  AlgorithmA a(phase());
+  AlgorithmA a(table1_phase());
   a.on_green_start(kGreenStart, 1);
   a.on_counter(at_limit(1, 1.0));
   a.on_actuator(1, 0, kGreenStart + 1.0 + 12.0);

@@ -5,23 +5,12 @@
 
 #include "predictor/algorithm_a.h"
 #include "predictor/kinematics.h"
+#include "table1_phase.h"
 
 namespace sasim::predictor {
 namespace {
 
-// Table I phase 0 with exactly representable geometry: SL 12.5 m/s, d = 125 m (10 s at SL),
-// D = 75 m (T_a-i = 6 s, so T_th = 33 s and the first window is [33, 36]).
-constexpr double kSl = 12.5;
-constexpr double kGreenStart = 100.0;
-constexpr double kTravelAtSl = 10.0;
-
-PhaseSpec table1_phase() {
-  PhaseSpec spec;
-  spec.gap = sim::TimeGapParams{39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
-  spec.cycle_s = 90.0;
-  spec.approaches = {{0, 125.0, 75.0, kSl}, {1, 125.0, 75.0, kSl}};
-  return spec;
-}
+using namespace table1;
 
 // A vehicle at the limit whose actuator estimate is `t_est_s` after green start.
 CounterEvent at_limit(std::uint64_t vehicle, double t_est_s, int approach = 0) {
