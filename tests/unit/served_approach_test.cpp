@@ -112,9 +112,10 @@ TEST(ServedApproach, ACounterFeedingThreeActuatorLanesIsOneApproachOverThreeLane
   EXPECT_EQ(ap.counters.size(), 1u);
   EXPECT_EQ(ap.actuators.size(), 3u);
   EXPECT_EQ(ap.stop_bars.size(), 3u);
-  // 300 m to the end of the single lane, 60 m to the actuators, 40 m on to the stop line.
-  EXPECT_DOUBLE_EQ(ap.counter_to_stopline_m, 400.0);
   const sas::SignalSetup& setup = served[0].setup;
+  // 300 m to the end of the single lane, 60 m to the actuators, 40 m on to the stop line.
+  ASSERT_EQ(setup.counter_to_stopline_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(setup.counter_to_stopline_m[0], 400.0);
   ASSERT_EQ(setup.phase.approaches.size(), 1u);
   EXPECT_EQ(setup.phase.approaches[0].lanes, 3);
   EXPECT_DOUBLE_EQ(setup.phase.approaches[0].counter_to_actuator_m, 360.0);

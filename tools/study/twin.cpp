@@ -152,13 +152,11 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
         const sim::LaneInfo& al = lanes[static_cast<std::size_t>(act.lane)];
         // Along the lanes to the stop line: the actuator may sit on a link upstream of it.
         const double act_to_line = std::isfinite(act.to_stop_line_m) ? act.to_stop_line_m : al.length_m - act.pos_m;
-        ap.counter_to_stopline_m = nearest->to_actuator_m + act_to_line;
-        ap.limit_mps = al.speed_mps;
         const int key = static_cast<int>(g);
         predictor::ApproachSpec spec{key, nearest->to_actuator_m, act_to_line, al.speed_mps};
         spec.lanes = static_cast<int>(ap.actuators.size());
         sv.setup.phase.approaches.push_back(spec);
-        sv.setup.counter_to_stopline_m.push_back(ap.counter_to_stopline_m);
+        sv.setup.counter_to_stopline_m.push_back(nearest->to_actuator_m + act_to_line);
         sv.setup.counts_queue.push_back(counts_queue);
         sv.approaches.push_back(std::move(ap));
       }
@@ -170,8 +168,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
 }
 
 double projected_arrival_s(const Served& s, int approach, double counter_time_s) {
-  const ServedApproach& ap = s.approaches.at(static_cast<std::size_t>(approach));
-  return counter_time_s + ap.counter_to_stopline_m / ap.limit_mps;
+  const auto a = static_cast<std::size_t>(approach);
+  return counter_time_s + s.setup.counter_to_stopline_m.at(a) / s.setup.phase.approaches.at(a).speed_limit_mps;
 }
 
 namespace {

@@ -119,8 +119,6 @@ struct ServedApproach {
   std::vector<int> counters;   ///< counter detectors
   std::vector<int> actuators;  ///< actuator detectors, one per lane
   std::vector<int> stop_bars;  ///< stop-bar detectors downstream of the actuators
-  double counter_to_stopline_m = 0.0;  ///< along the nearest counter-actuator pair
-  double limit_mps = 0.0;              ///< speed limit at that actuator
 };
 
 /// One served signal: an actuated time-gap signal whose actuators have counters upstream.
@@ -130,7 +128,7 @@ struct Served {
   int signal = 0;
   std::string name;
   int actuated_phase = 0;
-  std::vector<ServedApproach> approaches;  ///< keyed 0..n-1 as in `setup.phase`
+  std::vector<ServedApproach> approaches;  ///< keyed 0..n-1 as in `setup.phase` (distances and limits there)
   sas::SignalSetup setup;
 };
 
