@@ -12,6 +12,7 @@
 
 #include "sim/fuel.h"
 #include "sim/krauss.h"
+#include "sim/vehicle.h"
 
 namespace sasim::sim {
 namespace {
@@ -122,15 +123,16 @@ struct Simulation::Impl {
   RunOptions opt;
   std::int64_t step = 0;
   std::int64_t steps_total = 0;
+  const Network net;
+  const std::unordered_map<std::string, int>& link_index = net.link_index;
+  const std::vector<DetectorInfo>& det_info = net.detectors;
   std::vector<RtLink> links;
   std::vector<RtLane> lanes;
-  std::vector<LaneInfo> lane_info;
   std::vector<RtConn> conns;
-  std::vector<DetectorInfo> det_info;
   std::vector<LoopState> loop_state;
   std::vector<std::vector<OnDetector>> on_det;
   std::vector<std::unique_ptr<SignalController>> signals;
-  std::unordered_map<std::string, int> link_index, signal_idx, type_idx, route_idx;
+  std::unordered_map<std::string, int> type_idx, route_idx;
   std::vector<RtVeh> veh;
   std::vector<int> free_slots;
   // Vehicles created but not yet inserted, first in first out per entry link; entries are
@@ -156,7 +158,7 @@ struct Simulation::Impl {
   Counters count;
   mutable Probe probe;
 
-  Impl(const Scenario& s, RunOptions o) : sc(s), opt(o) {
+  Impl(const Scenario& s, RunOptions o) : sc(s), opt(o), net(describe_network(s)) {
     if (sc.run.step_s != kDt) throw std::invalid_argument("the simulator runs at a 1 s step");
     const double dur = opt.duration_s >= 0 ? opt.duration_s : sc.run.duration_s;
     steps_total = static_cast<std::int64_t>(std::ceil(dur / kDt - 1e-9));
@@ -175,153 +177,32 @@ struct Simulation::Impl {
   }
 
   // ---------------------------------------------------------------- construction
+  /// The runtime lanes and connections, from the network description (which is kept for hosts).
   void build_network() {
-    for (std::size_t i = 0; i < sc.links.size(); ++i) link_index[sc.links[i].id] = static_cast<int>(i);
-    links.resize(sc.links.size());
-    for (std::size_t i = 0; i < sc.links.size(); ++i) {
-      const LinkSpec& l = sc.links[i];
-      for (int k = 0; k < l.lanes; ++k) {
-        RtLane lane;
-        lane.link = static_cast<int>(i);
-        lane.index = k;
-        lane.length_m = l.length_m;
-        lane.speed_mps = l.speed_limit_mps;
-        links[i].lanes.push_back(static_cast<int>(lanes.size()));
-        lane_info.push_back({static_cast<int>(i), k, l.length_m, l.speed_limit_mps, l.id + "_" + std::to_string(k)});
-        lanes.push_back(std::move(lane));
-      }
+    for (const LinkInfo& l : net.links) links.push_back({l.lanes, l.turn, l.sink});
+    for (const LaneInfo& l : net.lanes) {
+      RtLane lane;
+      lane.link = l.link;
+      lane.index = l.index;
+      lane.length_m = l.length_m;
+      lane.speed_mps = l.speed_mps;
+      lane.out = l.out;
+      lane.sumo_rng = l.sumo_index % kSumoLaneRngs;
+      lane.sumo_index = l.sumo_index;
+      lanes.push_back(std::move(lane));
     }
-    // SUMO numbers lanes in the order netconvert writes them: edges sorted by id.
-    std::vector<int> order(lanes.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      const std::string& la = sc.links[static_cast<std::size_t>(lane_info[a].link)].id;
-      const std::string& lb = sc.links[static_cast<std::size_t>(lane_info[b].link)].id;
-      return la != lb ? la < lb : lane_info[a].index < lane_info[b].index;
-    });
-    for (std::size_t n = 0; n < order.size(); ++n) {
-      lanes[order[n]].sumo_rng = static_cast<int>(n % kSumoLaneRngs);
-      lanes[order[n]].sumo_index = static_cast<int>(n);
-    }
-
-    for (const ConnectionSpec& c : sc.connections) {
-      RtConn rc;
-      rc.from_lane = links[link_index.at(c.from_link)].lanes[c.from_lane];
-      rc.to_lane = links[link_index.at(c.to_link)].lanes[c.to_lane];
-      const int id = static_cast<int>(conns.size());
-      lanes[rc.from_lane].out.push_back(id);
-      links[link_index.at(c.from_link)].sink = false;
-      rc.sig_index = c.signal_index;
-      rc.yields_to = c.yields_to;
-      conns.push_back(std::move(rc));
-    }
-    for (std::size_t a = 0; a < conns.size(); ++a)
-      for (std::size_t b = 0; b < conns.size(); ++b)
-        if (a != b && conns[a].to_lane == conns[b].to_lane && conns[a].from_lane != conns[b].from_lane)
-          conns[a].merge_peers.push_back(static_cast<int>(b));
-    for (std::size_t t = 0; t < sc.turns.size(); ++t) links[link_index.at(sc.turns[t].at_link)].turn = static_cast<int>(t);
+    for (const ConnectionInfo& c : net.connections)
+      conns.push_back({c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to});
   }
 
   void build_detectors_and_signals() {
-    for (std::size_t i = 0; i < sc.signals.size(); ++i) signal_idx[sc.signals[i].id] = static_cast<int>(i);
-    for (std::size_t i = 0; i < sc.connections.size(); ++i)
-      if (!sc.connections[i].signal.empty()) conns[i].signal = signal_idx.at(sc.connections[i].signal);
-    std::unordered_map<std::string, int> det_idx;
-    for (const DetectorSpec& d : sc.detectors) {
-      DetectorInfo info;
-      info.id = d.id;
-      info.lane = links[link_index.at(d.link)].lanes[d.lane];
-      info.pos_m = d.pos_m;
-      info.role = d.role;
-      info.signal = d.signal.empty() ? -1 : signal_idx.at(d.signal);
-      det_idx[d.id] = static_cast<int>(det_info.size());
-      det_info.push_back(info);
-    }
-    std::vector<ControllerWiring> wiring(sc.signals.size());
-    for (std::size_t s = 0; s < sc.signals.size(); ++s) {
-      const SignalSpec& sig = sc.signals[s];
-      ControllerWiring& w = wiring[s];
-      w.phase_detectors.resize(sig.phases.size());
-      if (sig.kind == ControllerKind::time_gap) {
-        for (std::size_t p = 0; p < sig.phases.size(); ++p)
-          for (const std::string& a : sig.phases[p].actuators) w.phase_detectors[p].push_back(det_idx.at(a));
-      } else if (sig.kind == ControllerKind::sumo_actuated) {
-        place_sumo_detectors(static_cast<int>(s), w);
-      }
-    }
-    for (DetectorInfo& d : det_info) {
-      if (d.signal < 0) continue;
-      d.to_stop_line_m = lane_start_to_line_m(d.lane, d.signal, 0) - d.pos_m;
-    }
-    for (auto& w : wiring) {
-      w.detector_tai_s.assign(det_info.size(), 0.0);
-      for (std::size_t d = 0; d < det_info.size(); ++d) {
-        const RtLane& ln = lanes[det_info[d].lane];
-        // T_a-i = ceil(D / SL) with D the loop's distance to the stop line, also across links
-        // when the loop sits upstream of a short approach.
-        const double dist = std::isfinite(det_info[d].to_stop_line_m) ? det_info[d].to_stop_line_m : ln.length_m - det_info[d].pos_m;
-        w.detector_tai_s[d] = std::ceil(dist / ln.speed_mps - 1e-9);
-      }
-    }
-    for (std::size_t d = 0; d < det_info.size(); ++d) lanes[det_info[d].lane].detectors.push_back(static_cast<int>(d));
+    for (std::size_t d = 0; d < det_info.size(); ++d) lanes[static_cast<std::size_t>(det_info[d].lane)].detectors.push_back(static_cast<int>(d));
     for (RtLane& ln : lanes)
       std::stable_sort(ln.detectors.begin(), ln.detectors.end(),
-                       [&](int a, int b) { return det_info[a].pos_m < det_info[b].pos_m; });
+                       [&](int a, int b) { return det_info[static_cast<std::size_t>(a)].pos_m < det_info[static_cast<std::size_t>(b)].pos_m; });
     loop_state.assign(det_info.size(), LoopState{});
     on_det.assign(det_info.size(), {});
-    for (std::size_t s = 0; s < sc.signals.size(); ++s) signals.push_back(make_controller(sc.signals[s], wiring[s], kDt));
-  }
-
-  /// Length from the start of `lane` to the next stop line controlled by `signal`, following the
-  /// connections (the shortest way, a few links deep); infinity when none is reached.
-  double lane_start_to_line_m(int lane, int signal, int depth) const {
-    const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
-    double best = kInf;
-    for (int c : ln.out) {
-      const RtConn& rc = conns[static_cast<std::size_t>(c)];
-      if (rc.signal == signal) return ln.length_m;
-      if (depth < 4) best = std::min(best, ln.length_m + lane_start_to_line_m(rc.to_lane, signal, depth + 1));
-    }
-    return best;
-  }
-
-  /// SUMO's automatic loop per incoming lane of an actuated logic (sumo-internals §4.2): at
-  /// min(detector-gap * speed, (minDur / passing-time + 0.5) * 7.5) before the stop line; a
-  /// loop serves a phase when every movement from its lane is 'G' in it.
-  void place_sumo_detectors(int s, ControllerWiring& w) {
-    const SignalSpec& sig = sc.signals[static_cast<std::size_t>(s)];
-    std::map<int, std::vector<int>> lane_conns;  // incoming lane -> its connections of this signal
-    for (std::size_t c = 0; c < conns.size(); ++c)
-      if (conns[c].signal == s) lane_conns[conns[c].from_lane].push_back(static_cast<int>(c));
-    for (const auto& [lane, cs] : lane_conns) {
-      double min_dur = kInf;
-      std::vector<int> served;
-      for (std::size_t p = 0; p < sig.phases.size(); ++p) {
-        const PhaseSpec& ph = sig.phases[p];
-        if (ph.role == PhaseRole::fixed) continue;
-        bool all_major = true, any_green = false;
-        for (int c : cs) {
-          const char st = ph.state[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].sig_index)];
-          all_major = all_major && st == 'G';
-          any_green = any_green || st == 'G' || st == 'g';
-        }
-        if (any_green) min_dur = std::min(min_dur, ph.min_dur_s);
-        if (all_major) served.push_back(static_cast<int>(p));
-      }
-      if (min_dur == kInf) continue;
-      const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
-      const double dist = std::min(sig.sumo.detector_gap_s * ln.speed_mps, (min_dur / sig.sumo.passing_time_s + 0.5) * 7.5);
-      DetectorInfo info;
-      info.id = sig.id + "_auto_" + lane_info[static_cast<std::size_t>(lane)].id;
-      info.lane = lane;
-      info.pos_m = std::max(0.0, ln.length_m - dist);
-      info.role = DetectorRole::actuator;
-      info.signal = s;
-      info.automatic = true;
-      const int d = static_cast<int>(det_info.size());
-      det_info.push_back(info);
-      for (int p : served) w.phase_detectors[static_cast<std::size_t>(p)].push_back(d);
-    }
+    for (std::size_t s = 0; s < sc.signals.size(); ++s) signals.push_back(make_controller(sc.signals[s], net.wiring[s], kDt));
   }
 
   // ---------------------------------------------------------------- helpers
@@ -871,12 +752,12 @@ struct Simulation::Impl {
     std::string type;
     if (flow >= 0) {
       v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
-      v.key = (static_cast<std::uint64_t>(flow) << 40) | static_cast<std::uint64_t>(v.index_in_flow);
+      v.key = VehicleKey::of_flow(static_cast<std::uint64_t>(flow), static_cast<std::uint64_t>(v.index_in_flow));
       type = sc.flows[static_cast<std::size_t>(flow)].type;
     } else {
       const VehicleSpec& spec = sc.vehicles[explicit_index];
       v.index_in_flow = static_cast<std::int64_t>(explicit_index);
-      v.key = (kExplicitVehicleFlow << 40) | explicit_index;
+      v.key = VehicleKey::of_listed(explicit_index);
       type = spec.type;
       v.depart_pos_m = spec.depart_pos_m;
       v.depart_speed_mps = spec.depart_speed_mps;
@@ -901,15 +782,9 @@ struct Simulation::Impl {
       v.speed_factor = draw_speed_factor(ty.speed_factor_mean, ty.speed_factor_dev, ty.speed_factor_min,
                                          ty.speed_factor_max, [&] { return ks.uniform(); });
     }
-    const AccelSpec& acc = opt.accel_override.min_mps2 <= opt.accel_override.max_mps2 ? opt.accel_override : ty.accel;
-    if (acc.is_fixed()) {
-      v.kp.accel_mps2 = acc.min_mps2;
-    } else {
-      const double u = keyed_uniform({opt.seed, opt.replication, v.key, Purpose::accel}, 0);
-      v.kp.accel_mps2 = acc.min_mps2 + u * (acc.max_mps2 - acc.min_mps2);
-    }
-    v.equipped = opt.equipped_share > 0.0 &&
-                 keyed_uniform({opt.seed, opt.replication, v.key, Purpose::equipped}, 0) < opt.equipped_share;
+    const VehicleTraits traits = draw_vehicle_traits(opt, ty, v.key);
+    v.kp.accel_mps2 = traits.max_accel_mps2;
+    v.equipped = traits.equipped;
     if (flow >= 0) {
       draw_route(v, sc.flows[static_cast<std::size_t>(flow)]);
     } else {
@@ -1161,13 +1036,14 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
   return {-1, std::numeric_limits<double>::infinity()};
 }
 
-const std::vector<LaneInfo>& Simulation::lanes() const { return impl_->lane_info; }
-const std::vector<DetectorInfo>& Simulation::detectors() const { return impl_->det_info; }
+const Network& Simulation::network() const { return impl_->net; }
+const std::vector<LaneInfo>& Simulation::lanes() const { return impl_->net.lanes; }
+const std::vector<DetectorInfo>& Simulation::detectors() const { return impl_->net.detectors; }
 int Simulation::signal_count() const { return static_cast<int>(impl_->signals.size()); }
 const SignalController& Simulation::signal(int index) const { return *impl_->signals.at(static_cast<std::size_t>(index)); }
 int Simulation::signal_index(const std::string& id) const {
-  auto it = impl_->signal_idx.find(id);
-  return it == impl_->signal_idx.end() ? -1 : it->second;
+  auto it = impl_->net.signal_index.find(id);
+  return it == impl_->net.signal_index.end() ? -1 : it->second;
 }
 std::span<const LoopEvent> Simulation::last_events() const { return impl_->events_step; }
 const std::vector<TripRecord>& Simulation::trips() const { return impl_->trips; }

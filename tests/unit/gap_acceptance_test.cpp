@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/io/scenario_file.h"
+#include "sim/vehicle.h"
 #include "sim/world.h"
 
 namespace sasim::sim {
@@ -93,7 +94,7 @@ SideTrace run(bool yields) {
   RunOptions ro;
   Simulation sim(sc, ro);
   SideTrace tr;
-  const std::uint64_t side_key = kExplicitVehicleFlow << 40;
+  const std::uint64_t side_key = VehicleKey::of_listed(0);
   while (!sim.done()) {
     sim.step();
     for (const auto& r : sim.probe().rows) {

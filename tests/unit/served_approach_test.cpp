@@ -98,10 +98,7 @@ probability_per_s = 0.1
 
 std::vector<Served> served_of(const std::string& text) {
   const sim::Scenario sc = sim::io::load_scenario_text(text, "widening.toml");
-  sim::RunOptions probe;
-  probe.duration_s = 1;
-  const sim::Simulation sim(sc, probe);
-  return discover(sc, sim);
+  return discover(sc, sim::describe_network(sc));
 }
 
 TEST(ServedApproach, ACounterFeedingThreeActuatorLanesIsOneApproachOverThreeLanes) {

@@ -62,7 +62,7 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   const Trace ref = read_fcd(dir / (std::string(c.run) + ".fcd.xml"));
   Trace ours;
   for (const TrajectoryRow& r : sim.trajectories())
-    ours[{static_cast<long>(r.step), io::vehicle_id(imp.scenario, r.key)}] = {r.pos_m, r.speed_mps,
+    ours[{static_cast<long>(r.step), sim::vehicle_id(imp.scenario, r.key)}] = {r.pos_m, r.speed_mps,
                                                                                sim.lanes()[static_cast<std::size_t>(r.lane)].id};
   // fcd prints 6 decimals: anything beyond half a unit in the last place is a real difference.
   constexpr double kTol = 6e-7;

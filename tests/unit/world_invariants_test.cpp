@@ -13,6 +13,7 @@
 #include "sim/io/scenario_file.h"
 #include "sim/scenario.h"
 #include "sim/signal.h"
+#include "sim/vehicle.h"
 #include "sim/world.h"
 
 namespace sasim::sim {
@@ -82,13 +83,6 @@ std::string describe(const RunOptions& o, double demand) {
   return os.str();
 }
 
-/// A vehicle's id as the outputs name it: flow id and index in the flow.
-std::string vehicle_name(const Scenario& sc, std::uint64_t key) {
-  const std::uint64_t flow = key >> 40;
-  const std::uint64_t index = key & ((std::uint64_t{1} << 40) - 1);
-  return (flow < sc.flows.size() ? sc.flows[flow].id : "?") + "." + std::to_string(index);
-}
-
 /// Signalised connection from (link, lane) to (link, lane): controlling signal and index.
 struct SignalRef {
   std::string signal;
@@ -132,15 +126,15 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
         ++st.followers_checked;
         if (r.leader_back_m - r.pos_m < 0.0) {
           std::ostringstream os;
-          os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " at " << r.pos_m << " m overlaps its leader's back at "
+          os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.pos_m << " m overlaps its leader's back at "
              << r.leader_back_m << " m on lane " << lane_id;
           overlap.add(os.str());
         }
       }
-      if (r.speed_mps < 0.0) speed_low.add("step " + std::to_string(k) + ": vehicle " + vehicle_name(sc, r.key) + " negative speed");
+      if (r.speed_mps < 0.0) speed_low.add("step " + std::to_string(k) + ": vehicle " + vehicle_id(sc, r.key) + " negative speed");
       if (r.speed_mps > r.lane_max_mps + 1e-9) {
         std::ostringstream os;
-        os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " at " << r.speed_mps << " m/s above its lane maximum " << r.lane_max_mps;
+        os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.speed_mps << " m/s above its lane maximum " << r.lane_max_mps;
         speed_high.add(os.str());
       }
       if (r.signal_state_ahead == 'r' && r.speed_mps < kHaltingSpeed_mps) ++st.stopped_at_red;
@@ -154,7 +148,7 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
           const char state = sim.signal(sim.signal_index(sig->second.signal)).link_state(sig->second.index);
           if (is_red(state)) {
             std::ostringstream os;
-            os << "step " << k << ": vehicle " << vehicle_name(sc, r.key) << " crossed from lane "
+            os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " crossed from lane "
                << sim.lanes()[static_cast<std::size_t>(before->second)].id << " to " << lane_id << " on state '" << state << "'";
             red_by_probe.add(os.str());
           }

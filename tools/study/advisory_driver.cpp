@@ -65,7 +65,7 @@ bool AdvisoryDriver::needs_traits(std::span<const sim::LoopEvent> events) const 
 }
 
 void AdvisoryDriver::on_events(std::span<const sim::LoopEvent> events,
-                               const std::function<std::optional<VehicleTraits>(std::uint64_t)>& traits) {
+                               const std::function<std::optional<sim::VehicleTraits>(std::uint64_t)>& traits) {
   for (const sim::LoopEvent& e : events) {
     if (!e.entered) continue;
     if (auto b = stop_bar_.find(e.detector); b != stop_bar_.end()) layer_.on_stop_line(b->second.first, b->second.second);
@@ -76,12 +76,12 @@ void AdvisoryDriver::on_events(std::span<const sim::LoopEvent> events,
     if (!e.entered) continue;
     auto c = counter_.find(e.detector);
     if (c == counter_.end()) continue;
-    const std::optional<VehicleTraits> v = traits(e.vehicle);
+    const std::optional<sim::VehicleTraits> v = traits(e.vehicle);
     if (!v) continue;
     const auto [i, approach] = c->second;
     // Every vehicle counts for the predictor (the infrastructure sees them all); only equipped
     // ones get advice.
-    layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, assumed_accel_mps2(cfg_, v->accel_mps2),
+    layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, assumed_accel_mps2(cfg_, v->max_accel_mps2),
                       advise_ && v->equipped);
     arrivals_[i].push_back(projected_arrival_s(served_[i], approach, e.time_s));
   }

@@ -12,6 +12,7 @@
 
 #include "sas/corridor_advisory.h"
 #include "sim/signal.h"
+#include "sim/vehicle.h"
 #include "twin.h"
 
 namespace sasim::study {
@@ -28,12 +29,6 @@ struct EquippedVehicle {
   double decel_mps2 = 0.0;
 };
 
-/// What the driver needs of a vehicle seen at a counter.
-struct VehicleTraits {
-  bool equipped = false;
-  double accel_mps2 = 0.0;  ///< its true maximum acceleration
-};
-
 class AdvisoryDriver {
  public:
   AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& packed_oracle);
@@ -47,7 +42,7 @@ class AdvisoryDriver {
   bool needs_traits(std::span<const sim::LoopEvent> events) const;
   /// Detector events of the movement step just finished, in time order.
   void on_events(std::span<const sim::LoopEvent> events,
-                 const std::function<std::optional<VehicleTraits>(std::uint64_t)>& traits);
+                 const std::function<std::optional<sim::VehicleTraits>(std::uint64_t)>& traits);
 
   bool advising() const { return advise_; }
   const sas::CorridorAdvisory& layer() const { return layer_; }

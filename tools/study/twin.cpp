@@ -25,21 +25,12 @@ double TwinMeasures::saving_pct(double with, double without) {
 }
 
 /// The counter of an actuator is on the actuator's lane, or on a lane leading into it (for short links).
-std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim) {
+std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
   std::vector<Served> out;
-  const auto& dets = sim.detectors();
-  const auto& lanes = sim.lanes();
+  const auto& dets = net.detectors;
+  const auto& lanes = net.lanes;
   std::unordered_map<std::string, int> det_by_id;
   for (std::size_t d = 0; d < dets.size(); ++d) det_by_id[dets[d].id] = static_cast<int>(d);
-  // lanes feeding each lane
-  std::vector<std::vector<int>> feeders(lanes.size());
-  std::unordered_map<std::string, int> lane_by_id;
-  for (std::size_t l = 0; l < lanes.size(); ++l) lane_by_id[lanes[l].id] = static_cast<int>(l);
-  for (const sim::ConnectionSpec& c : sc.connections) {
-    const int from = lane_by_id.at(c.from_link + "_" + std::to_string(c.from_lane));
-    const int to = lane_by_id.at(c.to_link + "_" + std::to_string(c.to_lane));
-    feeders[static_cast<std::size_t>(to)].push_back(from);
-  }
   for (std::size_t s = 0; s < sc.signals.size(); ++s) {
     const sim::SignalSpec& sig = sc.signals[s];
     if (sig.kind != sim::ControllerKind::time_gap) continue;
@@ -47,7 +38,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
       const sim::PhaseSpec& ph = sig.phases[p];
       if (ph.role != sim::PhaseRole::actuated || ph.actuators.empty()) continue;
       Served sv;
-      sv.signal = sim.signal_index(sig.id);
+      sv.signal = net.signal_index.at(sig.id);
       sv.name = sig.id;
       sv.actuated_phase = static_cast<int>(p);
       sv.setup.actuated_phase = static_cast<int>(p);
@@ -81,7 +72,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
             feeds.push_back({static_cast<int>(d), a, act.pos_m - c.pos_m});
         }
         if (feeds.size() == before) {
-          for (int f : feeders[static_cast<std::size_t>(act.lane)]) {
+          for (int f : lanes[static_cast<std::size_t>(act.lane)].in) {
             for (std::size_t d = 0; d < dets.size(); ++d) {
               const sim::DetectorInfo& c = dets[d];
               if (c.role != sim::DetectorRole::counter || c.signal != act.signal || c.lane != f) continue;
@@ -142,7 +133,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
           const int from = dets[static_cast<std::size_t>(c)].lane;
           if (std::find(actuator_lanes.begin(), actuator_lanes.end(), from) != actuator_lanes.end()) continue;  // on the actuator's lane
           for (std::size_t l = 0; l < lanes.size(); ++l) {
-            const auto& fs = feeders[l];
+            const auto& fs = lanes[l].in;
             if (std::find(fs.begin(), fs.end(), from) != fs.end() &&
                 std::find(actuator_lanes.begin(), actuator_lanes.end(), static_cast<int>(l)) == actuator_lanes.end())
               counts_queue = false;
@@ -150,8 +141,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim
         }
         const sim::DetectorInfo& act = dets[static_cast<std::size_t>(nearest->actuator)];
         const sim::LaneInfo& al = lanes[static_cast<std::size_t>(act.lane)];
-        // Along the lanes to the stop line: the actuator may sit on a link upstream of it.
-        const double act_to_line = std::isfinite(act.to_stop_line_m) ? act.to_stop_line_m : al.length_m - act.pos_m;
+        const double act_to_line = sim::distance_to_stop_line_m(act, al);
         const int key = static_cast<int>(g);
         predictor::ApproachSpec spec{key, nearest->to_actuator_m, act_to_line, al.speed_mps};
         spec.lanes = static_cast<int>(ap.actuators.size());
@@ -236,10 +226,10 @@ class NativeHook final : public sim::StepHook {
 
   void after_step(sim::Simulation& sim) override {
     const std::span<const sim::LoopEvent> events = sim.last_events();
-    std::unordered_map<std::uint64_t, VehicleTraits> by_key;
+    std::unordered_map<std::uint64_t, sim::VehicleTraits> by_key;
     if (driver_.needs_traits(events))
       for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = {v.equipped, v.accel_mps2};
-    driver_.on_events(events, [&](std::uint64_t key) -> std::optional<VehicleTraits> {
+    driver_.on_events(events, [&](std::uint64_t key) -> std::optional<sim::VehicleTraits> {
       auto it = by_key.find(key);
       if (it == by_key.end()) return std::nullopt;
       return it->second;
@@ -274,17 +264,14 @@ sim::RunOptions run_options(const TwinConfig& cfg) {
 }
 
 std::vector<std::string> served_signals(const sim::Scenario& sc) {
-  sim::RunOptions ro;
-  ro.duration_s = 1;
-  sim::Simulation probe(sc, ro);
   std::vector<std::string> names;
-  for (const Served& s : discover(sc, probe)) names.push_back(s.name);
+  for (const Served& s : discover(sc, sim::describe_network(sc))) names.push_back(s.name);
   return names;
 }
 
 RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s) {
   sim::Simulation sim(sc, run_options(cfg));
-  NativeHook hook(discover(sc, sim), cfg, advise, oracle_green_s);
+  NativeHook hook(discover(sc, sim.network()), cfg, advise, oracle_green_s);
   sim.set_hook(&hook);
   sim.run();
   sim.finish();

@@ -133,7 +133,7 @@ struct Served {
 };
 
 /// Finds, for each time-gap signal, its actuated phase and the approaches (counters feeding actuators) of it.
-std::vector<Served> discover(const sim::Scenario& sc, const sim::Simulation& sim);
+std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net);
 
 /// The advisory layer's setups for the served signals, with the prior of `cfg` and the oracle
 /// greens unpacked from `packed_oracle` (see pack_greens).

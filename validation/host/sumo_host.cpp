@@ -16,42 +16,13 @@
 
 #include "sim/io/sumo_export.h"
 #include "sim/rng.h"
+#include "sim/network.h"
 #include "sim/signal.h"
+#include "sim/vehicle.h"
 #include "sim/time_gap_rule.h"
 #include "advisory_driver.h"
 
 namespace sasim::validation {
-
-std::optional<std::uint64_t> vehicle_key(const sim::Scenario& sc, const std::string& sumo_id) {
-  for (std::size_t i = 0; i < sc.vehicles.size(); ++i)
-    if (sc.vehicles[i].id == sumo_id) return (sim::kExplicitVehicleFlow << 40) | i;
-  const std::size_t dot = sumo_id.rfind('.');
-  if (dot == std::string::npos || dot + 1 == sumo_id.size()) return std::nullopt;
-  const std::string flow = sumo_id.substr(0, dot);
-  std::uint64_t index = 0;
-  for (std::size_t i = dot + 1; i < sumo_id.size(); ++i) {
-    if (sumo_id[i] < '0' || sumo_id[i] > '9') return std::nullopt;
-    index = index * 10 + static_cast<std::uint64_t>(sumo_id[i] - '0');
-  }
-  for (std::size_t f = 0; f < sc.flows.size(); ++f)
-    if (sc.flows[f].id == flow) return (static_cast<std::uint64_t>(f) << 40) | index;
-  return std::nullopt;
-}
-
-VehicleTraits vehicle_traits(const sim::RunOptions& ro, const sim::VehicleTypeSpec& type, std::uint64_t key) {
-  // The same streams and the same arithmetic as the native simulator's vehicle creation.
-  VehicleTraits t;
-  const sim::AccelSpec& acc = ro.accel_override.min_mps2 <= ro.accel_override.max_mps2 ? ro.accel_override : type.accel;
-  if (acc.is_fixed()) {
-    t.accel_mps2 = acc.min_mps2;
-  } else {
-    const double u = sim::keyed_uniform({ro.seed, ro.replication, key, sim::Purpose::accel}, 0);
-    t.accel_mps2 = acc.min_mps2 + u * (acc.max_mps2 - acc.min_mps2);
-  }
-  t.equipped = ro.equipped_share > 0.0 &&
-               sim::keyed_uniform({ro.seed, ro.replication, key, sim::Purpose::equipped}, 0) < ro.equipped_share;
-  return t;
-}
 
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication) {
   // SUMO takes a non-negative int; a mixed value keeps nearby replications' streams unrelated.
@@ -96,7 +67,7 @@ class WorkDir {
 struct Live {
   std::string id;
   std::uint64_t key = 0;
-  VehicleTraits traits;
+  sim::VehicleTraits traits;
   double decel_mps2 = 4.5;
   std::vector<std::string> route;
   int route_index = 0;
@@ -115,34 +86,25 @@ class SumoRun {
  public:
   SumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
           const SumoHostOptions& options)
-      : sc_(sc), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
+      : sc_(sc), net_(sim::describe_network(sc)), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
     ensure_sumo_home();
     for (const sim::SignalSpec& s : sc_.signals)
       if (s.kind == sim::ControllerKind::sumo_actuated)
         throw std::invalid_argument("signal " + s.id + ": the SUMO host runs sasim's time-gap and fixed-time controllers; "
                                     "a SUMO-actuated signal is SUMO's own logic and needs no host");
-    {
-      // Served signals and their detector indices exactly as the native host finds them.
-      sim::RunOptions probe_options = ro_;
-      probe_options.duration_s = 1;
-      const sim::Simulation probe(sc_, probe_options);
-      driver_.emplace(study::discover(sc_, probe), cfg_, advise_, oracle);
-    }
+    // Served signals, detector indices and controller wiring from the network description the
+    // native host steps over.
+    driver_.emplace(study::discover(sc_, net_), cfg_, advise_, oracle);
     for (const study::Served& sv : driver_->served())
       for (const study::ServedApproach& ap : sv.approaches) is_counter_.insert(ap.counters.begin(), ap.counters.end());
     build_controllers();
     const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
     steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));
     export_inputs(duration);
-    for (std::size_t t = 0; t < sc_.vehicle_types.size(); ++t) type_index_[sc_.vehicle_types[t].id] = t;
     for (std::size_t c = 0; c < sc_.connections.size(); ++c) {
       const sim::ConnectionSpec& cs = sc_.connections[c];
       conn_by_lane_[cs.from_link + "_" + std::to_string(cs.from_lane) + ">" + cs.to_link] = c;
       conn_by_link_.emplace(cs.from_link + ">" + cs.to_link, c);  // the first movement between two links
-    }
-    for (std::size_t l = 0; l < sc_.links.size(); ++l) {
-      link_length_[sc_.links[l].id] = sc_.links[l].length_m;
-      link_index_[sc_.links[l].id] = l;
     }
   }
 
@@ -172,23 +134,7 @@ class SumoRun {
 
  private:
   void build_controllers() {
-    std::unordered_map<std::string, int> det_index;
-    for (std::size_t d = 0; d < sc_.detectors.size(); ++d) det_index[sc_.detectors[d].id] = static_cast<int>(d);
-    std::unordered_map<std::string, const sim::LinkSpec*> links;
-    for (const sim::LinkSpec& l : sc_.links) links[l.id] = &l;
-    for (const sim::SignalSpec& s : sc_.signals) {
-      sim::ControllerWiring w;
-      w.phase_detectors.resize(s.phases.size());
-      if (s.kind == sim::ControllerKind::time_gap)
-        for (std::size_t p = 0; p < s.phases.size(); ++p)
-          for (const std::string& a : s.phases[p].actuators) w.phase_detectors[p].push_back(det_index.at(a));
-      // T_a-i = ceil(D / SL), D the loop's distance to the stop line, SL its link's limit.
-      for (const sim::DetectorSpec& d : sc_.detectors) {
-        const sim::LinkSpec& l = *links.at(d.link);
-        w.detector_tai_s.push_back(sim::ceil_to_step_s((l.length_m - d.pos_m) / l.speed_limit_mps));
-      }
-      controllers_.push_back(sim::make_controller(s, w, 1.0));
-    }
+    for (std::size_t s = 0; s < sc_.signals.size(); ++s) controllers_.push_back(sim::make_controller(sc_.signals[s], net_.wiring[s], 1.0));
     loops_.assign(sc_.detectors.size(), sim::LoopState{});
     on_loop_.assign(sc_.detectors.size(), {});
   }
@@ -290,7 +236,7 @@ class SumoRun {
     std::vector<Order> order;
     for (const auto& [key, id] : equipped_live_) {
       const Live& v = live_.at(id);
-      order.push_back({link_index_.at(v.route[static_cast<std::size_t>(v.route_index)]), v.lane_index, v.pos_m, &v});
+      order.push_back({link_of(v.route[static_cast<std::size_t>(v.route_index)]), v.lane_index, v.pos_m, &v});
     }
     std::sort(order.begin(), order.end(), [](const Order& a, const Order& b) {
       if (a.link != b.link) return a.link < b.link;
@@ -309,7 +255,7 @@ class SumoRun {
       }
       ev.speed_mps = v.speed_mps;
       ev.limit_mps = libsumo::Vehicle::getAllowedSpeed(v.id);
-      ev.accel_mps2 = v.traits.accel_mps2;
+      ev.accel_mps2 = v.traits.max_accel_mps2;
       ev.decel_mps2 = v.decel_mps2;
       handles_.push_back(v.id);
       equipped_.push_back(ev);
@@ -332,27 +278,27 @@ class SumoRun {
     commanded_ = std::move(commanded);
   }
 
+  std::size_t link_of(const std::string& link_id) const { return static_cast<std::size_t>(net_.link_index.at(link_id)); }
+  double link_length_m(const std::string& link_id) const { return sc_.links[link_of(link_id)].length_m; }
+
   int signal_index(const std::string& tls) const {
-    for (std::size_t s = 0; s < sc_.signals.size(); ++s)
-      if (sc_.signals[s].id == tls) return static_cast<int>(s);
-    return -1;
+    const auto it = net_.signal_index.find(tls);
+    return it == net_.signal_index.end() ? -1 : it->second;
   }
 
   void depart(const std::string& id) {
-    const auto key = vehicle_key(sc_, id);
+    const auto key = sim::vehicle_key(sc_, id);
     if (!key) throw std::runtime_error("SUMO inserted vehicle '" + id + "', which the scenario does not define");
-    const std::uint64_t flow = *key >> 40;
-    const std::string& type =
-        flow == sim::kExplicitVehicleFlow ? sc_.vehicles[*key & ((std::uint64_t{1} << 40) - 1)].type : sc_.flows[flow].type;
-    const sim::VehicleTypeSpec& ty = sc_.vehicle_types[type_index_.at(type)];
+    const sim::VehicleTypeSpec& ty = sim::vehicle_type(sc_, *key);
+    const std::string& type = ty.id;
     Live v;
     v.id = id;
     v.key = *key;
-    v.traits = vehicle_traits(ro_, ty, *key);
+    v.traits = sim::draw_vehicle_traits(ro_, ty, *key);
     v.decel_mps2 = ty.krauss.decel_mps2;
     // Inserted at the end of this step, the vehicle first moves in the next one: an
     // acceleration set now governs its whole trip, as sasim's drawn value does.
-    if (v.traits.accel_mps2 != ty.krauss.accel_mps2) libsumo::Vehicle::setAccel(id, v.traits.accel_mps2);
+    if (v.traits.max_accel_mps2 != ty.krauss.accel_mps2) libsumo::Vehicle::setAccel(id, v.traits.max_accel_mps2);
     v.route = libsumo::Vehicle::getRoute(id);
     v.route_index = libsumo::Vehicle::getRouteIndex(id);
     v.lane_index = libsumo::Vehicle::getLaneIndex(id);
@@ -363,7 +309,7 @@ class SumoRun {
     t.key = *key;
     t.type = type;
     t.equipped = v.traits.equipped;
-    t.accel_mps2 = v.traits.accel_mps2;
+    t.accel_mps2 = v.traits.max_accel_mps2;
     v.trip = trips_.size();
     trips_.push_back(std::move(t));
     if (v.traits.equipped) equipped_live_[*key] = id;
@@ -383,7 +329,7 @@ class SumoRun {
   }
 
   void observe(Live& v, std::int64_t k) {
-    v.start_link = link_index_.at(v.route[static_cast<std::size_t>(v.route_index)]);
+    v.start_link = link_of(v.route[static_cast<std::size_t>(v.route_index)]);
     v.start_lane = v.lane_index;
     v.start_pos_m = v.pos_m;
     const int ri = libsumo::Vehicle::getRouteIndex(v.id);
@@ -406,7 +352,7 @@ class SumoRun {
   /// Records the signalised stop lines between v's last route position and route index `to`,
   /// timed as the native simulator times them: k + (distance to the line) / (new speed).
   void cross(Live& v, int to, double speed, std::int64_t k) {
-    double seen = link_length_.at(v.route[static_cast<std::size_t>(v.route_index)]) - v.pos_m;
+    double seen = link_length_m(v.route[static_cast<std::size_t>(v.route_index)]) - v.pos_m;
     for (int r = v.route_index; r < to; ++r) {
       const std::string& from = v.route[static_cast<std::size_t>(r)];
       const std::string& next = v.route[static_cast<std::size_t>(r + 1)];
@@ -426,7 +372,7 @@ class SumoRun {
           trips_[v.trip].crossings.push_back(x);
         }
       }
-      seen += link_length_.at(next);
+      seen += link_length_m(next);
     }
   }
 
@@ -497,19 +443,17 @@ class SumoRun {
 
   /// Detector events to the advisory, through the driver both hosts share.
   void after_step() {
-    driver_->on_events(events_, [&](std::uint64_t key) -> std::optional<study::VehicleTraits> {
+    driver_->on_events(events_, [&](std::uint64_t key) -> std::optional<sim::VehicleTraits> {
       const auto id = key_to_live(key);
       if (!id) return std::nullopt;
       const Live& v = live_.at(*id);
-      return study::VehicleTraits{v.traits.equipped, v.traits.accel_mps2};
+      return v.traits;
     });
     for (const sim::LoopEvent& e : events_) stats_.counter_events += e.entered && is_counter_.count(e.detector);
   }
 
   std::optional<std::string> key_to_live(std::uint64_t key) const {
-    const std::uint64_t flow = key >> 40, index = key & ((std::uint64_t{1} << 40) - 1);
-    const std::string id =
-        flow == sim::kExplicitVehicleFlow ? sc_.vehicles[index].id : sc_.flows[flow].id + "." + std::to_string(index);
+    const std::string id = sim::vehicle_id(sc_, key);
     if (!live_.count(id)) return std::nullopt;
     return id;
   }
@@ -556,6 +500,7 @@ class SumoRun {
   }
 
   const sim::Scenario& sc_;
+  const sim::Network net_;
   study::TwinConfig cfg_;
   sim::RunOptions ro_;
   bool advise_;
@@ -578,9 +523,7 @@ class SumoRun {
   std::uint64_t entry_seq_ = 0;
   std::vector<sim::LoopEvent> events_;
 
-  std::unordered_map<std::string, std::size_t> type_index_, conn_by_lane_, conn_by_link_;
-  std::unordered_map<std::string, double> link_length_;
-  std::unordered_map<std::string, std::size_t> link_index_;
+  std::unordered_map<std::string, std::size_t> conn_by_lane_, conn_by_link_;
   std::map<std::string, Live> live_;
   std::map<std::uint64_t, std::string> equipped_live_;
   std::set<std::string> commanded_, ever_commanded_;

@@ -45,20 +45,6 @@ struct SumoRunStats {
   double wall_s = 0.0;
 };
 
-/// A vehicle's key from its SUMO id: "flow.index" gives (flow index << 40) | index, as sasim
-/// keys flow vehicles; a listed vehicle's id gives its explicit key. Empty for unknown ids.
-std::optional<std::uint64_t> vehicle_key(const sim::Scenario& sc, const std::string& sumo_id);
-
-/// Per-vehicle draws that must agree with sasim's: SAS equipment and maximum acceleration.
-struct VehicleTraits {
-  bool equipped = false;
-  double accel_mps2 = 2.6;
-};
-
-/// The traits sasim's simulator would give vehicle `key` of type `type` under `options`
-/// (the same keyed streams, so the twins of both hosts equip the same vehicles).
-VehicleTraits vehicle_traits(const sim::RunOptions& options, const sim::VehicleTypeSpec& type, std::uint64_t key);
-
 /// SUMO's seed for a (seed, replication) pair: both twins of a pair share it.
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication);
 

@@ -12,6 +12,7 @@
 
 #include "host_compare.h"
 #include "sim/io/scenario_file.h"
+#include "sim/vehicle.h"
 #include "sumo_host.h"
 #include "twin.h"
 
@@ -103,11 +104,11 @@ TEST(SumoHost, ShortTwinRunsThePaperControllerAndAdvisesInSumo) {
 // keyed streams exactly as the native simulator does, so both hosts equip the same vehicles.
 TEST(SumoHost, DrawsEquipmentAndAccelerationAsTheNativeSimulator) {
   const sim::Scenario sc = simple(0.1);
-  EXPECT_EQ(vehicle_key(sc, "W.12"), (std::uint64_t{3} << 40) | 12);
-  EXPECT_EQ(vehicle_key(sc, "N.0"), std::uint64_t{0});
-  EXPECT_FALSE(vehicle_key(sc, "X.3").has_value());
-  EXPECT_FALSE(vehicle_key(sc, "W.").has_value());
-  EXPECT_FALSE(vehicle_key(sc, "W.1a").has_value());
+  EXPECT_EQ(sim::vehicle_key(sc, "W.12"), sim::VehicleKey::of_flow(3, 12));
+  EXPECT_EQ(sim::vehicle_key(sc, "N.0"), std::uint64_t{0});
+  EXPECT_FALSE(sim::vehicle_key(sc, "X.3").has_value());
+  EXPECT_FALSE(sim::vehicle_key(sc, "W.").has_value());
+  EXPECT_FALSE(sim::vehicle_key(sc, "W.1a").has_value());
 
   study::TwinConfig cfg;
   cfg.seed = 5;
@@ -120,10 +121,10 @@ TEST(SumoHost, DrawsEquipmentAndAccelerationAsTheNativeSimulator) {
   ASSERT_GT(native.trips.size(), 100u);
   std::size_t equipped = 0;
   for (const sim::TripRecord& t : native.trips) {
-    ASSERT_EQ(vehicle_key(sc, t.id), t.key) << t.id;
-    const VehicleTraits d = vehicle_traits(ro, sc.vehicle_types.front(), t.key);
+    ASSERT_EQ(sim::vehicle_key(sc, t.id), t.key) << t.id;
+    const sim::VehicleTraits d = sim::draw_vehicle_traits(ro, sc.vehicle_types.front(), t.key);
     EXPECT_EQ(d.equipped, t.equipped) << t.id;
-    EXPECT_EQ(d.accel_mps2, t.accel_mps2) << t.id;
+    EXPECT_EQ(d.max_accel_mps2, t.accel_mps2) << t.id;
     equipped += t.equipped;
   }
   EXPECT_GT(equipped, 0u);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/io/scenario_file.h"
+#include "sim/network.h"
 #include "sim/signal.h"
 
 namespace fs = std::filesystem;
@@ -53,11 +54,6 @@ int main(int argc, char** argv) {
 
   // The scenario's detectors as SUMO loops (ids kept; SUMO ids may not contain some characters,
   // so they are numbered).
-  std::map<std::string, double> link_length, link_speed;
-  for (const sim::LinkSpec& l : sc.links) {
-    link_length[l.id] = l.length_m;
-    link_speed[l.id] = l.speed_limit_mps;
-  }
   {
     std::ofstream add(out / "loops.add.xml");
     add << "<additional>\n";
@@ -69,22 +65,11 @@ int main(int argc, char** argv) {
     add << "</additional>\n";
   }
 
-  // Controllers wired as sasim's world wires them: T_a-i = ceil(distance to the own link's end / limit).
-  std::map<std::string, int> det_index;
-  for (std::size_t d = 0; d < sc.detectors.size(); ++d) det_index[sc.detectors[d].id] = static_cast<int>(d);
+  // Controllers wired from the network description the native simulator steps over (T_a-i along
+  // the lanes to the stop line).
+  const sim::Network net = sim::describe_network(sc);
   std::vector<std::unique_ptr<sim::SignalController>> ctl;
-  for (const sim::SignalSpec& sig : sc.signals) {
-    sim::ControllerWiring w;
-    w.phase_detectors.resize(sig.phases.size());
-    for (std::size_t p = 0; p < sig.phases.size(); ++p)
-      for (const std::string& a : sig.phases[p].actuators) w.phase_detectors[p].push_back(det_index.at(a));
-    w.detector_tai_s.assign(sc.detectors.size(), 0.0);
-    for (std::size_t d = 0; d < sc.detectors.size(); ++d) {
-      const sim::DetectorSpec& det = sc.detectors[d];
-      w.detector_tai_s[d] = std::ceil((link_length[det.link] - det.pos_m) / link_speed[det.link] - 1e-9);
-    }
-    ctl.push_back(sim::make_controller(sig, w, 1.0));
-  }
+  for (std::size_t s = 0; s < sc.signals.size(); ++s) ctl.push_back(sim::make_controller(sc.signals[s], net.wiring[s], 1.0));
 
   libsumo::Simulation::load({"-n", argv[2], "-r", argv[3], "-a", (out / "loops.add.xml").string(), "--begin", "0", "--end",
                              std::to_string(end_s), "--seed", seed, "--time-to-teleport", "300", "--no-step-log", "true",

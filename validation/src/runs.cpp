@@ -113,10 +113,10 @@ NativeRun run_in_sasim(const sim::Scenario& sc, const sim::RunOptions& options) 
   out.trips = sim.trips();
   out.arrived = sim.counters().arrived;
   for (const sim::TrajectoryRow& r : sim.trajectories())
-    out.fcd.push_back({static_cast<long>(r.step), sim::io::vehicle_id(sc, r.key), sim.lanes()[static_cast<std::size_t>(r.lane)].id, r.pos_m,
+    out.fcd.push_back({static_cast<long>(r.step), sim::vehicle_id(sc, r.key), sim.lanes()[static_cast<std::size_t>(r.lane)].id, r.pos_m,
                        r.speed_mps});
   for (const sim::LoopEvent& e : sim.detector_log())
-    out.loop_crossings.push_back({sim.detectors()[static_cast<std::size_t>(e.detector)].id, sim::io::vehicle_id(sc, e.vehicle), e.time_s, e.entered});
+    out.loop_crossings.push_back({sim.detectors()[static_cast<std::size_t>(e.detector)].id, sim::vehicle_id(sc, e.vehicle), e.time_s, e.entered});
   for (int i = 0; i < sim.signal_count(); ++i) {
     std::vector<sim::GreenRecord> g;
     for (const sim::GreenRecord& r : sim.signal(i).greens())

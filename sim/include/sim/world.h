@@ -9,37 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "sim/network.h"
 #include "sim/rng.h"
+#include "sim/run_options.h"
 #include "sim/scenario.h"
 #include "sim/signal.h"
 
 namespace sasim::sim {
-
-enum class RngMode : std::uint8_t {
-  keyed,  ///< every draw keyed by (seed, replication, vehicle, purpose): common random numbers
-  sumo,   ///< SUMO 1.15's mt19937 generators, seeded and consumed as SUMO does
-};
-
-enum class MergeModel : std::uint8_t {
-  zipper,  ///< a vehicle entering a lane that others also feed yields to whoever is nearer the line
-  none,    ///< streams merging into one lane ignore each other (SUMO without internal links)
-};
-
-/// How a run is executed (what may vary between runs of one scenario).
-struct RunOptions {
-  std::uint64_t seed = 42;
-  std::uint64_t replication = 0;
-  RngMode rng = RngMode::keyed;
-  MergeModel merge = MergeModel::zipper;
-  double duration_s = -1.0;          ///< < 0: the scenario's duration
-  bool record_trajectories = false;  ///< keep one row per vehicle and step
-  double equipped_share = 0.0;       ///< share of vehicles carrying the SAS (drawn by key)
-  /// Maximum acceleration drawn per vehicle from [min, max] (keyed); unset (min > max): the type's
-  AccelSpec accel_override{1.0, 0.0};
-};
-
-/// Vehicle keys are (flow index << 40) | index in flow; explicit vehicles use this flow index.
-inline constexpr std::uint64_t kExplicitVehicleFlow = (std::uint64_t{1} << 24) - 1;
 
 /// A vehicle crossing a signalised stop line.
 struct SignalCrossing {
@@ -96,27 +72,6 @@ struct VehicleView {
   int route_index = 0;     ///< index of the current link in the route
 };
 
-/// Lane and link metadata a host may need (geometry, signals ahead).
-struct LaneInfo {
-  int link = 0;
-  int index = 0;
-  double length_m = 0.0;
-  double speed_mps = 0.0;
-  std::string id;  ///< link id + "_" + lane index
-};
-
-struct DetectorInfo {
-  std::string id;
-  int lane = 0;
-  double pos_m = 0.0;
-  DetectorRole role = DetectorRole::loop;
-  int signal = -1;
-  bool automatic = false;  ///< placed by the SUMO-actuated rule, not by the scenario
-  /// Distance along the lanes to the stop line of `signal` (the loop may sit on an upstream
-  /// link); NaN without a signal or when no lane sequence reaches it.
-  double to_stop_line_m = std::numeric_limits<double>::quiet_NaN();
-};
-
 /// Called by the simulator during each step, for the predictor and advisory layers.
 class StepHook {
  public:
@@ -156,6 +111,8 @@ class Simulation {
   /// signal's index; {-1, inf} when none is ahead within `horizon_m`.
   std::pair<int, double> next_signal(int slot, double horizon_m) const;
 
+  /// The network the run steps over (built once by describe_network).
+  const Network& network() const;
   const std::vector<LaneInfo>& lanes() const;
   const std::vector<DetectorInfo>& detectors() const;
   int signal_count() const;

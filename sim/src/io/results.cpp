@@ -41,14 +41,6 @@ void AtomicFileSet::commit() {
   committed_ = true;
 }
 
-std::string vehicle_id(const Scenario& s, std::uint64_t key) {
-  const std::uint64_t flow = key >> 40;
-  const std::uint64_t index = key & ((std::uint64_t{1} << 40) - 1);
-  if (flow == kExplicitVehicleFlow) return index < s.vehicles.size() ? s.vehicles[index].id : "vehicle" + std::to_string(index);
-  const std::string prefix = flow < s.flows.size() ? s.flows[flow].id : "flow" + std::to_string(flow);
-  return prefix + "." + std::to_string(index);
-}
-
 std::string fixed(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, x);

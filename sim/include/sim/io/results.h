@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sim/scenario.h"
+#include "sim/vehicle.h"
 #include "sim/world.h"
 
 namespace sasim::sim::io {
@@ -37,8 +38,6 @@ struct OutputOptions {
   bool tripinfo_xml = false;  ///< tripinfo.xml in SUMO's attribute names
 };
 
-/// Vehicle id of a key, as SUMO names flow vehicles: `flow.index`.
-std::string vehicle_id(const Scenario& s, std::uint64_t key);
 
 /// Formats a number with `digits` decimals, locale-independent.
 std::string fixed(double x, int digits);

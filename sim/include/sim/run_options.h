@@ -1,0 +1,31 @@
+#pragma once
+// How one run of a scenario is executed: what may vary between runs of the same scenario.
+#include <cstdint>
+
+#include "sim/scenario.h"
+
+namespace sasim::sim {
+
+enum class RngMode : std::uint8_t {
+  keyed,  ///< every draw keyed by (seed, replication, vehicle, purpose): common random numbers
+  sumo,   ///< SUMO 1.15's mt19937 generators, seeded and consumed as SUMO does
+};
+
+enum class MergeModel : std::uint8_t {
+  zipper,  ///< a vehicle entering a lane that others also feed yields to whoever is nearer the line
+  none,    ///< streams merging into one lane ignore each other (SUMO without internal links)
+};
+
+struct RunOptions {
+  std::uint64_t seed = 42;
+  std::uint64_t replication = 0;
+  RngMode rng = RngMode::keyed;
+  MergeModel merge = MergeModel::zipper;
+  double duration_s = -1.0;          ///< < 0: the scenario's duration
+  bool record_trajectories = false;  ///< keep one row per vehicle and step
+  double equipped_share = 0.0;       ///< share of vehicles carrying the SAS (drawn by key)
+  /// Maximum acceleration drawn per vehicle from [min, max] (keyed); unset (min > max): the type's
+  AccelSpec accel_override{1.0, 0.0};
+};
+
+}  // namespace sasim::sim
