@@ -7,3 +7,4 @@ target_include_directories(sasim_sas
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sasim_sas PUBLIC sasim::predictor sasim::sim)
+add_subdirectory(study)

@@ -15,7 +15,7 @@
 #include "sim/io/scenario_writer.h"
 #include "sim/io/sumo_import.h"
 #include "sim/world.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::sim::io {
 namespace {

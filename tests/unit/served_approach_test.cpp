@@ -7,7 +7,7 @@
 
 #include "sim/io/scenario_file.h"
 #include "sim/world.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::study {
 namespace {

@@ -10,8 +10,8 @@
 #include <unistd.h>
 
 #include "sim/io/scenario_file.h"
-#include "study.h"
-#include "twin.h"
+#include "study/study.h"
+#include "study/twin.h"
 
 namespace sasim::study {
 namespace {

@@ -8,7 +8,7 @@
 #include "commands.h"
 #include "sim/io/results.h"
 #include "sim/io/scenario_file.h"
-#include "study.h"
+#include "study/study.h"
 
 namespace sasim::cli {
 

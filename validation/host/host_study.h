@@ -3,7 +3,7 @@
 // host's own record of what SUMO did (wall time, collisions, states, red crossings).
 #include <filesystem>
 
-#include "study.h"
+#include "study/study.h"
 #include "sumo_host.h"
 
 namespace sasim::validation {

@@ -20,7 +20,7 @@
 #include "sim/signal.h"
 #include "sim/vehicle.h"
 #include "sim/time_gap_rule.h"
-#include "advisory_driver.h"
+#include "study/advisory_driver.h"
 
 namespace sasim::validation {
 

@@ -12,7 +12,7 @@
 
 #include "sim/scenario.h"
 #include "sim/world.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::validation {
 

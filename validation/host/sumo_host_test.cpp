@@ -14,7 +14,7 @@
 #include "sim/io/scenario_file.h"
 #include "sim/vehicle.h"
 #include "sumo_host.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::validation {
 namespace {

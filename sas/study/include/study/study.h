@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/scenario.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::study {
 

@@ -1,4 +1,4 @@
-#include "advisory_driver.h"
+#include "study/advisory_driver.h"
 
 namespace sasim::study {
 

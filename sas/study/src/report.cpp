@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "sim/io/results.h"
-#include "study.h"
+#include "study/study.h"
 
 namespace sasim::study {
 namespace {

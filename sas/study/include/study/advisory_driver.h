@@ -13,7 +13,7 @@
 #include "sas/corridor_advisory.h"
 #include "sim/signal.h"
 #include "sim/vehicle.h"
-#include "twin.h"
+#include "study/twin.h"
 
 namespace sasim::study {
 

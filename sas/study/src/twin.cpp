@@ -1,6 +1,6 @@
-#include "twin.h"
+#include "study/twin.h"
 
-#include "advisory_driver.h"
+#include "study/advisory_driver.h"
 
 #include <algorithm>
 #include <cmath>

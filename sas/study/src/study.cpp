@@ -1,4 +1,4 @@
-#include "study.h"
+#include "study/study.h"
 
 #include <Eigen/Core>
 #include <atomic>
