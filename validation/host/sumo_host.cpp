@@ -24,6 +24,12 @@
 
 namespace sasim::validation {
 
+HostWiring host_wiring(const sim::Scenario& sc) {
+  HostWiring w{sim::describe_network(sc), {}};
+  w.served = study::discover(sc, w.network);
+  return w;
+}
+
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication) {
   // SUMO takes a non-negative int; a mixed value keeps nearby replications' streams unrelated.
   return static_cast<std::uint32_t>(sim::mix64(sim::mix64(seed ^ 0x53554d4fULL) ^ replication) & 0x7fffffffULL);
@@ -86,7 +92,7 @@ class SumoRun {
  public:
   SumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
           const SumoHostOptions& options)
-      : sc_(sc), net_(sim::describe_network(sc)), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
+      : sc_(sc), wiring_(host_wiring(sc)), net_(wiring_.network), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
     ensure_sumo_home();
     for (const sim::SignalSpec& s : sc_.signals)
       if (s.kind == sim::ControllerKind::sumo_actuated)
@@ -94,7 +100,7 @@ class SumoRun {
                                     "a SUMO-actuated signal is SUMO's own logic and needs no host");
     // Served signals, detector indices and controller wiring from the network description the
     // native host steps over.
-    driver_.emplace(study::discover(sc_, net_), cfg_, advise_, oracle);
+    driver_.emplace(wiring_.served, cfg_, advise_, oracle);
     for (const study::Served& sv : driver_->served())
       for (const study::ServedApproach& ap : sv.approaches) is_counter_.insert(ap.counters.begin(), ap.counters.end());
     build_controllers();
@@ -500,7 +506,8 @@ class SumoRun {
   }
 
   const sim::Scenario& sc_;
-  const sim::Network net_;
+  const HostWiring wiring_;
+  const sim::Network& net_;
   study::TwinConfig cfg_;
   sim::RunOptions ro_;
   bool advise_;

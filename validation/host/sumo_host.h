@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/network.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 #include "study/twin.h"
@@ -44,6 +45,14 @@ struct SumoRunStats {
   std::int64_t emergency_stops = 0;
   double wall_s = 0.0;
 };
+
+/// What the SUMO host wires its controllers and advisory routing from: the scenario's network
+/// description (the native simulator's own) and the served signals discovered on it.
+struct HostWiring {
+  sim::Network network;
+  std::vector<study::Served> served;
+};
+HostWiring host_wiring(const sim::Scenario& sc);
 
 /// SUMO's seed for a (seed, replication) pair: both twins of a pair share it.
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication);

@@ -255,4 +255,32 @@ TEST(HostCompare, JudgesFiguresAgainstToleranceAndNoise) {
 }
 
 }  // namespace
+// The SUMO host wires its controllers and routes detector events from the native simulator's own
+// network description: on the Montgomery County scenario the same T_a-i for every detector, the
+// same phase wiring and the same served approaches.
+TEST(SumoHost, WiresControllersAndApproachesAsTheNativeSimulator) {
+  const sim::Scenario sc = sim::io::load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks" / "montgomery.toml");
+  const HostWiring host = host_wiring(sc);
+  const sim::Simulation native(sc, sim::RunOptions{});
+  ASSERT_EQ(host.network.wiring.size(), native.network().wiring.size());
+  for (std::size_t s = 0; s < host.network.wiring.size(); ++s) {
+    EXPECT_EQ(host.network.wiring[s].phase_detectors, native.network().wiring[s].phase_detectors) << sc.signals[s].id;
+    EXPECT_EQ(host.network.wiring[s].detector_tai_s, native.network().wiring[s].detector_tai_s) << sc.signals[s].id;
+  }
+  const std::vector<study::Served> served = study::discover(sc, native.network());
+  ASSERT_EQ(host.served.size(), served.size());
+  ASSERT_GE(served.size(), 9u);
+  for (std::size_t i = 0; i < served.size(); ++i) {
+    EXPECT_EQ(host.served[i].signal, served[i].signal);
+    ASSERT_EQ(host.served[i].approaches.size(), served[i].approaches.size());
+    for (std::size_t a = 0; a < served[i].approaches.size(); ++a) {
+      EXPECT_EQ(host.served[i].approaches[a].counters, served[i].approaches[a].counters);
+      EXPECT_EQ(host.served[i].approaches[a].actuators, served[i].approaches[a].actuators);
+      EXPECT_EQ(host.served[i].setup.phase.approaches[a].actuator_to_stopline_m,
+                served[i].setup.phase.approaches[a].actuator_to_stopline_m);
+    }
+  }
+}
+
 }  // namespace sasim::validation
+

@@ -1185,7 +1185,7 @@ class Importer {
     }
     if (host > 0) {
       why = "; on " + H.id + ", the unique upstream continuation of the " + fmt_m(from_line[host]) + " m approach " + approach +
-            " (T_a-i as the simulator computes it covers only the " + fmt_m(d_act - from_line[host]) + " m to the end of " + H.id + ")";
+            " (T_a-i counts the whole " + fmt_m(d_act) + " m along the lanes to the stop line)";
     }
     std::vector<int> host_lanes;
     if (host == 0) host_lanes.assign(lanes.begin(), lanes.end());
