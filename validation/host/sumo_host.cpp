@@ -88,9 +88,9 @@ struct Live {
 };
 
 /// One run of a scenario in SUMO, stepped by the host.
-class SumoRun {
+class SteppedSumoRun {
  public:
-  SumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
+  SteppedSumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
           const SumoHostOptions& options)
       : sc_(sc), wiring_(host_wiring(sc)), net_(wiring_.network), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
     ensure_sumo_home();
@@ -129,7 +129,7 @@ class SumoRun {
     return r;
   }
 
-  ~SumoRun() {
+  ~SteppedSumoRun() {
     if (loaded_) {
       try {
         libsumo::Simulation::close();
@@ -543,7 +543,7 @@ class SumoRun {
 
 study::RunRecord run_once_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise,
                                const std::vector<double>& oracle_green_s, const SumoHostOptions& options, SumoRunStats* stats) {
-  SumoRun run(sc, cfg, advise, oracle_green_s, options);
+  SteppedSumoRun run(sc, cfg, advise, oracle_green_s, options);
   return run.run(stats);
 }
 
