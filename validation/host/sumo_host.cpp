@@ -107,11 +107,6 @@ class SteppedSumoRun {
     const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
     steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));
     export_inputs(duration);
-    for (std::size_t c = 0; c < sc_.connections.size(); ++c) {
-      const sim::ConnectionSpec& cs = sc_.connections[c];
-      conn_by_lane_[cs.from_link + "_" + std::to_string(cs.from_lane) + ">" + cs.to_link] = c;
-      conn_by_link_.emplace(cs.from_link + ">" + cs.to_link, c);  // the first movement between two links
-    }
   }
 
   study::RunRecord run(SumoRunStats* stats) {
@@ -177,10 +172,10 @@ class SteppedSumoRun {
       std::vector<int>& perm = sumo_link_[s];
       perm.assign(width, -1);
       const auto links = libsumo::TrafficLight::getControlledLinks(id);
-      for (const sim::ConnectionSpec& c : sc_.connections) {
-        if (c.signal != id) continue;
-        const std::string from = c.from_link + "_" + std::to_string(c.from_lane);
-        const std::string to = c.to_link + "_" + std::to_string(c.to_lane);
+      for (const sim::ConnectionInfo& c : net_.connections) {
+        if (c.signal != static_cast<int>(s)) continue;
+        const std::string& from = net_.lanes[static_cast<std::size_t>(c.from_lane)].id;
+        const std::string& to = net_.lanes[static_cast<std::size_t>(c.to_lane)].id;
         for (std::size_t j = 0; j < links.size(); ++j)
           for (const libsumo::TraCILink& l : links[j])
             if (l.fromLane == from && l.toLane == to) perm[static_cast<std::size_t>(c.signal_index)] = static_cast<int>(j);
@@ -347,11 +342,22 @@ class SteppedSumoRun {
     v.speed_mps = speed;
   }
 
-  /// The scenario movement from `from` (lane `lane`, or any lane when it is not known) to `to`.
+  /// The scenario movement from `from` (lane `lane`, or any lane when it is not known) to `to`:
+  /// the last one listed from that lane, else the first one listed between the two links.
   std::optional<std::size_t> connection(const std::string& from, int lane, const std::string& to) const {
-    if (lane >= 0)
-      if (auto c = conn_by_lane_.find(from + "_" + std::to_string(lane) + ">" + to); c != conn_by_lane_.end()) return c->second;
-    if (auto c = conn_by_link_.find(from + ">" + to); c != conn_by_link_.end()) return c->second;
+    const auto to_it = net_.link_index.find(to), from_it = net_.link_index.find(from);
+    if (to_it == net_.link_index.end() || from_it == net_.link_index.end()) return std::nullopt;
+    const int to_link = to_it->second, from_link = from_it->second;
+    const auto leads_to = [&](int c) {
+      return net_.lanes[static_cast<std::size_t>(net_.connections[static_cast<std::size_t>(c)].to_lane)].link == to_link;
+    };
+    if (const int l = lane >= 0 ? net_.lane(from, lane) : -1; l >= 0) {
+      const std::vector<int>& out = net_.lanes[static_cast<std::size_t>(l)].out;
+      for (auto c = out.rbegin(); c != out.rend(); ++c)
+        if (leads_to(*c)) return static_cast<std::size_t>(*c);
+    }
+    for (std::size_t c = 0; c < net_.connections.size(); ++c)
+      if (net_.lanes[static_cast<std::size_t>(net_.connections[c].from_lane)].link == from_link && leads_to(static_cast<int>(c))) return c;
     return std::nullopt;
   }
 
@@ -530,7 +536,6 @@ class SteppedSumoRun {
   std::uint64_t entry_seq_ = 0;
   std::vector<sim::LoopEvent> events_;
 
-  std::unordered_map<std::string, std::size_t> conn_by_lane_, conn_by_link_;
   std::map<std::string, Live> live_;
   std::map<std::uint64_t, std::string> equipped_live_;
   std::set<std::string> commanded_, ever_commanded_;
