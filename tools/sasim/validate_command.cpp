@@ -50,19 +50,10 @@ Runner add_validate_command(CLI::App& app) {
     sim::io::AtomicFileSet files(report.parent_path().empty() ? std::filesystem::path(".") : report.parent_path());
     files.open(report.filename().string()) << validation::report_markdown(r);
     files.commit();
-    int checks = 0, failed = 0;
-    for (const auto& e : r.exact) {
-      ++checks;
-      failed += !e.passed(r.exact_tolerance);
-    }
-    for (const auto& d : r.distribution)
-      for (const auto& c : d.checks) {
-        ++checks;
-        failed += !c.pass;
-      }
-    std::cout << "validation against " << r.sumo_version << ": " << checks - failed << " of " << checks << " checks pass ("
+    const validation::ValidationReport::CheckCount n = r.count();
+    std::cout << "validation against " << r.sumo_version << ": " << n.checks - n.failed << " of " << n.checks << " checks pass ("
               << sim::io::fixed(r.wall_s, 0) << " s)\n  report: " << report.string() << '\n';
-    return failed == 0 ? 0 : 1;
+    return r.passed() ? 0 : 1;
   };
 }
 

@@ -113,14 +113,21 @@ std::vector<ReferenceFigures> issue_reference_figures() {
   return {{"low", 110.7, 39.2, 40, 0}, {"medium", 119.0, 41.2, 38, 2}, {"high", 302.5, 47.8, 1, 39}};
 }
 
-bool ValidationReport::passed() const {
-  for (const ExactResult& e : exact)
-    if (!e.passed(exact_tolerance)) return false;
+ValidationReport::CheckCount ValidationReport::count() const {
+  CheckCount n;
+  for (const ExactResult& e : exact) {
+    ++n.checks;
+    n.failed += !e.passed(exact_tolerance);
+  }
   for (const DemandResult& d : distribution)
-    for (const MetricCheck& c : d.checks)
-      if (!c.pass) return false;
-  return true;
+    for (const MetricCheck& c : d.checks) {
+      ++n.checks;
+      n.failed += !c.pass;
+    }
+  return n;
 }
+
+bool ValidationReport::passed() const { return count().failed == 0; }
 
 ValidationReport run_validation(const ValidationOptions& o) {
   if (!sim::io::program_on_path("sumo") || !sim::io::program_on_path("netconvert"))

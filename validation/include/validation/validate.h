@@ -62,6 +62,12 @@ struct ValidationReport {
   std::vector<ReferenceRow> reference;
   TimingResult timing;
   double wall_s = 0.0;
+  /// Judged checks (exact cases and distribution metrics) and how many of them failed.
+  struct CheckCount {
+    int checks = 0;
+    int failed = 0;
+  };
+  CheckCount count() const;
   bool passed() const;
 };
 
