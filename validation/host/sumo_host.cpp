@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <pugixml.hpp>
@@ -14,6 +15,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "sim/io/results.h"
 #include "sim/io/sumo_export.h"
 #include "sim/rng.h"
 #include "sim/network.h"
@@ -85,6 +87,10 @@ struct Live {
   std::size_t start_link = 0;
   int start_lane = 0;
   double start_pos_m = 0.0;
+  // On the published network a vehicle crosses the stop line when it enters the junction's
+  // internal lane, before its route index moves on: crossings up to this route index are recorded.
+  int crossed_to = -1;
+  bool on_internal = false;
 };
 
 /// One run of a scenario in SUMO, stepped by the host.
@@ -106,7 +112,12 @@ class SteppedSumoRun {
     build_controllers();
     const double duration = cfg_.duration_s >= 0 ? cfg_.duration_s : sc_.run.duration_s;
     steps_ = static_cast<std::int64_t>(std::ceil(duration - 1e-9));
-    export_inputs(duration);
+    if (options_.published.net_file.empty()) {
+      export_inputs(duration);
+    } else {
+      published_ = true;
+      published_inputs(duration);
+    }
   }
 
   study::RunRecord run(SumoRunStats* stats) {
@@ -158,11 +169,40 @@ class SteppedSumoRun {
     trip_file_ = work_.path() / e.tripinfo_file;
   }
 
+  /// SUMO's published inputs with induction loops where the scenario's detectors are.
+  void published_inputs(double duration_s) {
+    const SumoHostOptions::Published& p = options_.published;
+    for (const fs::path& f : p.route_files)
+      if (!fs::exists(f)) throw std::runtime_error(f.string() + ": no such routes file");
+    if (!fs::exists(p.net_file)) throw std::runtime_error(p.net_file.string() + ": no such network file");
+    const fs::path loops = work_.path() / "host.loops.add.xml";
+    {
+      std::ofstream os(loops);
+      os << "<additional>\n";
+      for (const sim::DetectorSpec& d : sc_.detectors)
+        os << "  <inductionLoop id=\"" << d.id << "\" lane=\"" << d.link << '_' << d.lane << "\" pos=\"" << sim::io::fixed(d.pos_m, 6)
+           << "\" freq=\"86400\" file=\"NUL\"/>\n";
+      os << "</additional>\n";
+      if (!os) throw std::runtime_error(loops.string() + ": write failed");
+    }
+    trip_file_ = work_.path() / "host.tripinfo.xml";
+    std::string routes;
+    for (const fs::path& f : p.route_files) routes += (routes.empty() ? "" : ",") + f.string();
+    sumo_args_ = {"-n", p.net_file.string(), "-r", routes, "-a", loops.string(), "--begin", "0", "--end",
+                  sim::io::fixed(duration_s, 0), "--seed", std::to_string(sumo_seed(cfg_.seed, cfg_.replication)),
+                  "--time-to-teleport", sim::io::fixed(p.time_to_teleport_s, 0), "--device.emissions.probability", "1",
+                  "--tripinfo-output", trip_file_.string(), "--tripinfo-output.write-unfinished", "true",
+                  "--collision.action", options_.collision_action};
+    sumo_args_.insert(sumo_args_.end(), p.extra_args.begin(), p.extra_args.end());
+  }
+
   void load() {
     std::error_code ec;
     fs::remove(trip_file_, ec);
-    libsumo::Simulation::load({"-c", sumo_config_.string(), "--xml-validation", "never", "--no-warnings", "true",
-                               "--duration-log.disable", "true"});
+    std::vector<std::string> args = sumo_args_.empty() ? std::vector<std::string>{"-c", sumo_config_.string()} : sumo_args_;
+    for (const char* a : {"--xml-validation", "never", "--no-warnings", "true", "--duration-log.disable", "true", "--no-step-log", "true"})
+      args.emplace_back(a);
+    libsumo::Simulation::load(args);
     loaded_ = true;
     // SUMO's link order for each signal, so the controller's state string can be permuted.
     sumo_link_.assign(sc_.signals.size(), {});
@@ -335,11 +375,25 @@ class SteppedSumoRun {
     v.start_pos_m = v.pos_m;
     const int ri = libsumo::Vehicle::getRouteIndex(v.id);
     const double speed = libsumo::Vehicle::getSpeed(v.id);
-    if (ri > v.route_index) cross(v, ri, speed, k);
+    v.speed_mps = speed;
+    if (!published_) {
+      if (ri > v.route_index) cross(v, ri, speed, k);
+      v.route_index = ri;
+      v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
+      v.pos_m = libsumo::Vehicle::getLanePosition(v.id);
+      return;
+    }
+    const std::string lane = libsumo::Vehicle::getLaneID(v.id);
+    const bool internal = !lane.empty() && lane.front() == ':';
+    // Entering a junction's internal lane passes the stop line of the link the vehicle came from;
+    // its lane and position on the link stay those before the junction until it reaches the next link.
+    if (internal && !v.on_internal && ri + 1 < static_cast<int>(v.route.size())) cross(v, ri + 1, speed, k);
+    if (!internal && ri > v.route_index) cross(v, ri, speed, k);
+    v.on_internal = internal;
     v.route_index = ri;
+    if (internal) return;
     v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
     v.pos_m = libsumo::Vehicle::getLanePosition(v.id);
-    v.speed_mps = speed;
   }
 
   /// The scenario movement from `from` (lane `lane`, or any lane when it is not known) to `to`:
@@ -368,6 +422,10 @@ class SteppedSumoRun {
     for (int r = v.route_index; r < to; ++r) {
       const std::string& from = v.route[static_cast<std::size_t>(r)];
       const std::string& next = v.route[static_cast<std::size_t>(r + 1)];
+      if (r + 1 <= v.crossed_to) {  // recorded when the vehicle entered the junction
+        seen += link_length_m(next);
+        continue;
+      }
       if (const auto c = connection(from, r == v.route_index ? v.lane_index : -1, next)) {
         const sim::ConnectionSpec& cs = sc_.connections[*c];
         if (!cs.signal.empty()) {
@@ -386,6 +444,7 @@ class SteppedSumoRun {
       }
       seen += link_length_m(next);
     }
+    v.crossed_to = std::max(v.crossed_to, to);
   }
 
   /// Loop entries and exits of movement step k from SUMO's per-step vehicle data, whose times
@@ -413,7 +472,7 @@ class SteppedSumoRun {
       auto& on = on_loop_[d];
       for (const libsumo::TraCIVehicleData& vd : libsumo::InductionLoop::getVehicleData(sc_.detectors[d].id)) {
         auto v = live_.find(vd.id);
-        const auto key = vehicle_key(sc_, vd.id);
+        const auto key = sim::vehicle_key(sc_, vd.id);
         if (!key) continue;
         const double speed = v != live_.end() ? v->second.speed_mps : 0.0;
         if (vd.entryTime >= 0 && !on.count(vd.id)) {
@@ -520,6 +579,8 @@ class SteppedSumoRun {
   SumoHostOptions options_;
   WorkDir work_;
   fs::path sumo_config_, trip_file_;
+  std::vector<std::string> sumo_args_;
+  bool published_ = false;  ///< SUMO runs the published inputs (internal lanes) rather than the export  ///< SUMO's command line for published inputs (else the export's config)
   bool loaded_ = false;
   std::int64_t steps_ = 0;
 

@@ -26,6 +26,18 @@ struct SumoHostOptions {
   /// streams that merge on green yield to each other (sasim's zipper rule does), and its
   /// default, teleporting the collider to its destination, would end such trips early.
   std::string collision_action = "warn";
+  /// SUMO's own inputs as published, run instead of sasim's export of the scenario: the network
+  /// with its internal lanes and SUMO's lane changing. The scenario must be the import of
+  /// `net_file` (its lane ids and signal link indices SUMO's), and the routes' vehicle ids
+  /// "<flow id>.<index>" of the scenario's flows; the scenario's detectors become induction loops
+  /// at the same places. Empty `net_file`: the export.
+  struct Published {
+    std::filesystem::path net_file;
+    std::vector<std::filesystem::path> route_files;
+    double time_to_teleport_s = 300.0;    ///< as the published configuration
+    std::vector<std::string> extra_args;  ///< further SUMO options of a variant, e.g. {"--ignore-junction-blocker", "10"}
+  };
+  Published published;
 };
 
 /// What one SUMO run did, beyond the record the measures use.
