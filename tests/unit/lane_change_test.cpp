@@ -12,6 +12,7 @@
 #include <pugixml.hpp>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sim/lane_change.h"
@@ -566,6 +567,500 @@ TEST(Changer, RightBeforeLeftAndBothUrgentGoRight) {
   const int l = lca::kLeft | lca::kUrgent | lca::kStrategic | lca::kBlockedByLeftLeader;
   EXPECT_EQ(unchanged_state(r, l), r);
   EXPECT_EQ(unchanged_state(r, lca::kStay), r | lca::kStay);
+}
+
+// --------------------------------------------------------------------------- SUMO 1.15 replay
+//
+// The recorded fcd of a SUMO run gives every vehicle's position and speed after each step's
+// movement. Fed through a changer loop built from the functions above (front to back over the
+// lanes of each multi-lane edge, right before left, hopped vehicles visible to later candidates,
+// messages delivered at once), the model must change lanes exactly where SUMO did.
+
+struct NetEdge {
+  std::string id;
+  double length_m;
+  double speed_mps;
+  int lanes;
+  int next = -1;                          ///< index of the next edge of the (single) route, -1 = none
+  std::vector<std::vector<int>> links;    ///< per lane: lanes of the next edge it links to
+};
+
+struct VType {
+  KraussParams cf;
+  double length_m = 5.0;
+  double min_gap_m = 2.5;
+};
+
+struct Row {
+  double pos_m;
+  double speed_mps;
+  std::string lane;
+};
+
+struct Change {
+  long time;
+  std::string id, from, to, reason;
+  bool operator==(const Change&) const = default;
+};
+
+std::ostream& operator<<(std::ostream& o, const Change& c) {
+  return o << c.time << " " << c.id << " " << c.from << "->" << c.to << " " << c.reason;
+}
+
+std::map<long, std::map<std::string, Row>> read_fcd(const fs::path& p) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(p.c_str())) << p;
+  std::map<long, std::map<std::string, Row>> t;
+  for (const auto& ts : doc.child("fcd-export").children("timestep")) {
+    auto& step = t[std::lround(ts.attribute("time").as_double())];
+    for (const auto& v : ts.children("vehicle"))
+      step[v.attribute("id").as_string()] = {v.attribute("pos").as_double(), v.attribute("speed").as_double(),
+                                             v.attribute("lane").as_string()};
+  }
+  return t;
+}
+
+std::vector<Change> read_lanechanges(const fs::path& p) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(p.c_str())) << p;
+  std::vector<Change> out;
+  for (const auto& c : doc.child("lanechanges").children("change"))
+    out.push_back({std::lround(c.attribute("time").as_double()), c.attribute("id").as_string(),
+                   c.attribute("from").as_string(), c.attribute("to").as_string(), c.attribute("reason").as_string()});
+  return out;
+}
+
+class Replay {
+ public:
+  Replay(std::vector<NetEdge> net, std::vector<int> edge_order, std::map<std::string, VType> types)
+      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)) {}
+
+  /// The changes the model makes on SUMO's trajectories.
+  std::vector<Change> run(const std::map<long, std::map<std::string, Row>>& fcd) {
+    std::vector<Change> out;
+    for (auto it = std::next(fcd.begin()); it != fcd.end(); ++it) step(it->first, std::prev(it)->second, it->second, out);
+    return out;
+  }
+
+ private:
+  struct Veh {
+    std::string id;
+    int edge, lane;
+    double pos, speed, accel;
+    const VType* type;
+  };
+  struct Elem {
+    int lead = -1, hopped = -1, last_blocked = -1, first_blocked = -1;
+    double dens = 0;
+    std::vector<int> queue;  ///< unprocessed vehicles, front first
+  };
+
+  std::pair<int, int> lane_of(const std::string& lane) const {
+    const auto u = lane.rfind('_');
+    const std::string e = lane.substr(0, u);
+    for (int i = 0; i < static_cast<int>(net_.size()); ++i)
+      if (net_[static_cast<std::size_t>(i)].id == e) return {i, std::stoi(lane.substr(u + 1))};
+    ADD_FAILURE() << "unknown lane " << lane;
+    return {0, 0};
+  }
+  std::string lane_id(int e, int l) const { return net_[static_cast<std::size_t>(e)].id + "_" + std::to_string(l); }
+
+  const VType& type_of(const std::string& id) const {
+    for (const auto& [prefix, t] : types_)
+      if (!prefix.empty() && id.rfind(prefix, 0) == 0) return t;
+    return types_.at("");  // the default type
+  }
+
+  LcVehicle view(int i) const {
+    const Veh& v = vs_[static_cast<std::size_t>(i)];
+    const NetEdge& e = net_[static_cast<std::size_t>(v.edge)];
+    LcVehicle o;
+    o.id = i;
+    o.pos_m = v.pos;
+    o.speed_mps = v.speed;
+    o.accel_mps2 = v.accel;
+    o.length_m = v.type->length_m;
+    o.min_gap_m = v.type->min_gap_m;
+    o.cf = v.type->cf;
+    o.lane_length_m = e.length_m;
+    o.lane_speed_limit_mps = e.speed_mps;
+    o.lane_max_speed_mps = std::min(e.speed_mps, v.type->cf.max_speed_mps);
+    return o;
+  }
+  LcNeighbour with_gap(int i, double gap) const {
+    LcNeighbour n;
+    if (i < 0) return n;
+    n.present = true;
+    n.v = view(i);
+    n.gap_m = gap;
+    const LaneChangeState& st = states_.at(vs_[static_cast<std::size_t>(i)].id);
+    n.lc_state = st.own_state;
+    n.lc_left_space_m = st.left_space_m;
+    return n;
+  }
+  /// Vehicles on lane (e, l) now, rearmost first.
+  std::vector<int> on_lane(int e, int l) const {
+    std::vector<int> r;
+    for (int i = 0; i < static_cast<int>(vs_.size()); ++i)
+      if (vs_[static_cast<std::size_t>(i)].edge == e && vs_[static_cast<std::size_t>(i)].lane == l) r.push_back(i);
+    std::sort(r.begin(), r.end(), [&](int a, int b) { return vs_[static_cast<std::size_t>(a)].pos < vs_[static_cast<std::size_t>(b)].pos; });
+    return r;
+  }
+  /// MSLane::getLeaderOnConsecutive, first lane of the continuation only (enough for two-edge routes).
+  LcNeighbour consecutive_leader(int ego, int lane) const {
+    const Veh& v = vs_[static_cast<std::size_t>(ego)];
+    const NetEdge& e = net_[static_cast<std::size_t>(v.edge)];
+    const double seen = e.length_m - v.pos;
+    if (seen > brake_gap_m(v.speed, v.type->cf.decel_mps2, v.type->cf.tau_s, kDt) + v.type->min_gap_m) return {};
+    if (e.next < 0 || e.links[static_cast<std::size_t>(lane)].empty()) return {};
+    const auto next = on_lane(e.next, e.links[static_cast<std::size_t>(lane)].front());
+    if (next.empty()) return {};
+    const Veh& l = vs_[static_cast<std::size_t>(next.front())];
+    return with_gap(next.front(), seen + l.pos - l.type->length_m - v.type->min_gap_m);
+  }
+  /// MSLane::getFollowersOnConsecutive: the frontmost vehicle on the lane feeding (e, l).
+  LcNeighbour consecutive_follower(int ego, int lane) const {
+    const Veh& v = vs_[static_cast<std::size_t>(ego)];
+    for (int pe = 0; pe < static_cast<int>(net_.size()); ++pe) {
+      const NetEdge& p = net_[static_cast<std::size_t>(pe)];
+      if (p.next != v.edge) continue;
+      for (int pl = 0; pl < p.lanes; ++pl) {
+        const auto& links = p.links[static_cast<std::size_t>(pl)];
+        if (std::find(links.begin(), links.end(), lane) == links.end()) continue;
+        const auto up = on_lane(pe, pl);
+        if (up.empty()) continue;
+        const Veh& f = vs_[static_cast<std::size_t>(up.back())];
+        const double gap = v.pos - v.type->length_m + p.length_m - f.pos - f.type->min_gap_m;
+        if (gap < 200) return with_gap(up.back(), gap);
+      }
+    }
+    return {};
+  }
+
+  int closer_follower(double max_pos, int a, int b) const {
+    auto pos = [&](int i) { return vs_[static_cast<std::size_t>(i)].pos; };
+    if (a < 0 || pos(a) > max_pos) return b;
+    if (b < 0 || pos(b) > max_pos) return a;
+    return pos(a) > pos(b) ? a : b;
+  }
+
+  void step(long k, const std::map<std::string, Row>& prev, const std::map<std::string, Row>& cur,
+            std::vector<Change>& out) {
+    vs_.clear();
+    for (const auto& [id, row] : cur) {
+      const auto p = prev.find(id);
+      if (p == prev.end()) continue;  // inserted after this step's lane changes
+      auto [e, l] = lane_of(p->second.lane);
+      const auto [ce, cl] = lane_of(row.lane);
+      if (ce != e) {
+        // crossed onto the next edge in this step's move: it entered by its lane's link
+        const auto& links = net_[static_cast<std::size_t>(e)].links[static_cast<std::size_t>(l)];
+        l = links.size() == 1 ? links.front() : cl;
+        e = ce;
+      }
+      vs_.push_back({id, e, l, row.pos_m, row.speed_mps, row.speed_mps - p->second.speed_mps, &type_of(id)});
+      prepare_step(states_[id]);
+    }
+    for (int ei : order_) {
+      const NetEdge& e = net_[static_cast<std::size_t>(ei)];
+      if (e.lanes < 2) continue;
+      std::vector<Elem> el(static_cast<std::size_t>(e.lanes));
+      for (int l = 0; l < e.lanes; ++l) {
+        auto q = on_lane(ei, l);
+        std::reverse(q.begin(), q.end());
+        el[static_cast<std::size_t>(l)].queue = q;
+      }
+      for (;;) {
+        int cl = -1;
+        for (int l = 0; l < e.lanes; ++l) {
+          const auto& q = el[static_cast<std::size_t>(l)].queue;
+          if (q.empty()) continue;
+          if (cl < 0 || vs_[static_cast<std::size_t>(el[static_cast<std::size_t>(cl)].queue.front())].pos <
+                            vs_[static_cast<std::size_t>(q.front())].pos)
+            cl = l;
+        }
+        if (cl < 0) break;
+        change(k, ei, cl, el, out);
+      }
+    }
+  }
+
+  void change(long k, int ei, int cl, std::vector<Elem>& el, std::vector<Change>& out) {
+    const NetEdge& e = net_[static_cast<std::size_t>(ei)];
+    Elem& me = el[static_cast<std::size_t>(cl)];
+    const int ego = me.queue.front();
+    me.queue.erase(me.queue.begin());
+    Veh& v = vs_[static_cast<std::size_t>(ego)];
+    LaneChangeState& st = states_[v.id];
+    const LcVehicle ev = view(ego);
+    auto leader_on = [&](int l) {
+      const Elem& t = el[static_cast<std::size_t>(l)];
+      int lead = t.lead;
+      if (t.hopped >= 0 && vs_[static_cast<std::size_t>(t.hopped)].pos > v.pos &&
+          (lead < 0 || vs_[static_cast<std::size_t>(lead)].pos > vs_[static_cast<std::size_t>(t.hopped)].pos))
+        lead = t.hopped;
+      if (lead < 0) return consecutive_leader(ego, l);
+      const Veh& L = vs_[static_cast<std::size_t>(lead)];
+      return with_gap(lead, L.pos - L.type->length_m - v.pos - v.type->min_gap_m);
+    };
+    auto follower_on = [&](int l) {
+      const Elem& t = el[static_cast<std::size_t>(l)];
+      int f = closer_follower(v.pos, t.queue.empty() ? -1 : t.queue.front(), t.hopped);
+      // getRealFollower's second pass (against a partial occupier, none here) drops a candidate ahead
+      f = closer_follower(v.pos, f, -1);
+      if (f < 0) return consecutive_follower(ego, l);
+      const Veh& F = vs_[static_cast<std::size_t>(f)];
+      return with_gap(f, v.pos - v.type->length_m - F.pos - F.type->min_gap_m);
+    };
+    // bestLanes from the current edge on, with the continuation occupancy of this moment
+    std::vector<RouteEdge> route;
+    for (int r = ei; r >= 0; r = net_[static_cast<std::size_t>(r)].next) {
+      const NetEdge& n = net_[static_cast<std::size_t>(r)];
+      RouteEdge re;
+      re.length_m = n.length_m;
+      re.lanes.resize(static_cast<std::size_t>(n.lanes));
+      for (int l = 0; l < n.lanes; ++l) {
+        RouteLane& rl = re.lanes[static_cast<std::size_t>(l)];
+        rl.next_lanes = n.links[static_cast<std::size_t>(l)];
+        rl.next_priority.assign(rl.next_lanes.size(), true);
+        rl.has_links = !rl.next_lanes.empty();
+        for (int i : on_lane(r, l)) rl.brutto_occupancy_m += vs_[static_cast<std::size_t>(i)].type->length_m + vs_[static_cast<std::size_t>(i)].type->min_gap_m;
+      }
+      route.push_back(re);
+    }
+    std::vector<BestLane> preb =
+        best_lanes(route, best_lanes_max_brake_dist_m(e.length_m, v.type->cf, v.type->min_gap_m, kDt));
+    for (int l = 0; l < e.lanes; ++l)
+      adapt_best_lanes_occupation(preb[static_cast<std::size_t>(l)], el[static_cast<std::size_t>(l)].dens);
+    const LcNeighbour leader = leader_on(cl);
+    const LcNeighbour follower = follower_on(cl);
+    int states[2] = {0, 0};
+    for (int dir : {-1, 1}) {
+      const int tl = cl + dir;
+      if (tl < 0 || tl >= e.lanes) continue;
+      LcSituation s;
+      s.lane_offset = dir;
+      s.ego = ev;
+      s.leader = leader;
+      s.follower = follower;
+      s.neigh_leader = leader_on(tl);
+      s.neigh_follower = follower_on(tl);
+      if (s.neigh_leader.present && s.neigh_follower.present && s.neigh_leader.v.id == s.neigh_follower.v.id)
+        s.neigh_follower = {};
+      s.best = &preb;
+      s.lane_index = cl;
+      s.neigh_lane_max_speed_mps = ev.lane_max_speed_mps;
+      s.neigh_leader_lane_max_speed_mps = s.neigh_leader.present ? s.neigh_leader.v.lane_max_speed_mps : 0;
+      s.leader_lane_max_speed_mps = leader.present ? leader.v.lane_max_speed_mps : 0;
+      s.blocked = change_blocked(dir, ev, params_, s.neigh_leader, s.neigh_follower, kDt);
+      s.last_blocked = with_gap(me.last_blocked, 0);
+      s.first_blocked = with_gap(me.first_blocked, 0);
+      const LcDecision d = wants_change(params_, st, s, kDt);
+      int state = s.blocked | d.state;
+      for (const LcMessage& m : d.messages)
+        receive_message(states_[vs_[static_cast<std::size_t>(m.to_id)].id], vs_[static_cast<std::size_t>(m.to_id)].speed,
+                        m, kDt);
+      if (s.blocked == 0 && (state & lca::kWantsLaneChange) != 0 && s.neigh_leader.present &&
+          needs_critical_leader_check(ev, kDt)) {
+        const LcNeighbour critical = consecutive_leader(ego, tl);
+        if (critical.present && critical.v.id != s.neigh_leader.v.id)
+          state |= critical_leader_blocked(dir, ev, params_, critical, kDt);
+      }
+      states[dir < 0 ? 0 : 1] = state;
+      Elem& te = el[static_cast<std::size_t>(tl)];
+      if (change_fires(state, dir)) {
+        out.push_back({k, v.id, lane_id(ei, cl), lane_id(ei, tl), lane_change_reason(state)});
+        te.hopped = ego;
+        te.dens += v.type->length_m + v.type->min_gap_m;
+        v.lane = tl;
+        lane_changed(st, preb[static_cast<std::size_t>(tl)].best_lane_offset);
+        return;
+      }
+      if (registers_as_blocked(state, dir)) {
+        te.last_blocked = ego;
+        if (te.first_blocked < 0) te.first_blocked = ego;
+      }
+    }
+    st.own_state = unchanged_state(states[0], states[1]);
+    me.lead = ego;
+    me.dens += v.type->length_m + v.type->min_gap_m;
+  }
+
+  std::vector<NetEdge> net_;
+  std::vector<int> order_;
+  std::map<std::string, VType> types_;
+  LaneChangeParams params_;
+  std::vector<Veh> vs_;
+  std::map<std::string, LaneChangeState> states_;
+};
+
+VType vtype(double max_speed_mps) {
+  VType t;
+  t.cf.sigma = 0;
+  t.cf.max_speed_mps = max_speed_mps;
+  return t;
+}
+
+/// Same changes in the same steps. Within a step the edges' changers are independent here, and SUMO
+/// writes them in its active-lane order, so both lists are compared sorted by (time, vehicle).
+void expect_same_changes(std::vector<Change> sumo, std::vector<Change> ours) {
+  auto by_time_id = [](const Change& a, const Change& b) { return std::tie(a.time, a.id) < std::tie(b.time, b.id); };
+  std::sort(sumo.begin(), sumo.end(), by_time_id);
+  std::sort(ours.begin(), ours.end(), by_time_id);
+  std::size_t i = 0;
+  while (i < sumo.size() && i < ours.size() && sumo[i] == ours[i]) ++i;
+  if (i < sumo.size() || i < ours.size()) {
+    ADD_FAILURE() << "first difference at change " << i << " of " << sumo.size() << ": SUMO "
+                  << (i < sumo.size() ? ::testing::PrintToString(sumo[i]) : "-") << ", model "
+                  << (i < ours.size() ? ::testing::PrintToString(ours[i]) : "-");
+  }
+  EXPECT_EQ(sumo.size(), ours.size());
+}
+
+TEST(SumoReplay, OvertakeSpeedGainAndKeepRight) {
+  // tests/data/sumo/lc_overtake: A (2 lanes, 13.89 m/s) with 8 m/s vehicles among cars; F (2
+  // lanes, 25 m/s: no overtaking on the right) with 15 and 20 m/s vehicles among cars.
+  const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_overtake";
+  std::vector<NetEdge> net = {{"A", 1500, 13.89, 2, -1, {{}, {}}}, {"F", 2500, 25, 2, -1, {{}, {}}}};
+  Replay r(net, {0, 1}, {{"slow", vtype(8)}, {"mid", vtype(20)}, {"truck", vtype(15)}, {"", vtype(55.55)}});
+  const auto sumo = read_lanechanges(dir / "overtake.lanechange.xml");
+  ASSERT_GT(sumo.size(), 100u);
+  expect_same_changes(sumo, r.run(read_fcd(dir / "overtake.fcd.xml")));
+}
+
+TEST(SumoReplay, LaneDropUrgentCooperativeAndKeepRight) {
+  // tests/data/sumo/lc_lane_drop: A (3 lanes, 600 m) whose lane 0 ends; A_1 -> B_0, A_2 -> B_1.
+  const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_lane_drop";
+  std::vector<NetEdge> net = {{"A", 600, 13.89, 3, 1, {{}, {0}, {1}}}, {"B", 500, 13.89, 2, -1, {{}, {}}}};
+  Replay r(net, {0, 1}, {{"", vtype(55.55)}});
+  const auto sumo = read_lanechanges(dir / "drop.lanechange.xml");
+  ASSERT_GT(sumo.size(), 50u);
+  expect_same_changes(sumo, r.run(read_fcd(dir / "drop.fcd.xml")));
+}
+
+TEST(SumoReplay, VehicleThatMayNotChangeStopsAtTheLaneEnd) {
+  // tests/data/sumo/lc_lane_drop/stuck: one vehicle with lcStrategic -1 on A_0, which does not lead
+  // on: SUMO's speeds are the Krauss update with the lane-end stop speed as safe speed, and it
+  // stands 1 mm before the end.
+  const auto fcd = read_fcd(fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_lane_drop" / "stuck.fcd.xml");
+  KraussParams cf;
+  cf.sigma = 0;
+  cf.max_speed_mps = 55.55;
+  int steps = 0;
+  for (auto it = std::next(fcd.begin()); it != fcd.end(); ++it) {
+    const Row& prev = std::prev(it)->second.at("stuck");
+    const Row& cur = it->second.at("stuck");
+    ASSERT_EQ(cur.lane, "A_0");
+    LcVehicle v = car(1, prev.pos_m, prev.speed_mps, 13.89, 600);
+    v.cf = cf;
+    const double next = finalize_speed_mps(cf, prev.speed_mps, lane_end_speed_mps(v, kDt), 13.89, 0.0, kDt);
+    EXPECT_NEAR(cur.speed_mps, next, 1e-9) << "t=" << it->first;
+    ++steps;
+  }
+  EXPECT_GE(steps, 90);
+  EXPECT_NEAR(fcd.rbegin()->second.at("stuck").pos_m, 600 - kNumericalEps, 1e-9);
+}
+
+// --------------------------------------------------------------------------- loops (detectors)
+
+TEST(SumoLoops, AVehicleChangingOntoALoopCountsAsEntered) {
+  // tests/data/sumo/lc_loops is the lc_overtake run with induction loops every 7 m on both lanes
+  // of A (one 400 s interval each). Rebuild every loop's nVehEntered / nVehContrib from the fcd:
+  // entries by movement (front crosses), entries by a change onto the loop (loop_on_lane_change),
+  // contributions when the back leaves by movement; a vehicle changing away leaves uncounted.
+  const fs::path data = fs::path(SASIM_TEST_DATA_DIR) / "sumo";
+  // same dynamics: the loops do not change the run
+  ASSERT_EQ(read_lanechanges(data / "lc_loops" / "loops.lanechange.xml"),
+            read_lanechanges(data / "lc_overtake" / "overtake.lanechange.xml"));
+  const auto fcd = read_fcd(data / "lc_overtake" / "overtake.fcd.xml");
+  constexpr double kLength = 5.0;
+  struct Loop {
+    int entered = 0, contrib = 0, onto = 0;
+    std::set<std::string> on;
+  };
+  std::map<std::pair<int, int>, Loop> loops;  // (lane, pos)
+  for (auto it = std::next(fcd.begin()); it != fcd.end(); ++it) {
+    const auto& prev = std::prev(it)->second;
+    for (const auto& [id, row] : it->second) {
+      const auto p = prev.find(id);
+      if (p == prev.end() || p->second.lane[0] != 'A') continue;
+      const int l = p->second.lane.back() - '0';
+      const int cl = row.lane.back() - '0';
+      for (int pos = 100; pos < 1400; pos += 7) {
+        Loop& lp = loops[{l, pos}];
+        if (p->second.pos_m < pos && pos <= row.pos_m) {
+          ++lp.entered;
+          lp.on.insert(id);
+        }
+        if (lp.on.count(id) != 0 && row.pos_m - kLength > pos) {
+          ++lp.contrib;
+          lp.on.erase(id);
+        }
+      }
+      if (cl == l) continue;
+      for (int pos = 100; pos < 1400; pos += 7) {
+        loops[{l, pos}].on.erase(id);
+        if (loop_on_lane_change(row.pos_m, kLength, pos) == LoopOnLaneChange::on_loop) {
+          Loop& lp = loops[{cl, pos}];
+          ++lp.entered;
+          ++lp.onto;
+          lp.on.insert(id);
+        }
+      }
+    }
+  }
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file((data / "lc_loops" / "loops.e1.xml").c_str()));
+  int checked = 0, with_onto = 0, onto_events = 0;
+  for (const auto& iv : doc.child("detector").children("interval")) {
+    const std::string id = iv.attribute("id").as_string();  // L<lane>_<pos>
+    const Loop& lp = loops[{id[1] - '0', std::stoi(id.substr(3))}];
+    EXPECT_EQ(iv.attribute("nVehEntered").as_int(), lp.entered) << id;
+    EXPECT_EQ(iv.attribute("nVehContrib").as_int(), lp.contrib) << id;
+    ++checked;
+    with_onto += lp.onto > 0;
+    onto_events += lp.onto;
+  }
+  EXPECT_EQ(checked, 2 * 186);
+  // the rule is exercised, not vacuous: 44 changes onto 17 of the loops
+  EXPECT_EQ(onto_events, 44);
+  EXPECT_EQ(with_onto, 17);
+  EXPECT_EQ(loop_on_lane_change(100, 5, 100), LoopOnLaneChange::on_loop);
+  EXPECT_EQ(loop_on_lane_change(105.5, 5, 100), LoopOnLaneChange::passed);
+  EXPECT_EQ(loop_on_lane_change(99, 5, 100), LoopOnLaneChange::not_reached);
+}
+
+// --------------------------------------------------------------------------- secure gaps in SUMO's output
+
+TEST(SumoSecureGaps, EveryRecordedChangeHasSumosSecureGapsAndRespectsThem) {
+  // lanechange-output prints each change's neighbour gaps (including minGap) and secure gaps. The
+  // secure gaps must be getSecureGap of the printed speeds, and the net gaps must reach them.
+  const fs::path data = fs::path(SASIM_TEST_DATA_DIR) / "sumo";
+  KraussParams cf;  // all vehicles: decel 4.5, tau 1
+  int leaders = 0, followers = 0;
+  double min_margin = std::numeric_limits<double>::max();
+  for (const char* f : {"lc_overtake/overtake.lanechange.xml", "lc_lane_drop/drop.lanechange.xml"}) {
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file((data / f).c_str()));
+    for (const auto& c : doc.child("lanechanges").children("change")) {
+      const double v = c.attribute("speed").as_double();
+      if (std::string(c.attribute("leaderGap").as_string()) != "None") {
+        const double sg = secure_gap_m(cf, v, c.attribute("leaderSpeed").as_double(), 4.5, kDt);
+        EXPECT_NEAR(sg, c.attribute("leaderSecureGap").as_double(), 1e-8) << c.attribute("id").as_string();
+        min_margin = std::min(min_margin, c.attribute("leaderGap").as_double() - 2.5 - sg);
+        ++leaders;
+      }
+      if (std::string(c.attribute("followerGap").as_string()) != "None") {
+        const double sg = secure_gap_m(cf, c.attribute("followerSpeed").as_double(), v, 4.5, kDt);
+        EXPECT_NEAR(sg, c.attribute("followerSecureGap").as_double(), 1e-8) << c.attribute("id").as_string();
+        min_margin = std::min(min_margin, c.attribute("followerGap").as_double() - 2.5 - sg);
+        ++followers;
+      }
+    }
+  }
+  EXPECT_GT(leaders, 100);
+  EXPECT_GT(followers, 50);
+  EXPECT_GE(min_margin, 0.0);
 }
 
 }  // namespace

@@ -285,6 +285,22 @@ inline double lane_end_speed_mps(const LcVehicle& ego, double dt_s) {
   return stop_speed_mps(ego.cf, ego.speed_mps, ego.lane_length_m - ego.pos_m, dt_s);
 }
 
+/// Where a vehicle that has just changed onto a lane stands relative to an induction loop on it.
+enum class LoopOnLaneChange {
+  not_reached,  ///< its front is before the loop: the loop sees it later as usual
+  on_loop,      ///< front at or past the loop, back before it: the loop counts it as entered now
+  passed,       ///< its back is past the loop: ignored
+};
+
+/// MSInductLoop::notifyEnter for a non-junction reason (lane change), checked against SUMO 1.15 on
+/// 372 loops (tests/data/sumo/lc_loops): a vehicle changing onto a loop adds to nVehEntered and,
+/// when its back leaves the loop by moving, to nVehContrib; one changing away while on a loop
+/// stays counted as entered but never contributes.
+inline LoopOnLaneChange loop_on_lane_change(double front_pos_m, double length_m, double loop_pos_m) {
+  if (front_pos_m - length_m > loop_pos_m) return LoopOnLaneChange::passed;
+  return front_pos_m >= loop_pos_m ? LoopOnLaneChange::on_loop : LoopOnLaneChange::not_reached;
+}
+
 /// MSLaneChanger::change's rule for one direction: the change is made when the state wants that
 /// direction and is not blocked.
 inline bool change_fires(int state, int lane_offset) {
