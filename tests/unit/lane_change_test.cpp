@@ -53,6 +53,17 @@ std::vector<BestLane> straight(int lanes, double length_m) {
   return best_lanes({e}, 0);
 }
 
+/// A change by `offset` from `lane` of an edge described by `best`, no neighbours yet.
+LcSituation situation(const std::vector<BestLane>& best, int lane, int offset, const LcVehicle& ego) {
+  LcSituation s;
+  s.lane_offset = offset;
+  s.best = &best;
+  s.lane_index = lane;
+  s.ego = ego;
+  s.neigh_lane_max_speed_mps = ego.lane_max_speed_mps;
+  return s;
+}
+
 // --------------------------------------------------------------------------- parameters, names
 
 TEST(LaneChangeParams, DefaultsAreSumo115s) {
@@ -236,13 +247,7 @@ TEST(BestLanes, LookAheadStopsAfterEightEdgesBeyond200m) {
 
 /// Test B2 of the spec: a vehicle for C on the turn lane 0 of the 592.8 m approach.
 LcSituation b2_situation(const std::vector<BestLane>& best, double pos_m, double speed_mps) {
-  LcSituation s;
-  s.lane_offset = 1;
-  s.ego = car(7, pos_m, speed_mps, 13.89, 592.8);
-  s.best = &best;
-  s.lane_index = 0;
-  s.neigh_lane_max_speed_mps = 13.89;
-  return s;
+  return situation(best, 0, 1, car(7, pos_m, speed_mps, 13.89, 592.8));
 }
 
 TEST(Strategic, LookAheadDistanceAt13_89) {
@@ -283,11 +288,7 @@ TEST(Strategic, LookAheadSpeedGrowsAtOnceAndDecaysSlowly) {
   const auto best = straight(2, 2000);
   const LaneChangeParams p;
   LaneChangeState st;
-  LcSituation s;
-  s.lane_offset = 1;
-  s.best = &best;
-  s.neigh_lane_max_speed_mps = 13.89;
-  s.ego = car(1, 100, 10);
+  LcSituation s = situation(best, 0, 1, car(1, 100, 10));
   wants_change(p, st, s, kDt);
   EXPECT_EQ(st.look_ahead_speed_mps, 10);
   s.ego.speed_mps = 5;
@@ -364,11 +365,7 @@ TEST(Strategic, BlockingFollowerSlowsForBlockedVehicleAhead) {
   const auto best = straight(2, 1000);
   const LaneChangeParams p;
   LaneChangeState st;
-  LcSituation s;
-  s.lane_offset = 1;
-  s.best = &best;
-  s.neigh_lane_max_speed_mps = 13.89;
-  s.ego = car(1, 100, 4);
+  LcSituation s = situation(best, 0, 1, car(1, 100, 4));
   s.last_blocked = neighbour(car(2, 100 + 10 + 2.5 + 5, 3), 0);
   const int state = wants_change(p, st, s, kDt).state;
   EXPECT_NE(state & lca::kAmBackBlocker, 0);
@@ -385,12 +382,7 @@ TEST(Strategic, StaysOnTheBestLaneNearItsEnd) {
   const auto best = best_lanes(approach_to_c(), 0);
   const LaneChangeParams p;
   LaneChangeState st;
-  LcSituation s;
-  s.lane_offset = -1;
-  s.ego = car(1, 492.8, 13.89, 13.89, 592.8);
-  s.best = &best;
-  s.lane_index = 1;
-  s.neigh_lane_max_speed_mps = 13.89;
+  const LcSituation s = situation(best, 1, -1, car(1, 492.8, 13.89, 13.89, 592.8));
   EXPECT_EQ(wants_change(p, st, s, kDt).state, lca::kStay | lca::kStrategic);
 }
 
@@ -402,26 +394,11 @@ TEST(Strategic, DoesNotLeaveTheBestLaneForATurnLane) {
   const auto best = best_lanes(route, 0);
   const LaneChangeParams p;
   LaneChangeState st;
-  LcSituation s;
-  s.lane_offset = -1;
-  s.ego = car(1, 1, 1, 13.89, 150);
-  s.best = &best;
-  s.lane_index = 1;
-  s.neigh_lane_max_speed_mps = 13.89;
+  const LcSituation s = situation(best, 1, -1, car(1, 1, 1, 13.89, 150));
   EXPECT_EQ(wants_change(p, st, s, kDt).state, lca::kStay | lca::kStrategic);
 }
 
 // --------------------------------------------------------------------------- speed gain, keep right
-
-LcSituation two_lane(const std::vector<BestLane>& best, int lane, int offset, const LcVehicle& ego) {
-  LcSituation s;
-  s.lane_offset = offset;
-  s.best = &best;
-  s.lane_index = lane;
-  s.ego = ego;
-  s.neigh_lane_max_speed_mps = ego.lane_max_speed_mps;
-  return s;
-}
 
 TEST(SpeedGain, LeftAccumulatorAndThreshold) {
   // Behind a standing queue 10 m ahead on lane 0, an empty lane 1: relativeGain per step
@@ -430,7 +407,7 @@ TEST(SpeedGain, LeftAccumulatorAndThreshold) {
   const LaneChangeParams p;
   LaneChangeState st;
   LcVehicle ego = car(1, 500, 8);
-  LcSituation s = two_lane(best, 0, 1, ego);
+  LcSituation s = situation(best, 0, 1, ego);
   s.leader = neighbour(car(2, 517.5, 0), 10);
   const double this_v = anticipate_follow_speed_mps(ego, s.leader, 2000, 13.89, false, kDt);
   const double neigh_v = anticipate_follow_speed_mps(ego, {}, 2000, 13.89, false, kDt);
@@ -447,7 +424,7 @@ TEST(SpeedGain, TargetLaneMustLastTwentySeconds) {
   const auto best = straight(2, 150);
   const LaneChangeParams p;
   LaneChangeState st;
-  LcSituation s = two_lane(best, 0, 1, car(1, 50, 8, 13.89, 150));
+  LcSituation s = situation(best, 0, 1, car(1, 50, 8, 13.89, 150));
   s.leader = neighbour(car(2, 67.5, 0), 10);
   const int state = wants_change(p, st, s, kDt).state;
   EXPECT_GT(st.speed_gain_probability, 0.2);
@@ -461,7 +438,7 @@ TEST(SpeedGain, RightThresholdIsTenTimesHarder) {
   const LaneChangeParams p;
   LaneChangeState st;
   LcVehicle ego = car(1, 100, 13.89);
-  LcSituation s = two_lane(best, 1, -1, ego);
+  LcSituation s = situation(best, 1, -1, ego);
   const double acceptance = 7 * 1.0 * 13.89;
   const double full_speed_gap = 2000 - brake_gap_m(13.89, 4.5, 1.0, kDt);
   const double dps = std::min(acceptance, full_speed_gap / 13.89);
@@ -487,7 +464,7 @@ TEST(SpeedGain, AvoidOvertakeRightAbove60kmh) {
   const LaneChangeParams p;
   LaneChangeState st;
   LcVehicle ego = car(1, 500, 25, 25, 3000);
-  LcSituation s = two_lane(best, 0, 1, ego);
+  LcSituation s = situation(best, 0, 1, ego);
   s.neigh_leader = neighbour(car(2, 567.5, 15, 25, 3000), 60);
   s.neigh_leader_lane_max_speed_mps = 25;
   ASSERT_FALSE(congested(ego));
@@ -497,7 +474,7 @@ TEST(SpeedGain, AvoidOvertakeRightAbove60kmh) {
   EXPECT_NEAR(st.speed_gain_probability, (25.0 - 15.0) / 25.0 * 0.8, 1e-12);
   // The same scene at 50 km/h is congested: no advice.
   LaneChangeState st2;
-  LcSituation slow = two_lane(best, 0, 1, car(1, 500, 13.0, 13.89, 3000));
+  LcSituation slow = situation(best, 0, 1, car(1, 500, 13.0, 13.89, 3000));
   slow.neigh_leader = neighbour(car(2, 567.5, 8, 13.89, 3000), 60);
   slow.neigh_leader_lane_max_speed_mps = 13.89;
   wants_change(p, st2, slow, kDt);
@@ -959,6 +936,49 @@ TEST(SumoReplay, VehicleThatMayNotChangeStopsAtTheLaneEnd) {
   }
   EXPECT_GE(steps, 90);
   EXPECT_NEAR(fcd.rbegin()->second.at("stuck").pos_m, 600 - kNumericalEps, 1e-9);
+}
+
+TEST(SumoReplay, BestLanesLooksAheadOverTheBrakeDistance) {
+  // tests/data/sumo/lc_lookahead: e0 (100 m), nine 25 m edges, e10; all 2 lanes; lane 0 of e9 does
+  // not lead on. With "8 edges or 200 m" alone the lane end would be out of sight from e0; SUMO
+  // 1.15 looks as far as maxBrakeDist = 100 + tau * 55.55 + brakeGap(55.55) + 2.5 and changes on
+  // e0 at t = 2 (pos 32.88, strategic|urgent): lane 0 runs 100 + 9 * 25 = 325 m, laDist 292.8 m.
+  const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_lookahead";
+  const auto sumo = read_lanechanges(dir / "lookahead.lanechange.xml");
+  ASSERT_EQ(sumo.size(), 1u);
+  EXPECT_EQ(sumo[0], (Change{2, "v", "e0_0", "e0_1", "strategic|urgent"}));
+  std::vector<RouteEdge> route;
+  for (int i = 0; i <= 10; ++i) {
+    RouteEdge e;
+    e.length_m = i == 0 ? 100 : i == 10 ? 300 : 25;
+    e.lanes.resize(2);
+    if (i < 10) {
+      e.lanes[0].next_lanes = {0};
+      e.lanes[1].next_lanes = {1};
+    }
+    if (i == 9) e.lanes[0].next_lanes.clear();
+    route.push_back(e);
+  }
+  KraussParams cf;
+  cf.max_speed_mps = 55.55;
+  const double reach = best_lanes_max_brake_dist_m(100, cf, 2.5, kDt);
+  EXPECT_NEAR(reach, 100 + 55.55 + brake_gap_m(55.55, 4.5, 1.0, kDt) + 2.5, 1e-9);
+  const auto far = best_lanes(route, reach);
+  EXPECT_EQ(far[0].length_m, 325);
+  EXPECT_EQ(far[0].best_lane_offset, 1);
+  EXPECT_EQ(best_lanes(route, 0)[0].best_lane_offset, 0);  // the shorter lookahead misses it
+  // The decision at the recorded positions: not urgent at t = 1 (18.99), urgent at t = 2 (32.88).
+  const auto fcd = read_fcd(dir / "lookahead.fcd.xml");
+  const LaneChangeParams p;
+  LaneChangeState st;
+  int first_urgent = -1;
+  for (long k = 1; k <= 3 && first_urgent < 0; ++k) {
+    const Row& r = fcd.at(k).at("v");
+    prepare_step(st);
+    const LcSituation s = situation(far, 0, 1, car(1, r.pos_m, r.speed_mps, 13.89, 100));
+    if ((wants_change(p, st, s, kDt).state & lca::kUrgent) != 0) first_urgent = static_cast<int>(k);
+  }
+  EXPECT_EQ(first_urgent, 2);
 }
 
 // --------------------------------------------------------------------------- loops (detectors)

@@ -132,9 +132,10 @@ struct BestLane {
 double best_lanes_max_brake_dist_m(double start_lane_length_m, const KraussParams& cf, double min_gap_m, double dt_s);
 
 /// MSVehicle::updateBestLanes + updateOccupancyAndCurrentBestLane: the LaneQ of every lane of
-/// route[0] (the current edge). The forward pass stops after 4 edges once max(maxBrakeDist, 3000 m)
-/// are covered and after 8 once max(maxBrakeDist, 200 m) are; then the last edge's lanes get their
-/// offsets and a backward pass adds each lane's best connected continuation.
+/// route[0] (the current edge). The forward pass stops once more than 4 edges cover
+/// max(maxBrakeDist, 3000 m) or more than 8 cover max(maxBrakeDist, 200 m) (SUMO 1.15 has the
+/// maxBrakeDist term: tests/data/sumo/lc_lookahead); then the last edge's lanes get their offsets
+/// and a backward pass adds each lane's best connected continuation.
 std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max_brake_dist_m);
 
 /// MSVehicle::adaptBestLanesOccupation: during the changer pass, `dens_m` is the length + minGap sum

@@ -1,0 +1,13 @@
+<edges>
+    <edge id="e0" from="n0" to="n1" numLanes="2" speed="13.89"/>
+    <edge id="e1" from="n1" to="n2" numLanes="2" speed="13.89"/>
+    <edge id="e2" from="n2" to="n3" numLanes="2" speed="13.89"/>
+    <edge id="e3" from="n3" to="n4" numLanes="2" speed="13.89"/>
+    <edge id="e4" from="n4" to="n5" numLanes="2" speed="13.89"/>
+    <edge id="e5" from="n5" to="n6" numLanes="2" speed="13.89"/>
+    <edge id="e6" from="n6" to="n7" numLanes="2" speed="13.89"/>
+    <edge id="e7" from="n7" to="n8" numLanes="2" speed="13.89"/>
+    <edge id="e8" from="n8" to="n9" numLanes="2" speed="13.89"/>
+    <edge id="e9" from="n9" to="n10" numLanes="2" speed="13.89"/>
+    <edge id="e10" from="n10" to="n11" numLanes="2" speed="13.89"/>
+</edges>
