@@ -609,8 +609,10 @@ std::vector<Change> read_lanechanges(const fs::path& p) {
 
 class Replay {
  public:
-  Replay(std::vector<NetEdge> net, std::vector<int> edge_order, std::map<std::string, VType> types)
-      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)) {}
+  Replay(std::vector<NetEdge> net, std::vector<int> edge_order, std::map<std::string, VType> types,
+         std::map<std::string, double> speed_factors = {})
+      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)),
+        speed_factors_(std::move(speed_factors)) {}
 
   /// The changes the model makes on SUMO's trajectories.
   std::vector<Change> run(const std::map<long, std::map<std::string, Row>>& fcd) {
@@ -661,7 +663,10 @@ class Replay {
     o.cf = v.type->cf;
     o.lane_length_m = e.length_m;
     o.lane_speed_limit_mps = e.speed_mps;
-    o.lane_max_speed_mps = std::min(e.speed_mps, v.type->cf.max_speed_mps);
+    // MSLane::getVehicleMaxSpeed: the limit times the vehicle's speed factor, capped by its type
+    const auto f = speed_factors_.find(v.id);
+    const double factor = f == speed_factors_.end() ? 1.0 : f->second;
+    o.lane_max_speed_mps = std::min(v.type->cf.max_speed_mps, factor * e.speed_mps);
     return o;
   }
   LcNeighbour with_gap(int i, double gap) const {
@@ -866,6 +871,7 @@ class Replay {
   std::vector<NetEdge> net_;
   std::vector<int> order_;
   std::map<std::string, VType> types_;
+  std::map<std::string, double> speed_factors_;  ///< per vehicle (tripinfo speedFactor); 1 if absent
   LaneChangeParams params_;
   std::vector<Veh> vs_;
   std::map<std::string, LaneChangeState> states_;
@@ -981,6 +987,26 @@ TEST(SumoReplay, BestLanesLooksAheadOverTheBrakeDistance) {
   EXPECT_EQ(first_urgent, 2);
 }
 
+std::map<std::string, double> read_speed_factors(const fs::path& p) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(p.c_str())) << p;
+  std::map<std::string, double> out;
+  for (const auto& t : doc.child("tripinfos").children("tripinfo"))
+    out[t.attribute("id").as_string()] = t.attribute("speedFactor").as_double();
+  return out;
+}
+
+TEST(SumoReplay, DawdlingTrafficWithSpeedFactors) {
+  // tests/data/sumo/lc_dawdle: the spec's test A for 300 s: one 2000 m edge, 2 lanes, 1400 veh/h
+  // of SUMO's default vType (sigma 0.5, speedDev 0.1), departLane first, departSpeed max.
+  const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_dawdle";
+  std::vector<NetEdge> net = {{"A", 2000, 13.89, 2, -1, {{}, {}}}};
+  Replay r(net, {0}, {{"", vtype(55.55)}}, read_speed_factors(dir / "dawdle.tripinfo.xml"));
+  const auto sumo = read_lanechanges(dir / "dawdle.lanechange.xml");
+  ASSERT_GT(sumo.size(), 150u);
+  expect_same_changes(sumo, r.run(read_fcd(dir / "dawdle.fcd.xml")));
+}
+
 // --------------------------------------------------------------------------- loops (detectors)
 
 TEST(SumoLoops, AVehicleChangingOntoALoopCountsAsEntered) {
@@ -1059,7 +1085,8 @@ TEST(SumoSecureGaps, EveryRecordedChangeHasSumosSecureGapsAndRespectsThem) {
   KraussParams cf;  // all vehicles: decel 4.5, tau 1
   int leaders = 0, followers = 0;
   double min_margin = std::numeric_limits<double>::max();
-  for (const char* f : {"lc_overtake/overtake.lanechange.xml", "lc_lane_drop/drop.lanechange.xml"}) {
+  for (const char* f : {"lc_overtake/overtake.lanechange.xml", "lc_lane_drop/drop.lanechange.xml",
+                        "lc_dawdle/dawdle.lanechange.xml"}) {
     pugi::xml_document doc;
     ASSERT_TRUE(doc.load_file((data / f).c_str()));
     for (const auto& c : doc.child("lanechanges").children("change")) {
@@ -1078,9 +1105,10 @@ TEST(SumoSecureGaps, EveryRecordedChangeHasSumosSecureGapsAndRespectsThem) {
       }
     }
   }
-  EXPECT_GT(leaders, 100);
-  EXPECT_GT(followers, 50);
+  EXPECT_GT(leaders, 200);
+  EXPECT_GT(followers, 100);
   EXPECT_GE(min_margin, 0.0);
+  EXPECT_LT(min_margin, 0.01);  // f.17 at t = 216 in lc_dawdle changed 8.5 mm above its secure gap
 }
 
 }  // namespace
