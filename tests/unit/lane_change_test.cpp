@@ -558,9 +558,15 @@ struct NetEdge {
   double length_m;
   double speed_mps;
   int lanes;
-  int next = -1;                          ///< index of the next edge of the (single) route, -1 = none
-  std::vector<std::vector<int>> links;    ///< per lane: lanes of the next edge it links to
+  std::vector<std::vector<std::pair<int, int>>> links;  ///< per lane: the (edge, lane) pairs it links to
 };
+
+/// Lane links of `lanes` lanes, each lane i to lane targets[i] of edge `to` (-1 = none).
+std::vector<std::vector<std::pair<int, int>>> links_to(int to, std::vector<int> targets) {
+  std::vector<std::vector<std::pair<int, int>>> out;
+  for (int t : targets) out.push_back(t < 0 ? std::vector<std::pair<int, int>>{} : std::vector<std::pair<int, int>>{{to, t}});
+  return out;
+}
 
 struct VType {
   KraussParams cf;
@@ -609,9 +615,10 @@ std::vector<Change> read_lanechanges(const fs::path& p) {
 
 class Replay {
  public:
+  /// `routes`: edge indices by vehicle-id prefix ("" = everyone else).
   Replay(std::vector<NetEdge> net, std::vector<int> edge_order, std::map<std::string, VType> types,
-         std::map<std::string, double> speed_factors = {})
-      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)),
+         std::map<std::string, std::vector<int>> routes, std::map<std::string, double> speed_factors = {})
+      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)), routes_(std::move(routes)),
         speed_factors_(std::move(speed_factors)) {}
 
   /// The changes the model makes on SUMO's trajectories.
@@ -644,10 +651,27 @@ class Replay {
   }
   std::string lane_id(int e, int l) const { return net_[static_cast<std::size_t>(e)].id + "_" + std::to_string(l); }
 
-  const VType& type_of(const std::string& id) const {
-    for (const auto& [prefix, t] : types_)
+  template <class T>
+  static const T& by_prefix(const std::map<std::string, T>& m, const std::string& id) {
+    for (const auto& [prefix, t] : m)
       if (!prefix.empty() && id.rfind(prefix, 0) == 0) return t;
-    return types_.at("");  // the default type
+    return m.at("");  // the default
+  }
+  const VType& type_of(const std::string& id) const { return by_prefix(types_, id); }
+
+  /// The edge after `edge` on vehicle i's route, -1 at its end.
+  int next_edge(int i, int edge) const {
+    const auto& r = by_prefix(routes_, vs_[static_cast<std::size_t>(i)].id);
+    const auto it = std::find(r.begin(), r.end(), edge);
+    return it == r.end() || it + 1 == r.end() ? -1 : *(it + 1);
+  }
+  /// The lanes of `to` that lane (e, l) links to.
+  std::vector<int> lanes_to(int e, int l, int to) const {
+    std::vector<int> out;
+    if (to < 0) return out;
+    for (const auto& [te, tl] : net_[static_cast<std::size_t>(e)].links[static_cast<std::size_t>(l)])
+      if (te == to) out.push_back(tl);
+    return out;
   }
 
   LcVehicle view(int i) const {
@@ -688,14 +712,16 @@ class Replay {
     std::sort(r.begin(), r.end(), [&](int a, int b) { return vs_[static_cast<std::size_t>(a)].pos < vs_[static_cast<std::size_t>(b)].pos; });
     return r;
   }
-  /// MSLane::getLeaderOnConsecutive, first lane of the continuation only (enough for two-edge routes).
+  /// MSLane::getLeaderOnConsecutive, first lane of the continuation only (enough for these networks).
   LcNeighbour consecutive_leader(int ego, int lane) const {
     const Veh& v = vs_[static_cast<std::size_t>(ego)];
     const NetEdge& e = net_[static_cast<std::size_t>(v.edge)];
     const double seen = e.length_m - v.pos;
     if (seen > brake_gap_m(v.speed, v.type->cf.decel_mps2, v.type->cf.tau_s, kDt) + v.type->min_gap_m) return {};
-    if (e.next < 0 || e.links[static_cast<std::size_t>(lane)].empty()) return {};
-    const auto next = on_lane(e.next, e.links[static_cast<std::size_t>(lane)].front());
+    const int ne = next_edge(ego, v.edge);
+    const int target = entered_lane(ego, v.edge, lane, ne);
+    if (target < 0) return {};
+    const auto next = on_lane(ne, target);
     if (next.empty()) return {};
     const Veh& l = vs_[static_cast<std::size_t>(next.front())];
     return with_gap(next.front(), seen + l.pos - l.type->length_m - v.type->min_gap_m);
@@ -705,10 +731,9 @@ class Replay {
     const Veh& v = vs_[static_cast<std::size_t>(ego)];
     for (int pe = 0; pe < static_cast<int>(net_.size()); ++pe) {
       const NetEdge& p = net_[static_cast<std::size_t>(pe)];
-      if (p.next != v.edge) continue;
       for (int pl = 0; pl < p.lanes; ++pl) {
         const auto& links = p.links[static_cast<std::size_t>(pl)];
-        if (std::find(links.begin(), links.end(), lane) == links.end()) continue;
+        if (std::find(links.begin(), links.end(), std::make_pair(v.edge, lane)) == links.end()) continue;
         const auto up = on_lane(pe, pl);
         if (up.empty()) continue;
         const Veh& f = vs_[static_cast<std::size_t>(up.back())];
@@ -717,6 +742,45 @@ class Replay {
       }
     }
     return {};
+  }
+
+  /// Vehicle i's route from edge `from` on, as bestLanes sees it now.
+  std::vector<RouteEdge> route_from(int i, int from) const {
+    std::vector<RouteEdge> route;
+    for (int r = from; r >= 0; r = next_edge(i, r)) {
+      const NetEdge& n = net_[static_cast<std::size_t>(r)];
+      RouteEdge re;
+      re.length_m = n.length_m;
+      re.lanes.resize(static_cast<std::size_t>(n.lanes));
+      for (int l = 0; l < n.lanes; ++l) {
+        RouteLane& rl = re.lanes[static_cast<std::size_t>(l)];
+        rl.next_lanes = lanes_to(r, l, next_edge(i, r));
+        rl.next_priority.assign(rl.next_lanes.size(), true);
+        rl.has_links = !n.links[static_cast<std::size_t>(l)].empty();
+        for (int i : on_lane(r, l)) rl.brutto_occupancy_m += vs_[static_cast<std::size_t>(i)].type->length_m + vs_[static_cast<std::size_t>(i)].type->min_gap_m;
+      }
+      route.push_back(re);
+    }
+    return route;
+  }
+
+  /// The lane of edge `to` that vehicle i enters from lane (e, l): the link towards its best
+  /// continuation (longest, then fewest changes), as MSVehicle follows bestLanes; -1 = none.
+  int entered_lane(int i, int e, int l, int to) const {
+    const auto targets = lanes_to(e, l, to);
+    if (targets.empty()) return -1;
+    const auto& v = vs_[static_cast<std::size_t>(i)];
+    const auto next = best_lanes(route_from(i, to), best_lanes_max_brake_dist_m(
+                                                        net_[static_cast<std::size_t>(to)].length_m, v.type->cf,
+                                                        v.type->min_gap_m, kDt));
+    int best = targets.front();
+    for (int t : targets) {
+      const BestLane& q = next[static_cast<std::size_t>(t)];
+      const BestLane& b = next[static_cast<std::size_t>(best)];
+      if (b.length_m < q.length_m || (b.length_m == q.length_m && std::abs(b.best_lane_offset) > std::abs(q.best_lane_offset)))
+        best = t;
+    }
+    return best;
   }
 
   int closer_follower(double max_pos, int a, int b) const {
@@ -736,8 +800,9 @@ class Replay {
       const auto [ce, cl] = lane_of(row.lane);
       if (ce != e) {
         // crossed onto the next edge in this step's move: it entered by its lane's link
-        const auto& links = net_[static_cast<std::size_t>(e)].links[static_cast<std::size_t>(l)];
-        l = links.size() == 1 ? links.front() : cl;
+        vs_.push_back({id, e, l, row.pos_m, row.speed_mps, row.speed_mps - p->second.speed_mps, &type_of(id)});
+        l = entered_lane(static_cast<int>(vs_.size()) - 1, e, l, ce);
+        vs_.pop_back();
         e = ce;
       }
       vs_.push_back({id, e, l, row.pos_m, row.speed_mps, row.speed_mps - p->second.speed_mps, &type_of(id)});
@@ -795,23 +860,8 @@ class Replay {
       return with_gap(f, v.pos - v.type->length_m - F.pos - F.type->min_gap_m);
     };
     // bestLanes from the current edge on, with the continuation occupancy of this moment
-    std::vector<RouteEdge> route;
-    for (int r = ei; r >= 0; r = net_[static_cast<std::size_t>(r)].next) {
-      const NetEdge& n = net_[static_cast<std::size_t>(r)];
-      RouteEdge re;
-      re.length_m = n.length_m;
-      re.lanes.resize(static_cast<std::size_t>(n.lanes));
-      for (int l = 0; l < n.lanes; ++l) {
-        RouteLane& rl = re.lanes[static_cast<std::size_t>(l)];
-        rl.next_lanes = n.links[static_cast<std::size_t>(l)];
-        rl.next_priority.assign(rl.next_lanes.size(), true);
-        rl.has_links = !rl.next_lanes.empty();
-        for (int i : on_lane(r, l)) rl.brutto_occupancy_m += vs_[static_cast<std::size_t>(i)].type->length_m + vs_[static_cast<std::size_t>(i)].type->min_gap_m;
-      }
-      route.push_back(re);
-    }
     std::vector<BestLane> preb =
-        best_lanes(route, best_lanes_max_brake_dist_m(e.length_m, v.type->cf, v.type->min_gap_m, kDt));
+        best_lanes(route_from(ego, ei), best_lanes_max_brake_dist_m(e.length_m, v.type->cf, v.type->min_gap_m, kDt));
     for (int l = 0; l < e.lanes; ++l)
       adapt_best_lanes_occupation(preb[static_cast<std::size_t>(l)], el[static_cast<std::size_t>(l)].dens);
     const LcNeighbour leader = leader_on(cl);
@@ -871,6 +921,7 @@ class Replay {
   std::vector<NetEdge> net_;
   std::vector<int> order_;
   std::map<std::string, VType> types_;
+  std::map<std::string, std::vector<int>> routes_;
   std::map<std::string, double> speed_factors_;  ///< per vehicle (tripinfo speedFactor); 1 if absent
   LaneChangeParams params_;
   std::vector<Veh> vs_;
@@ -904,8 +955,9 @@ TEST(SumoReplay, OvertakeSpeedGainAndKeepRight) {
   // tests/data/sumo/lc_overtake: A (2 lanes, 13.89 m/s) with 8 m/s vehicles among cars; F (2
   // lanes, 25 m/s: no overtaking on the right) with 15 and 20 m/s vehicles among cars.
   const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_overtake";
-  std::vector<NetEdge> net = {{"A", 1500, 13.89, 2, -1, {{}, {}}}, {"F", 2500, 25, 2, -1, {{}, {}}}};
-  Replay r(net, {0, 1}, {{"slow", vtype(8)}, {"mid", vtype(20)}, {"truck", vtype(15)}, {"", vtype(55.55)}});
+  std::vector<NetEdge> net = {{"A", 1500, 13.89, 2, {{}, {}}}, {"F", 2500, 25, 2, {{}, {}}}};
+  Replay r(net, {0, 1}, {{"slow", vtype(8)}, {"mid", vtype(20)}, {"truck", vtype(15)}, {"", vtype(55.55)}},
+           {{"", {0}}, {"carF", {1}}, {"midF", {1}}, {"truckF", {1}}});
   const auto sumo = read_lanechanges(dir / "overtake.lanechange.xml");
   ASSERT_GT(sumo.size(), 100u);
   expect_same_changes(sumo, r.run(read_fcd(dir / "overtake.fcd.xml")));
@@ -914,8 +966,8 @@ TEST(SumoReplay, OvertakeSpeedGainAndKeepRight) {
 TEST(SumoReplay, LaneDropUrgentCooperativeAndKeepRight) {
   // tests/data/sumo/lc_lane_drop: A (3 lanes, 600 m) whose lane 0 ends; A_1 -> B_0, A_2 -> B_1.
   const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_lane_drop";
-  std::vector<NetEdge> net = {{"A", 600, 13.89, 3, 1, {{}, {0}, {1}}}, {"B", 500, 13.89, 2, -1, {{}, {}}}};
-  Replay r(net, {0, 1}, {{"", vtype(55.55)}});
+  std::vector<NetEdge> net = {{"A", 600, 13.89, 3, links_to(1, {-1, 0, 1})}, {"B", 500, 13.89, 2, {{}, {}}}};
+  Replay r(net, {0, 1}, {{"", vtype(55.55)}}, {{"", {0, 1}}});
   const auto sumo = read_lanechanges(dir / "drop.lanechange.xml");
   ASSERT_GT(sumo.size(), 50u);
   expect_same_changes(sumo, r.run(read_fcd(dir / "drop.fcd.xml")));
@@ -987,6 +1039,24 @@ TEST(SumoReplay, BestLanesLooksAheadOverTheBrakeDistance) {
   EXPECT_EQ(first_urgent, 2);
 }
 
+TEST(SumoReplay, TurnLanesOnAnApproach) {
+  // tests/data/sumo/lc_turn_lanes: U (2 lanes, 300 m; U_1 feeds W_1 and W_2) -> W (3 lanes,
+  // 400 m: lane 0 right to S, lane 1 straight to E, lane 2 left to N), vehicles for S, E and N
+  // inserted on the freest lane of U. Strategic changes up to two lanes over, before and after
+  // the lane split, with turn lanes to stay off.
+  const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_turn_lanes";
+  const int U = 0, W = 1, E = 2, N = 3, S = 4;
+  std::vector<NetEdge> net = {{"U", 300, 13.89, 2, {{{W, 0}}, {{W, 1}, {W, 2}}}},
+                              {"W", 400, 13.89, 3, {{{S, 0}}, {{E, 0}}, {{N, 0}}}},
+                              {"E", 200, 13.89, 1, {{}}},
+                              {"N", 200, 13.89, 1, {{}}},
+                              {"S", 200, 13.89, 1, {{}}}};
+  Replay r(net, {U, W}, {{"", vtype(55.55)}}, {{"fS", {U, W, S}}, {"fE", {U, W, E}}, {"fN", {U, W, N}}, {"", {}}});
+  const auto sumo = read_lanechanges(dir / "turns.lanechange.xml");
+  ASSERT_GT(sumo.size(), 100u);
+  expect_same_changes(sumo, r.run(read_fcd(dir / "turns.fcd.xml")));
+}
+
 std::map<std::string, double> read_speed_factors(const fs::path& p) {
   pugi::xml_document doc;
   EXPECT_TRUE(doc.load_file(p.c_str())) << p;
@@ -1000,8 +1070,8 @@ TEST(SumoReplay, DawdlingTrafficWithSpeedFactors) {
   // tests/data/sumo/lc_dawdle: the spec's test A for 300 s: one 2000 m edge, 2 lanes, 1400 veh/h
   // of SUMO's default vType (sigma 0.5, speedDev 0.1), departLane first, departSpeed max.
   const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_dawdle";
-  std::vector<NetEdge> net = {{"A", 2000, 13.89, 2, -1, {{}, {}}}};
-  Replay r(net, {0}, {{"", vtype(55.55)}}, read_speed_factors(dir / "dawdle.tripinfo.xml"));
+  std::vector<NetEdge> net = {{"A", 2000, 13.89, 2, {{}, {}}}};
+  Replay r(net, {0}, {{"", vtype(55.55)}}, {{"", {0}}}, read_speed_factors(dir / "dawdle.tripinfo.xml"));
   const auto sumo = read_lanechanges(dir / "dawdle.lanechange.xml");
   ASSERT_GT(sumo.size(), 150u);
   expect_same_changes(sumo, r.run(read_fcd(dir / "dawdle.fcd.xml")));
