@@ -359,6 +359,79 @@ TEST(Strategic, BlockedUrgentChangeInformsLeaderAndFollower) {
   EXPECT_DOUBLE_EQ(v, d.messages[1].speed_mps);
 }
 
+TEST(Strategic, OvertakesASlowBlockingLeaderWhenThereIsRoom) {
+  // informLeader: on the turn lane 292.8 m before its end at 13.89 m/s, a 5 m/s vehicle 1 m ahead
+  // on lane 1 blocks. Overtaking it needs 1 + 7.5 + 5 + secureGap(5 -> 13.89) = 13.5 m at
+  // dv = 8.89 m/s, 1.5 s, well within remainingSeconds = 292.8 / 13.89 / 2 = 10.5 s and the room
+  // left: ego overtakes, the leader is asked to hold its speed, and the follower is not asked.
+  const auto best = best_lanes(approach_to_c(), 0);
+  const LaneChangeParams p;
+  LaneChangeState st;
+  LcSituation s = b2_situation(best, 300, 13.89);
+  s.neigh_leader = neighbour(car(8, 300 + 1 + 2.5 + 5, 5, 13.89, 592.8), 1);
+  s.neigh_follower = neighbour(car(9, 250, 13.89, 13.89, 592.8), 300 - 5 - 250 - 2.5);
+  s.blocked = change_blocked(1, s.ego, p, s.neigh_leader, s.neigh_follower, kDt);
+  ASSERT_EQ(s.blocked, lca::kBlockedByLeftLeader);
+  const LcDecision d = wants_change(p, st, s, kDt);
+  EXPECT_EQ(d.state, lca::kLeft | lca::kStrategic | lca::kUrgent);
+  ASSERT_EQ(d.messages.size(), 1u);
+  EXPECT_EQ(d.messages[0].to_id, 8);
+  EXPECT_EQ(d.messages[0].speed_mps, 5.0);
+  EXPECT_EQ(d.messages[0].flags, lca::kMLeft | lca::kAmBlockingLeader);
+  EXPECT_TRUE(st.accel_advices_mps2.empty());
+}
+
+TEST(Strategic, FastFollowerOnTheRightIsNotToBeOvertakenOnTheRight) {
+  // informFollower, last resort for a right change: a 25 m/s follower 2 m behind on a 90 km/h road
+  // (not congested, so it may not pass on the right) cannot brake enough in one step
+  // (decelGap 1.5 m < secureGap(20.5 -> 20) = 22.5 m) and is slower after braking than ego:
+  // it is asked for max(25 - 4.5, HELP_OVERTAKE) = 20.5 m/s.
+  RouteEdge x, y;
+  x.length_m = 500;
+  x.lanes.resize(2);
+  x.lanes[0].next_lanes = {0};
+  y.length_m = 300;
+  y.lanes.resize(1);
+  const auto best = best_lanes({x, y}, 0);
+  ASSERT_EQ(best[1].best_lane_offset, -1);
+  const LaneChangeParams p;
+  LaneChangeState st;
+  LcSituation s = situation(best, 1, -1, car(1, 300, 20, 25, 500));
+  s.neigh_follower = neighbour(car(2, 300 - 5 - 2 - 2.5, 25, 25, 500), 2);
+  s.blocked = change_blocked(-1, s.ego, p, {}, s.neigh_follower, kDt);
+  ASSERT_EQ(s.blocked, lca::kBlockedByRightFollower);
+  // usableDist 200 < laDist 20 * 10 + 15 = 215: urgent
+  const LcDecision d = wants_change(p, st, s, kDt);
+  EXPECT_EQ(d.state, lca::kRight | lca::kStrategic | lca::kUrgent);
+  EXPECT_NEAR(secure_gap_m(KraussParams{}, 20.5, 20, 4.5, kDt), 22.5, 1e-12);
+  ASSERT_EQ(d.messages.size(), 1u);
+  EXPECT_EQ(d.messages[0].to_id, 2);
+  EXPECT_DOUBLE_EQ(d.messages[0].speed_mps, 20.5);
+  EXPECT_EQ(d.messages[0].flags, lca::kMRight | lca::kAmBlockingFollower);
+}
+
+TEST(Strategic, CounterChangingLeaderGetsRoomReserved) {
+  // saveBlockerLength: the blocking target-lane leader wants to change the other way (into ego's
+  // lane). With room before the lane end beyond ego's braking distance, ego reserves its length
+  // with minGap (7.5 m); patch_speed then keeps ego behind that reservation.
+  const auto best = best_lanes(approach_to_c(), 0);
+  const LaneChangeParams p;
+  LaneChangeState st;
+  LcSituation s = b2_situation(best, 580, 5);
+  s.neigh_leader = neighbour(car(8, 585, 0.5, 13.89, 592.8), -2.5);
+  s.neigh_leader.lc_state = lca::kRight | lca::kStrategic | lca::kUrgent;
+  s.blocked = change_blocked(1, s.ego, p, s.neigh_leader, {}, kDt);
+  const LcDecision d = wants_change(p, st, s, kDt);
+  ASSERT_NE(d.state & lca::kUrgent, 0);
+  EXPECT_NEAR(st.left_space_m, 12.8, 1e-9);
+  // 12.8 m left minus brakeGap(5, 4.5, 0) = 0.5 m is room enough for the blocker's 7.5 m
+  EXPECT_EQ(st.leading_blocker_length_m, 7.5);
+  // next step: stop 12.8 - 7.5 - 1 - 2.5 = 1.8 m ahead, far below the 7.6 m/s it could reach
+  const double v = patch_speed(p, st, s.ego, 0.5, 7.6, 7.6, true, 1, kDt);
+  EXPECT_LE(v, stop_speed_mps(s.ego.cf, 5, 1.8, kDt) + 1e-12);
+  EXPECT_LT(v, 2.0);
+}
+
 TEST(Strategic, BlockingFollowerSlowsForBlockedVehicleAhead) {
   // slowDownForBlocked: a vehicle that wanted onto our lane urgently and was blocked, 10 m ahead;
   // we are below decel speed (4 m/s): we follow it with a 0.1 m margin.
