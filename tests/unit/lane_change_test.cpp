@@ -1,4 +1,4 @@
-// The LC2013 lane-change model (sim/lane_change.h): SUMO 1.15's numbers from the spec's checks,
+// The LC2013 lane-change model (sim/lane_change.h): SUMO 1.15's numbers from earlier checks,
 // hand-worked cases for each rule, and SUMO 1.15 runs (tests/data/sumo/lc_*) whose recorded
 // trajectories are fed back through the pure functions: they must make the same changes (time,
 // vehicle, lanes, reason) as SUMO's lanechange-output records.
@@ -145,7 +145,7 @@ TEST(ChangeBlocked, FollowerAndLeaderAgainstSecureGapOverAssertive) {
 
 // --------------------------------------------------------------------------- bestLanes (§1.5)
 
-/// Test B of the spec: a 3-lane approach (592.8 m) whose lane 0 turns right onto B and whose lanes
+/// SUMO check B: a 3-lane approach (592.8 m) whose lane 0 turns right onto B and whose lanes
 /// 1, 2 go straight onto C (2 lanes, 500 m), for a vehicle bound for C.
 std::vector<RouteEdge> approach_to_c(double c_occupancy_lane0_m = 0) {
   RouteEdge a;
@@ -243,9 +243,9 @@ TEST(BestLanes, LookAheadStopsAfterEightEdgesBeyond200m) {
   EXPECT_EQ(far[0].continuation_count, 10);
 }
 
-// --------------------------------------------------------------------------- strategic (§1.6, B2)
+// --------------------------------------------------------------------------- strategic
 
-/// Test B2 of the spec: a vehicle for C on the turn lane 0 of the 592.8 m approach.
+/// SUMO check B2: a vehicle for C on the turn lane 0 of the 592.8 m approach.
 LcSituation b2_situation(const std::vector<BestLane>& best, double pos_m, double speed_mps) {
   return situation(best, 0, 1, car(7, pos_m, speed_mps, 13.89, 592.8));
 }
@@ -264,7 +264,7 @@ TEST(Strategic, LookAheadDistanceAt13_89) {
   EXPECT_EQ(wants_change(p, st2, s, kDt).state, lca::kLeft | lca::kStrategic | lca::kUrgent);
 }
 
-TEST(Strategic, SpecB2UrgentStepMatchesSumo) {
+TEST(Strategic, UrgentStepOfCheckB2MatchesSumo) {
   // SUMO 1.15: not urgent at t = 20 (la = 14.414, pos 285.69 so usable 307.0 > laDist 303.3),
   // urgent at t = 21 (la = 14.381, pos 299.89, usable 292.9 < laDist 302.6).
   const auto best = best_lanes(approach_to_c(), 0);
@@ -1140,8 +1140,8 @@ std::map<std::string, double> read_speed_factors(const fs::path& p) {
 }
 
 TEST(SumoReplay, DawdlingTrafficWithSpeedFactors) {
-  // tests/data/sumo/lc_dawdle: the spec's test A for 300 s: one 2000 m edge, 2 lanes, 1400 veh/h
-  // of SUMO's default vType (sigma 0.5, speedDev 0.1), departLane first, departSpeed max.
+  // tests/data/sumo/lc_dawdle: one 2000 m edge, 2 lanes, 1400 veh/h for 240 s of SUMO's default
+  // vType (sigma 0.5, speedDev 0.1), departLane first, departSpeed max.
   const fs::path dir = fs::path(SASIM_TEST_DATA_DIR) / "sumo" / "lc_dawdle";
   std::vector<NetEdge> net = {{"A", 2000, 13.89, 2, {{}, {}}}};
   Replay r(net, {0}, {{"", vtype(55.55)}}, {{"", {0}}}, read_speed_factors(dir / "dawdle.tripinfo.xml"));
