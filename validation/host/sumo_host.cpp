@@ -169,12 +169,29 @@ class SteppedSumoRun {
     trip_file_ = work_.path() / e.tripinfo_file;
   }
 
+  /// The published network must have every signal and every detector lane of the scenario:
+  /// the run stops before SUMO starts, naming what is missing.
+  void check_published_network(const fs::path& net_file) const {
+    pugi::xml_document doc;
+    if (!doc.load_file(net_file.c_str())) throw std::runtime_error(net_file.string() + ": cannot read the SUMO network");
+    std::set<std::string> lanes, signals;
+    for (const pugi::xml_node& e : doc.child("net").children("edge"))
+      for (const pugi::xml_node& l : e.children("lane")) lanes.insert(l.attribute("id").value());
+    for (const pugi::xml_node& t : doc.child("net").children("tlLogic")) signals.insert(t.attribute("id").value());
+    for (const sim::SignalSpec& sig : sc_.signals)
+      if (!signals.count(sig.id)) throw std::runtime_error(net_file.string() + ": has no traffic light '" + sig.id + "' of the scenario (" + sig.where.file + ":" + std::to_string(sig.where.line) + ")");
+    for (const sim::DetectorSpec& d : sc_.detectors)
+      if (!lanes.count(d.link + "_" + std::to_string(d.lane)))
+        throw std::runtime_error(net_file.string() + ": has no lane '" + d.link + "_" + std::to_string(d.lane) + "' for detector '" + d.id +
+                                 "' of the scenario (" + d.where.file + ":" + std::to_string(d.where.line) + ")");
+  }
+
   /// SUMO's published inputs with induction loops where the scenario's detectors are.
   void published_inputs(double duration_s) {
     const SumoHostOptions::Published& p = options_.published;
     for (const fs::path& f : p.route_files)
       if (!fs::exists(f)) throw std::runtime_error(f.string() + ": no such routes file");
-    if (!fs::exists(p.net_file)) throw std::runtime_error(p.net_file.string() + ": no such network file");
+    check_published_network(p.net_file);
     const fs::path loops = work_.path() / "host.loops.add.xml";
     {
       std::ofstream os(loops);
@@ -468,24 +485,42 @@ class SteppedSumoRun {
     };
     std::vector<Entry> entries;
     std::vector<Exit> exits;
+    const double step_end_s = static_cast<double>(k) + 1.0;
     for (std::size_t d = 0; d < sc_.detectors.size(); ++d) {
       auto& on = on_loop_[d];
+      std::set<std::string> reported;
       for (const libsumo::TraCIVehicleData& vd : libsumo::InductionLoop::getVehicleData(sc_.detectors[d].id)) {
         auto v = live_.find(vd.id);
         const auto key = sim::vehicle_key(sc_, vd.id);
         if (!key) continue;
+        reported.insert(vd.id);
         const double speed = v != live_.end() ? v->second.speed_mps : 0.0;
         if (vd.entryTime >= 0 && !on.count(vd.id)) {
           on[vd.id] = ++entry_seq_;
           const Live* lv = v != live_.end() ? &v->second : nullptr;
+          // A vehicle that changed lanes onto the loop after moving is reported with the time its
+          // front passed the loop's position on its old lane; to the controller it arrives now.
+          const double entry_s = published_ && vd.entryTime < static_cast<double>(k) ? step_end_s : vd.entryTime;
           entries.push_back({lv ? lv->start_link : 0, lv ? lv->start_lane : 0, lv ? lv->start_pos_m : 0.0, sc_.detectors[d].pos_m,
-                             {static_cast<int>(d), *key, vd.entryTime, speed, true}});
+                             {static_cast<int>(d), *key, entry_s, speed, true}});
         }
         if (vd.leaveTime >= 0 && on.count(vd.id)) {
-          exits.push_back({d, on[vd.id], {static_cast<int>(d), *key, vd.leaveTime, speed, false}});
+          exits.push_back({d, on[vd.id], {static_cast<int>(d), *key, std::max(vd.leaveTime, static_cast<double>(k)), speed, false}});
           on.erase(vd.id);
         }
       }
+      // A vehicle that changed lanes away while on the loop is no longer reported, and SUMO never
+      // reports it leaving: it leaves the loop now.
+      if (published_)
+        for (auto it = on.begin(); it != on.end();) {
+          if (reported.count(it->first)) {
+            ++it;
+            continue;
+          }
+          if (const auto key = sim::vehicle_key(sc_, it->first))
+            exits.push_back({d, it->second, {static_cast<int>(d), *key, step_end_s, 0.0, false}});
+          it = on.erase(it);
+        }
     }
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
       if (a.link != b.link) return a.link < b.link;
@@ -500,7 +535,9 @@ class SteppedSumoRun {
     std::stable_sort(events_.begin(), events_.end(), [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
     for (const sim::LoopEvent& e : events_) {
       if (e.time_s < static_cast<double>(k) - 1e-9 || e.time_s > static_cast<double>(k) + 1.0 + 1e-9)
-        throw std::runtime_error("detector event at " + std::to_string(e.time_s) + " outside movement step " + std::to_string(k));
+        throw std::runtime_error("detector " + sc_.detectors[static_cast<std::size_t>(e.detector)].id + ": event of vehicle " +
+                                 sim::vehicle_id(sc_, e.vehicle) + " at " + std::to_string(e.time_s) + " s outside movement step " +
+                                 std::to_string(k));
       sim::LoopState& ls = loops_[static_cast<std::size_t>(e.detector)];
       if (e.entered) {
         ++ls.vehicles_on;
