@@ -1,5 +1,6 @@
 #include "sas/corridor_advisory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -66,6 +67,45 @@ void CorridorAdvisory::observe_signal(std::size_t s, const SignalObservation& ob
     st.b08_s = st.b->predict_green_s(0.8);
     st.b01_s = st.b->predict_green_s(0.1);
   }
+}
+
+std::optional<GreenEndPredictions> CorridorAdvisory::green_end(std::size_t s, double now_s) const {
+  const SignalState& st = signals_.at(s);
+  if (!st.in_green) return std::nullopt;
+  const sim::TimeGapParams& gap = st.setup.phase.gap;
+  GreenEndPredictions out;
+  out.green_start_s = st.green_start_s;
+  // Algorithm A. A vehicle crossing a counter now reaches an actuator no earlier than the
+  // shortest counter-to-actuator run at the limit allows; once that is after the replayed end,
+  // no vehicle still to be counted can extend the chain and the end is settled.
+  const double a_end = std::max(now_s, st.green_start_s + st.a->green_estimate_s());
+  double soonest_s = std::numeric_limits<double>::infinity();
+  for (const predictor::ApproachSpec& ap : st.setup.phase.approaches)
+    soonest_s = std::min(soonest_s, ap.counter_to_actuator_m / ap.speed_limit_mps);
+  const bool settled = now_s + soonest_s >= a_end;
+  out.a.likely_end_s = a_end;
+  out.a.min_end_s = settled ? a_end : std::min(a_end, std::max(now_s, st.green_start_s + gap.min_dur_s));
+  out.a.max_end_s = settled ? a_end : std::max(a_end, st.green_start_s + gap.max_dur_s);
+  out.a.confidence = std::numeric_limits<double>::quiet_NaN();
+  // Algorithm B: quantiles of F given that the green has lasted until now.
+  const predictor::AlgorithmB& b = *st.b;
+  const double lasted = b.cdf(now_s - st.green_start_s - b.min_dur_s());
+  if (b.total_weight() <= 0.0) {
+    const double t = std::max(now_s, st.green_start_s + b.min_dur_s());  // no distribution yet: minDur
+    out.b = {t, t, t, std::numeric_limits<double>::quiet_NaN()};
+  } else if (lasted >= 1.0) {
+    out.b = {now_s, now_s, now_s, std::numeric_limits<double>::quiet_NaN()};  // longer than every green F holds
+  } else {
+    auto at = [&](double p) { return std::max(now_s, st.green_start_s + b.predict_green_s(lasted + p * (1.0 - lasted))); };
+    out.b.min_end_s = at(0.1);
+    out.b.likely_end_s = at(0.5);
+    out.b.max_end_s = at(0.9);
+    // P(min <= G <= max | G > elapsed): the atoms from min to max, over the mass still possible.
+    const double below_min = b.cdf(out.b.min_end_s - st.green_start_s - b.min_dur_s() - 1e-9);
+    const double to_max = b.cdf(out.b.max_end_s - st.green_start_s - b.min_dur_s());
+    out.b.confidence = (to_max - std::max(below_min, lasted)) / (1.0 - lasted);
+  }
+  return out;
 }
 
 double CorridorAdvisory::predicted_green_s(const SignalState& st) const {

@@ -20,7 +20,24 @@ constexpr double kCoeff[6][6] = {
 constexpr double kZeroSpeedAccuracy_mps = 0.5;  // below this the car counts as standing
 constexpr double kSpeedDcelMin_mps = 10.0 / 3.6;
 
+/// The polynomial, clamped at zero, before any cut-off.
+double polynomial_mgps(Pollutant what, double v, double a) {
+  const double* f = kCoeff[static_cast<int>(what)];
+  // Same association order as SUMO so results match to the last bit.
+  double e = ((((f[0] + f[1] * a * v) + f[2] * a * a * v) + f[3] * v) + f[4] * v * v) + f[5] * v * v * v;
+  e /= 3.6;
+  return std::max(e, 0.0);
+}
+
 }  // namespace
+
+const char* to_string(FuelCutoff c) {
+  switch (c) {
+    case FuelCutoff::coasting: return "coasting";
+    case FuelCutoff::any_deceleration: return "any_deceleration";
+  }
+  return "?";
+}
 
 double coasting_decel_mps2(double speed_mps, double slope_deg, const BodyParams& body) {
   // Rolling and air resistance of a car rolling out (PollutantsInterface::Helper::getCoastingDecel).
@@ -34,11 +51,22 @@ double coasting_decel_mps2(double speed_mps, double slope_deg, const BodyParams&
 
 double hbefa3_pc_g_eu4_rate_mgps(Pollutant what, double v, double a, double slope_deg, const BodyParams& body) {
   if (v > kZeroSpeedAccuracy_mps && a < coasting_decel_mps2(v, slope_deg, body)) return 0.0;
-  const double* f = kCoeff[static_cast<int>(what)];
-  // Same association order as SUMO so results match to the last bit.
-  double e = ((((f[0] + f[1] * a * v) + f[2] * a * a * v) + f[3] * v) + f[4] * v * v) + f[5] * v * v * v;
-  e /= 3.6;
-  return std::max(e, 0.0);
+  return polynomial_mgps(what, v, a);
+}
+
+double hbefa3_pc_g_eu4_rate_before_1_14_mgps(Pollutant what, double v, double a) {
+  // SUMO <= 1.13 (HelpersHBEFA3::compute): `if (a < 0.) return 0.;` before the polynomial.
+  if (a < 0.0) return 0.0;
+  return polynomial_mgps(what, v, a);
+}
+
+std::array<double, kFuelCutoffs> fuel_rates_mgps(double v, double a, double slope_deg, const BodyParams& body) {
+  const double e = polynomial_mgps(Pollutant::fuel, v, a);
+  std::array<double, kFuelCutoffs> out{};
+  out[static_cast<std::size_t>(FuelCutoff::coasting)] =
+      v > kZeroSpeedAccuracy_mps && a < coasting_decel_mps2(v, slope_deg, body) ? 0.0 : e;
+  out[static_cast<std::size_t>(FuelCutoff::any_deceleration)] = a < 0.0 ? 0.0 : e;
+  return out;
 }
 
 }  // namespace sasim::sim

@@ -87,7 +87,10 @@ struct RtVeh {
   int waiting_count = 0;
   bool waiting_now = false;
   double time_loss_s = 0.0;
-  double fuel_mg = 0.0;
+  FuelSoFar fuel_mg{};
+  std::vector<FuelSoFar> fuel_at_link_entry;
+  double first_stop_s = -1.0;  // first halt since the last signal crossing (or departure); < 0 none
+  bool crossing_fuel_due = false;  // the last crossing waits for the fuel of its step
   std::vector<SignalCrossing> crossings;
   // per-step scratch
   std::uint64_t dawdle_stream = 0;
@@ -696,7 +699,7 @@ struct Simulation::Impl {
           ++leaving;
           entries.push_back({s, v.lane, v.pos_m});
         }
-        account(v, old_speed, accounted_speed);
+        account(v, old_speed, accounted_speed, k);
       }
       // Normally the leavers are the front of the lane; removing by lane keeps the list right
       // even when a conflict let a vehicle pass another.
@@ -768,14 +771,19 @@ struct Simulation::Impl {
     x.cycle = sig.cycle_index();
     x.phase = sig.phase();
     x.state = sig.link_state(c.sig_index);
+    x.arrival_s = v.first_stop_s >= 0 ? std::min(v.first_stop_s, x.time_s) : x.time_s;
+    x.route_index = v.ri + 1;
+    v.first_stop_s = -1.0;
+    v.crossing_fuel_due = true;
     v.crossings.push_back(x);
   }
 
-  void account(RtVeh& v, double old_speed, double booked_speed) {
+  void account(RtVeh& v, double old_speed, double booked_speed, std::int64_t k) {
     ++count.vehicle_steps;
     if (v.speed_mps < kHaltingSpeed_mps) {
       v.waiting_s += kDt;
       if (!v.waiting_now) ++v.waiting_count;
+      if (v.first_stop_s < 0) v.first_stop_s = static_cast<double>(k) + kDt;
       v.waiting_now = true;
     } else {
       v.waiting_now = false;
@@ -786,7 +794,15 @@ struct Simulation::Impl {
     const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
     // The emission device sees the speed after the lane-end clamp, tripinfo's time loss the one
     // before it (both as in SUMO 1.15).
-    v.fuel_mg += fuel_rate_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt, 0.0, ty.body) * kDt;
+    if (v.fuel_at_link_entry.empty()) v.fuel_at_link_entry.push_back({});
+    const std::array<double, kFuelCutoffs> rate = fuel_rates_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt, 0.0, ty.body);
+    for (std::size_t r = 0; r < kFuelCutoffs; ++r) v.fuel_mg[r] += rate[r] * kDt;
+    // Marks for fuel over parts of the route: the step's fuel counts up to where it ended.
+    while (v.fuel_at_link_entry.size() <= static_cast<std::size_t>(v.ri)) v.fuel_at_link_entry.push_back(v.fuel_mg);
+    if (v.crossing_fuel_due) {
+      v.crossings.back().fuel_mg = v.fuel_mg;
+      v.crossing_fuel_due = false;
+    }
   }
 
   void update_partials() {
@@ -843,7 +859,9 @@ struct Simulation::Impl {
     t.waiting_time_s = v.waiting_s;
     t.waiting_count = v.waiting_count;
     t.time_loss_s = v.time_loss_s;
-    t.fuel_mg = v.fuel_mg;
+    t.fuel_mg = v.fuel_mg[static_cast<std::size_t>(opt.fuel_cutoff)];
+    t.fuel_by_rule_mg = v.fuel_mg;
+    t.fuel_at_link_entry_mg = v.fuel_at_link_entry;
     t.speed_factor = v.speed_factor;
     t.accel_mps2 = v.kp.accel_mps2;
     t.crossings = v.crossings;
@@ -1126,6 +1144,7 @@ std::vector<VehicleView> Simulation::vehicles() const {
       w.decel_mps2 = v.kp.decel_mps2;
       w.equipped = v.equipped;
       w.route_index = v.ri;
+      w.fuel_mg = v.fuel_mg;
       out.push_back(w);
     }
   }

@@ -34,5 +34,26 @@ TEST(Fuel, CruiseRateFollowsPolynomial) {
   EXPECT_DOUBLE_EQ(fuel_rate_mgps(v, 0.0), (3014 - 149 * v + 9.014 * v * v) / 3.6);
 }
 
+TEST(Fuel, EarlierRuleCutsEveryDeceleration) {
+  // SUMO <= 1.13: zero for any negative acceleration, also where 1.15 still burns fuel (a glide
+  // milder than coasting) and at walking pace; otherwise the same polynomial.
+  const double v = 13.7;
+  EXPECT_GT(fuel_rate_mgps(v, -0.15), 0.0);
+  EXPECT_EQ(hbefa3_pc_g_eu4_rate_before_1_14_mgps(Pollutant::fuel, v, -0.15), 0.0);
+  EXPECT_EQ(hbefa3_pc_g_eu4_rate_before_1_14_mgps(Pollutant::fuel, 0.4, -2.0), 0.0);
+  EXPECT_EQ(hbefa3_pc_g_eu4_rate_before_1_14_mgps(Pollutant::fuel, v, 0.5), fuel_rate_mgps(v, 0.5));
+}
+
+TEST(Fuel, RatesOfBothRulesMatchTheSingleRuleFunctions) {
+  for (double v : {0.0, 0.3, 2.0, 8.0, 13.89})
+    for (double a : {-3.0, -0.5, -0.2, -0.05, 0.0, 0.7, 2.5}) {
+      const auto r = fuel_rates_mgps(v, a);
+      EXPECT_EQ(r[static_cast<std::size_t>(FuelCutoff::coasting)], fuel_rate_mgps(v, a)) << v << ' ' << a;
+      EXPECT_EQ(r[static_cast<std::size_t>(FuelCutoff::any_deceleration)],
+                hbefa3_pc_g_eu4_rate_before_1_14_mgps(Pollutant::fuel, v, a))
+          << v << ' ' << a;
+    }
+}
+
 }  // namespace
 }  // namespace sasim::sim

@@ -3,9 +3,11 @@
 #include <iostream>
 
 #include "commands.h"
+#include "sim/io/atspm.h"
 #include "sim/io/results.h"
 #include "sim/io/scenario_file.h"
 #include "sim/world.h"
+#include "twin.h"
 
 namespace sasim::cli {
 
@@ -19,6 +21,10 @@ Runner add_run_command(CLI::App& app) {
     bool tripinfo = false;
     std::optional<double> duration_s;
     std::string merge = "zipper";
+    bool events = false;
+    std::optional<double> advise;
+    std::string predictor = "A";
+    std::string fuel_cutoff = "coasting";
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and write trips, signal cycles and detector events");
@@ -32,6 +38,15 @@ Runner add_run_command(CLI::App& app) {
   cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
   cmd->add_option("--merge", opt->merge, "Merging streams: zipper (yield to whoever is nearer) or none (as SUMO without internal links)")
       ->check(CLI::IsMember({"zipper", "none"}));
+  cmd->add_flag("--events", opt->events, "Also write every signal's ATSPM high-resolution controller log (events.csv)");
+  cmd->add_option("--advise", opt->advise,
+                  "Run the speed advisory with this share of equipped vehicles (0..1) and write its SPaT predictions (predictions.csv)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--predictor", opt->predictor, "Predictor feeding the advisory: A or B<eta> (e.g. B0.8)")->capture_default_str();
+  cmd->add_option("--fuel-cutoff", opt->fuel_cutoff,
+                  "HBEFA3 fuel cut-off behind trips.csv: coasting (SUMO >= 1.14) or any_deceleration (SUMO <= 1.13)")
+      ->check(CLI::IsMember({"coasting", "any_deceleration"}))
+      ->capture_default_str();
   return [opt]() -> int {
     sim::Scenario sc;
     try {
@@ -46,13 +61,49 @@ Runner add_run_command(CLI::App& app) {
     ro.merge = opt->merge == "none" ? sim::MergeModel::none : sim::MergeModel::zipper;
     ro.record_trajectories = opt->fcd;
     if (opt->duration_s) ro.duration_s = *opt->duration_s;
+    ro.fuel_cutoff = opt->fuel_cutoff == "any_deceleration" ? sim::FuelCutoff::any_deceleration : sim::FuelCutoff::coasting;
+    study::TwinConfig cfg;
+    if (opt->advise) {
+      if (opt->predictor == "A") {
+        cfg.predictor.kind = sas::PredictorKind::algorithm_a;
+      } else if (opt->predictor.size() > 1 && opt->predictor[0] == 'B') {
+        cfg.predictor.kind = sas::PredictorKind::algorithm_b;
+        try {
+          cfg.predictor.eta = std::stod(opt->predictor.substr(1));
+        } catch (const std::exception&) {
+          cfg.predictor.eta = -1.0;
+        }
+      } else {
+        cfg.predictor.eta = -1.0;
+      }
+      if (!(cfg.predictor.eta >= 0.0 && cfg.predictor.eta <= 1.0)) {
+        std::cerr << "--predictor: must be A or B<eta> with eta in [0, 1], got '" << opt->predictor << "'\n";
+        return 1;
+      }
+      ro.equipped_share = *opt->advise;
+      cfg.record_spat = true;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     sim::Simulation simulation(sc, ro);
-    simulation.run();
-    simulation.finish();
+    // Signal phases seen step by step, for the controller log.
+    struct PhaseHook final : sim::StepHook {
+      sim::io::PhaseLog log;
+      void before_plan(sim::Simulation& s) override { log.observe(s); }
+    } phases;
+    study::RunRecord advisory;
+    if (opt->advise) {
+      advisory = study::run_with_advisory(simulation, sc, cfg, true, {}, opt->events ? &phases : nullptr);
+    } else {
+      if (opt->events) simulation.set_hook(&phases);
+      simulation.run();
+      simulation.finish();
+      simulation.set_hook(nullptr);
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sim::io::AtomicFileSet files(opt->out);
     sim::io::add_run_outputs(files, sc, simulation, {opt->fcd, opt->tripinfo});
+    if (opt->events) sim::io::write_atspm_csv(files.open("events.csv"), sim::io::atspm_events(sc, simulation, phases.log));
+    if (opt->advise) study::write_predictions(files.open("predictions.csv"), advisory.spat, study::served_signals(sc), "", "", true);
     files.commit();
     const sim::io::RunSummary r = sim::io::summarize(simulation);
     std::cout << sc.name << ": " << simulation.next_step() << " s simulated in " << sim::io::fixed(wall, 3) << " s wall ("

@@ -19,6 +19,7 @@ Runner add_study_command(CLI::App& app) {
     unsigned jobs = 0;
     std::optional<std::size_t> replications;
     bool quiet = false;
+    std::optional<std::size_t> detail;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("study", "Run a study grid (demand x penetration x acceleration x predictor) as twin runs");
@@ -27,6 +28,8 @@ Runner add_study_command(CLI::App& app) {
   cmd->add_option("--jobs,-j", opt->jobs, "Worker threads (default: all cores); results do not depend on it");
   cmd->add_option("--replications,-r", opt->replications, "Override the study's number of replications")->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress display");
+  cmd->add_option("--detail-replication", opt->detail,
+                  "Replication whose PCD points, SPaT predictions and ATSPM logs are written (default: the study's, 0)");
   return [opt]() -> int {
     study::StudySpec spec;
     try {
@@ -37,6 +40,11 @@ Runner add_study_command(CLI::App& app) {
       return 1;
     }
     if (opt->replications) spec.replications = *opt->replications;
+    if (opt->detail) spec.detail_replication = *opt->detail;
+    if (spec.detail_replication >= spec.replications) {
+      std::cerr << "--detail-replication: must be below the number of replications (" << spec.replications << ")\n";
+      return 1;
+    }
     const unsigned jobs = opt->jobs ? opt->jobs : std::max(1u, std::thread::hardware_concurrency());
     const std::string out = opt->out.empty() ? "results/" + spec.name : opt->out;
     const bool tty = !opt->quiet && ::isatty(2);

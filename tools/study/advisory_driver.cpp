@@ -1,5 +1,7 @@
 #include "advisory_driver.h"
 
+#include <string>
+
 namespace sasim::study {
 
 AdvisoryDriver::AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise,
@@ -9,6 +11,10 @@ AdvisoryDriver::AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg
       advise_(advise),
       layer_(advisory_setups(served_, cfg, packed_oracle), cfg.predictor, cfg.sas) {
   arrivals_.resize(served_.size());
+  counted_.resize(served_.size());
+  cycle_starts_.resize(served_.size());
+  phases_.resize(served_.size());
+  spat_open_.assign(served_.size(), std::string::npos);
   for (std::size_t i = 0; i < served_.size(); ++i) {
     signal_to_served_[served_[i].signal] = i;
     for (std::size_t a = 0; a < served_[i].approaches.size(); ++a) {
@@ -25,7 +31,36 @@ void AdvisoryDriver::observe(double now_s, const std::function<const sim::Signal
   for (std::size_t i = 0; i < served_.size(); ++i) {
     const sim::SignalController& c = signal(served_[i].signal);
     layer_.observe_signal(i, {c.phase(), c.phase_start_s(), c.cycle_index(), c.cycle_start_s()}, now_s);
+    if (c.cycle_index() >= 0) {
+      const auto k = static_cast<std::size_t>(c.cycle_index());
+      std::vector<double>& starts = cycle_starts_[i];
+      if (starts.size() <= k) starts.resize(k + 1, std::numeric_limits<double>::quiet_NaN());
+      starts[k] = c.cycle_start_s();
+    }
+    auto& ph = phases_[i];
+    if (ph.empty() || ph.back().second != c.phase() || ph.back().first != c.phase_start_s()) ph.emplace_back(c.phase_start_s(), c.phase());
+    if (!cfg_.record_spat) continue;
+    const std::optional<sas::GreenEndPredictions> p = layer_.green_end(i, now_s);
+    std::size_t& open = spat_open_[i];
+    if (open != std::string::npos && (!p || p->green_start_s != spat_[open].green_start_s)) {
+      // The green broadcast so far has ended, when the phase now shown began.
+      for (std::size_t k = open; k < spat_.size(); ++k)
+        if (spat_[k].signal == i) spat_[k].actual_end_s = p ? p->green_start_s : c.phase_start_s();
+      open = std::string::npos;
+    }
+    if (!p) continue;
+    if (open == std::string::npos) open = spat_.size();
+    spat_.push_back({i, now_s, p->green_start_s, 'A', p->a});
+    spat_.push_back({i, now_s, p->green_start_s, 'B', p->b});
   }
+}
+
+void AdvisoryDriver::fill(RunRecord& r) const {
+  r.arrivals_s = arrivals_;
+  r.counted = counted_;
+  r.cycle_starts_s = cycle_starts_;
+  r.phases = phases_;
+  r.spat = spat_;
 }
 
 std::vector<sas::SpeedCommand> AdvisoryDriver::advise(double now_s, std::span<const EquippedVehicle> vehicles) {
@@ -84,6 +119,7 @@ void AdvisoryDriver::on_events(std::span<const sim::LoopEvent> events,
     layer_.on_counter(i, approach, e.vehicle, e.time_s, e.speed_mps, assumed_accel_mps2(cfg_, v->accel_mps2),
                       advise_ && v->equipped);
     arrivals_[i].push_back(projected_arrival_s(served_[i], approach, e.time_s));
+    counted_[i].emplace(e.vehicle, v->fuel_mg);
   }
 }
 

@@ -5,6 +5,7 @@
 // these calls, so the two hosts cannot drift apart.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -32,6 +33,8 @@ struct EquippedVehicle {
 struct VehicleTraits {
   bool equipped = false;
   double accel_mps2 = 0.0;  ///< its true maximum acceleration
+  /// Fuel burnt since departure by the end of this step (NaN: the host does not track it).
+  sim::FuelSoFar fuel_mg{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
 class AdvisoryDriver {
@@ -53,6 +56,9 @@ class AdvisoryDriver {
   const sas::CorridorAdvisory& layer() const { return layer_; }
   const std::vector<Served>& served() const { return served_; }
   const std::vector<std::vector<double>>& arrivals() const { return arrivals_; }
+  /// Copies what the driver observed into a host's run record (arrivals, counted vehicles,
+  /// cycles, phases and, if configured, the SPaT broadcasts with their actual ends).
+  void fill(RunRecord& r) const;
 
  private:
   std::vector<Served> served_;
@@ -64,6 +70,11 @@ class AdvisoryDriver {
   std::map<std::uint64_t, std::size_t> heading_;
   std::vector<sas::ApproachingVehicle> approaching_;
   std::vector<std::vector<double>> arrivals_;
+  std::vector<std::map<std::uint64_t, sim::FuelSoFar>> counted_;
+  std::vector<std::vector<double>> cycle_starts_;
+  std::vector<std::vector<std::pair<double, int>>> phases_;
+  std::vector<SpatRow> spat_;
+  std::vector<std::size_t> spat_open_;  ///< per served signal: first row of the running green, npos none
 };
 
 }  // namespace sasim::study

@@ -32,6 +32,12 @@ std::string pct(double share) { return fixed(100.0 * share, 0) + " %"; }
 /// Aggregates of one (cell, signal) over replications.
 struct Agg {
   MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01, mae_oracle, pog, pog_off, tt_e, tt_o;
+  MeanCi pog_proj, pog_proj_off;
+  /// Fuel savings [group: 0 advised, 1 ordinary][segment][rule] (signal-independent).
+  std::array<std::array<std::array<MeanCi, sim::kFuelCutoffs>, 3>, 2> fuel_seg;
+  /// likelyTime MAE [predictor A, B][time-to-end bin], pooled over replications; counts.
+  std::array<std::array<double, 8>, 2> spat_mae{};
+  std::array<std::array<std::int64_t, 8>, 2> spat_n{};
   double omit = 0, gap = 0, max = 0, omit_off = 0, gap_off = 0, max_off = 0;
   double green = 0, green_off = 0;
   std::int64_t labelled = 0;
@@ -44,9 +50,21 @@ double mae(const std::vector<double>& e) {
   return s / static_cast<double>(e.size());
 }
 
+double mean_of(const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+const char* const kGroupName[2] = {"advised", "ordinary"};
+const char* const kSegmentName[3] = {"trip", "approach", "through_exit"};
+
 Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   Agg a;
-  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to;
+  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to, pp, ppo;
+  std::array<std::array<std::array<std::vector<double>, sim::kFuelCutoffs>, 3>, 2> seg;
+  std::array<std::array<double, 8>, 2> spat_sum{};
   std::int64_t n = 0, omit = 0, gap = 0, mx = 0, n_off = 0, omit_off = 0, gap_off = 0, mx_off = 0;
   double green = 0, green_off = 0;
   for (const TwinMeasures& m : reps) {
@@ -70,6 +88,19 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
     for (double x : s.pog_off) po += x;
     pg.push_back(s.pog.empty() ? std::numeric_limits<double>::quiet_NaN() : p / static_cast<double>(s.pog.size()));
     pgo.push_back(s.pog_off.empty() ? std::numeric_limits<double>::quiet_NaN() : po / static_cast<double>(s.pog_off.size()));
+    pp.push_back(mean_of(s.pog_projected));
+    ppo.push_back(mean_of(s.pog_projected_off));
+    for (std::size_t grp = 0; grp < 2; ++grp) {
+      const FuelBySegment& f = grp == 0 ? m.fuel_advised : m.fuel_ordinary;
+      for (std::size_t sg = 0; sg < 3; ++sg)
+        for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule)
+          seg[grp][sg][rule].push_back(TwinMeasures::saving_pct(f.g[sg][rule][0], f.g[sg][rule][1]));
+    }
+    for (std::size_t p = 0; p < 2; ++p)
+      for (std::size_t b = 0; b < 8; ++b) {
+        spat_sum[p][b] += s.spat_abs_err_s[p][b];
+        a.spat_n[p][b] += s.spat_n[p][b];
+      }
     n += s.greens;
     omit += s.omit;
     gap += s.gap_out;
@@ -98,6 +129,14 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   a.mae_oracle = mean_ci(mo);
   a.pog = mean_ci(pg);
   a.pog_off = mean_ci(pgo);
+  a.pog_proj = mean_ci(pp);
+  a.pog_proj_off = mean_ci(ppo);
+  for (std::size_t grp = 0; grp < 2; ++grp)
+    for (std::size_t sg = 0; sg < 3; ++sg)
+      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) a.fuel_seg[grp][sg][rule] = mean_ci(seg[grp][sg][rule]);
+  for (std::size_t p = 0; p < 2; ++p)
+    for (std::size_t b = 0; b < 8; ++b)
+      a.spat_mae[p][b] = a.spat_n[p][b] ? spat_sum[p][b] / static_cast<double>(a.spat_n[p][b]) : std::numeric_limits<double>::quiet_NaN();
   auto share = [](std::int64_t k, std::int64_t total) { return total ? static_cast<double>(k) / static_cast<double>(total) : 0.0; };
   a.omit = share(omit, n);
   a.gap = share(gap, n);
@@ -138,7 +177,23 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
         "omit_share_pct,gap_out_share_pct,max_out_share_pct,omit_share_off_pct,gap_out_share_off_pct,max_out_share_off_pct,"
         "pog_pct_mean,pog_pct_ci,pog_off_pct_mean,pog_off_pct_ci,mean_green_s,mean_green_off_s,"
         "travel_time_change_equipped_s_mean,travel_time_change_ordinary_s_mean,mismatch_accuracy_pct_mean,"
-        "mismatch_accuracy_pct_ci,fuel_saving_advised_pct_mean,fuel_saving_advised_pct_ci\n";
+        "mismatch_accuracy_pct_ci,fuel_saving_advised_pct_mean,fuel_saving_advised_pct_ci,"
+        "pog_projected_pct_mean,pog_projected_pct_ci,pog_projected_off_pct_mean,pog_projected_off_pct_ci";
+  for (std::size_t grp = 0; grp < 2; ++grp)
+    for (std::size_t sg = 0; sg < 3; ++sg)
+      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) {
+        const std::string n = std::string("fuel_saving_") + kGroupName[grp] + "_" + kSegmentName[sg] + "_" +
+                              sim::to_string(static_cast<sim::FuelCutoff>(rule)) + "_pct";
+        os << ',' << n << "_mean," << n << "_ci";
+      }
+  for (const char* p : {"a", "b"})
+    for (std::size_t b = 0; b < 8; ++b)
+    {
+      os << ",likely_mae_" << p << "_s_to_end_" << fixed(kSpatBin_s * static_cast<double>(b), 0) << '_';
+      if (b < 7) os << fixed(kSpatBin_s * static_cast<double>(b + 1), 0);
+      else os << "up";
+    }
+  os << '\n';
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
@@ -152,7 +207,13 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
          << num(100 * a.gap, 2) << ',' << num(100 * a.max, 2) << ',' << num(100 * a.omit_off, 2) << ',' << num(100 * a.gap_off, 2)
          << ',' << num(100 * a.max_off, 2) << ',' << mc(a.pog, 2) << ',' << mc(a.pog_off, 2) << ',' << num(a.green, 3) << ','
          << num(a.green_off, 3) << ',' << num(a.tt_e.mean, 2) << ',' << num(a.tt_o.mean, 2) << ',' << mc(a.mm_accuracy, 3) << ','
-         << mc(a.fuel_adv, 2) << '\n';
+         << mc(a.fuel_adv, 2) << ',' << mc(a.pog_proj, 2) << ',' << mc(a.pog_proj_off, 2);
+      for (std::size_t grp = 0; grp < 2; ++grp)
+        for (std::size_t sg = 0; sg < 3; ++sg)
+          for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) os << ',' << mc(a.fuel_seg[grp][sg][rule], 2);
+      for (std::size_t p = 0; p < 2; ++p)
+        for (std::size_t b = 0; b < 8; ++b) os << ',' << num(a.spat_mae[p][b], 3);
+      os << '\n';
     }
   }
 }
@@ -193,6 +254,26 @@ void write_pog(std::ostream& os, const StudyResult& r) {
         for (std::size_t g = 0; g < s.pog_off.size(); ++g)
           os << c << ',' << k << ',' << s.signal << ",off," << g << ',' << num(s.pog_off[g], 2) << '\n';
       }
+}
+
+/// Purdue Coordination Diagram of the detail replication: arrivals, and per cycle the bands.
+void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& r) {
+  arrivals << "cell,replication,signal,twin,cycle_start_s,arrival_in_cycle_s,on_green\n";
+  cycles << "cell,replication,signal,twin,cycle_start_s,green_start_in_cycle_s,green_end_in_cycle_s,yellow_end_in_cycle_s\n";
+  const std::size_t k = r.spec.detail_replication;
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    if (k >= r.measures[c].size()) continue;
+    for (const SignalMeasures& s : r.measures[c][k].signals)
+      for (std::size_t twin = 0; twin < 2; ++twin) {
+        const char* name = twin == 0 ? "sas" : "off";
+        for (const auto& a : s.pcd_arrivals[twin])
+          arrivals << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(a[0], 1) << ',' << num(a[1], 2) << ','
+                   << (a[2] > 0 ? 1 : 0) << '\n';
+        for (const auto& y : s.pcd_cycles[twin])
+          cycles << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(y[0], 1) << ',' << num(y[1], 1) << ','
+                 << num(y[2], 1) << ',' << num(y[3], 1) << '\n';
+      }
+  }
 }
 
 void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
@@ -417,7 +498,8 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
   const int fixed_acc = accel_index(AccelScenario::fixed) >= 0 ? accel_index(AccelScenario::fixed) : 0;
   os << "\n### Phase termination and percent on green\n\nPhase 0 (the predicted green) of each intersection, acceleration `"
      << to_string(sp.acceleration[static_cast<std::size_t>(fixed_acc)]) << "`, Algorithm A: termination shares and mean green "
-        "without SAS; POG (share of undelayed stop-line arrivals inside the green, mean over cycles) by SAS penetration.\n\n"
+        "without SAS; POG (ATSPM arrival on green: share of counted vehicles whose first stop on the approach, or else "
+        "stop-line crossing, falls in the green; mean over cycles) by SAS penetration.\n\n"
         "| # | signal | omit % | gap-out % | max-out % | mean green s |";
   for (double p : sp.penetration) os << " POG " << pct(p) << " |";
   os << "\n|---|---|---|---|---|---|";
@@ -438,6 +520,98 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
   }
   os << "\n";
   if (!pr.note.empty()) os << pr.note << "\n\n";
+}
+
+/// Savings under both HBEFA3 cut-off rules and over the three stretches, beside the paper's, with
+/// the accounting that comes closest to it.
+void write_fuel_accountings(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
+  const StudySpec& sp = r.spec;
+  os << "\n## Fuel by accounting\n\nThe same twins counted six ways: fuel under SUMO 1.15's rule (*coasting*: zero only when "
+        "decelerating harder than a coasting car) and under the rule of SUMO 1.13 and earlier (*any decel.*: zero for any "
+        "negative acceleration; changed in SUMO 1.14.0), each over the whole trip, over the approach (counter to stop line) "
+        "and over the approach and the exit link (counter to the end of the link after the stop line). Advised vehicles "
+        "and, in mixed traffic, ordinary ones counted on a served approach; saving 100 (1 − SAS twin / no-SAS twin) %, mean ± "
+        "95 % CI over replications.\n\n| demand | SAS % | acceleration | predictor | group | trip, coasting | trip, any decel. "
+        "| approach, coasting | approach, any decel. | approach + exit, coasting | approach + exit, any decel. | paper |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto paper_for = [](int grp, double d) -> std::string {
+    const bool low = std::abs(d - 0.025) < 1e-6, medium = std::abs(d - 0.1) < 1e-6, high = std::abs(d - 1.0 / 3) < 1e-4;
+    if (grp == 0) return low || medium ? "35–40" : high ? "little" : "–";
+    return medium ? "8.3–12.5" : high ? "8–13.2" : "–";
+  };
+  // Mean of each accounting over the cells the paper's ranges speak of: [group][segment][rule].
+  std::array<std::array<std::array<std::vector<double>, sim::kFuelCutoffs>, 3>, 2> pooled;
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    const Cell& cell = r.cells[c];
+    const double p = sp.penetration[cell.penetration];
+    if (p == 0) continue;
+    const double d = demand_of(r, cell);
+    for (int grp = 0; grp < 2; ++grp) {
+      if (grp == 1 && p >= 1) continue;  // no ordinary vehicles
+      const Agg& a = aggs[c][0];
+      os << cell_row_start(r, cell) << ' ' << kGroupName[grp] << " |";
+      for (std::size_t sg = 0; sg < 3; ++sg)
+        for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) {
+          const MeanCi& m = a.fuel_seg[static_cast<std::size_t>(grp)][sg][rule];
+          os << ' ' << ci(m, 1) << " |";
+          const std::string paper = paper_for(grp, d);
+          if (paper != "–" && paper != "little" && std::isfinite(m.mean)) pooled[static_cast<std::size_t>(grp)][sg][rule].push_back(m.mean);
+        }
+      os << ' ' << paper_for(grp, d) << " |\n";
+    }
+  }
+  const char* rule_name[2] = {"SUMO 1.15's coasting rule", "the rule before SUMO 1.14 (any deceleration)"};
+  const char* seg_name[3] = {"the whole trip", "the approach", "the approach and exit link"};
+  for (int grp = 0; grp < 2; ++grp) {
+    const double lo = grp == 0 ? 35.0 : 8.0, hi = grp == 0 ? 40.0 : 13.2;
+    double best = std::numeric_limits<double>::infinity(), best_value = 0;
+    std::size_t bs = 0, br = 0;
+    for (std::size_t sg = 0; sg < 3; ++sg)
+      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) {
+        const double m = mean_of(pooled[static_cast<std::size_t>(grp)][sg][rule]);
+        if (!std::isfinite(m)) continue;
+        const double dist = m < lo ? lo - m : m > hi ? m - hi : 0.0;
+        if (dist < best) best = dist, best_value = m, bs = sg, br = rule;
+      }
+    if (!std::isfinite(best)) continue;
+    os << "\n" << (grp == 0 ? "Advised vehicles at low and medium demand" : "Ordinary vehicles at medium and high demand")
+       << " (mean over those cells): the accounting closest to the paper's " << (grp == 0 ? "35–40 %" : "8–13.2 %") << " is fuel over "
+       << seg_name[bs] << " under " << rule_name[br] << ", " << fixed(best_value, 1) << " %"
+       << (best == 0 ? ", inside the paper's range." : ", " + fixed(best, 1) + " points outside the paper's range.") << "\n";
+  }
+}
+
+/// Error of the broadcast likelyTime against the actual green end, by time to that end.
+void write_spat_errors(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
+  os << "\n## SPaT predictions: likelyTime error\n\nEvery step of every actuated green of the SAS twin, the predicted end "
+        "as SAE J2735 SPaT broadcasts it (`predictions.csv` lists replication "
+     << r.spec.detail_replication << "); here the mean absolute error of likelyTime against the green's actual end, in s, "
+        "pooled over replications and served signals, by the time then left to the green's end. Field studies of SPaT "
+        "from actuated signals report an MAE of 1.1–1.5 s over a 20–30 s horizon.\n\n| demand | SAS % | acceleration | "
+        "predictor | method |";
+  for (std::size_t b = 0; b < 8; ++b)
+    os << ' ' << fixed(kSpatBin_s * static_cast<double>(b), 0) << (b < 7 ? "–" + fixed(kSpatBin_s * static_cast<double>(b + 1), 0) : std::string("+")) << " s |";
+  os << " ≤ 30 s |\n|---|---|---|---|---|";
+  for (std::size_t b = 0; b < 9; ++b) os << "---|";
+  os << "\n";
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    for (std::size_t p = 0; p < 2; ++p) {
+      double sum = 0, within = 0;
+      std::array<double, 8> mae{};
+      std::array<double, 8> n{};
+      for (std::size_t s = 0; s < r.signals.size(); ++s)
+        for (std::size_t b = 0; b < 8; ++b) {
+          const double k = static_cast<double>(aggs[c][s].spat_n[p][b]);
+          if (k == 0) continue;
+          mae[b] += aggs[c][s].spat_mae[p][b] * k;
+          n[b] += k;
+          if (b < 6) sum += aggs[c][s].spat_mae[p][b] * k, within += k;
+        }
+      os << cell_row_start(r, r.cells[c]) << (p == 0 ? " A |" : " B |");
+      for (std::size_t b = 0; b < 8; ++b) os << ' ' << (n[b] > 0 ? fixed(mae[b] / n[b], 2) : std::string("–")) << " |";
+      os << ' ' << (within > 0 ? fixed(sum / within, 2) : std::string("–")) << " |\n";
+    }
+  }
 }
 
 void write_report(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs,
@@ -514,6 +688,8 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   }
   os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % (medium), "
         "8–13.2 % (high).\n";
+  write_fuel_accountings(os, r, aggs);
+  write_spat_errors(os, r, aggs);
   // The per-cell tables of every signal; with the per-intersection layout they are in cells.csv.
   if (per_intersection) {
     os << "\nPer-cell green-length errors, termination shares and POG of every signal are in `cells.csv`.\n";
@@ -531,10 +707,13 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     }
   }
   // Termination and POG.
-  os << "\n## Phase termination and percent on green\n\nShares of actuated greens (SAS twin / no-SAS twin); POG: share of "
-        "vehicles whose undelayed arrival at the stop line (counter time + distance / limit) falls in the green, mean over "
-        "cycles.\n\n| demand | SAS % | acceleration | predictor | signal | omit % | gap-out % | max-out % | mean green s | POG % "
-        "| POG without SAS % |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "\n## Phase termination and percent on green\n\nShares of actuated greens (SAS twin / no-SAS twin). POG is ATSPM's "
+        "arrival on green: a vehicle counted on the approach arrives where it first stops (it joins the standing queue) or, "
+        "if it never stops, where it reaches the stop line, and is on green if the actuated green shows then; mean over "
+        "cycles. *Projected*: the earlier measure, the undelayed arrival counter time + distance / limit, which no advice "
+        "can move. The Purdue Coordination Diagrams among the figures plot the arrivals of replication "
+     << sp.detail_replication << ".\n\n| demand | SAS % | acceleration | predictor | signal | omit % | gap-out % | max-out % | mean green s | POG % "
+        "| POG without SAS % | projected POG % | projected POG without SAS % |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
@@ -542,7 +721,8 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
       os << cell_row_start(r, cell) << " " << r.signals[s] << " | "
          << fixed(100 * a.omit, 1) << " / " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap, 1) << " / "
          << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | "
-         << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " |\n";
+         << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " | "
+         << ci(a.pog_proj, 1) << " | " << ci(a.pog_proj_off, 1) << " |\n";
     }
   }
   }
@@ -554,7 +734,9 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   }
   os << "\n## Files\n\n`cells.csv` (one row per cell and signal: every figure above with its interval), `replications.csv` "
         "(raw counts per replication), `green_errors.csv` (every green's prediction errors), `pog.csv` (per-cycle POG), "
-        "`summary.json`.\n";
+        "`pcd.csv` and `pcd_cycles.csv` (Purdue Coordination Diagram arrivals and green/yellow bands of replication "
+     << sp.detail_replication << "), `predictions.csv` (that replication's SPaT broadcasts with the actual green ends), "
+        "`events/` (its ATSPM controller logs, one file per cell and twin), `summary.json`.\n";
 }
 
 }  // namespace
@@ -582,8 +764,20 @@ void write_study(const StudyResult& r, const std::filesystem::path& dir, const s
     write_replications(files.open("replications.csv"), r);
     write_green_errors(files.open("green_errors.csv"), r);
     write_pog(files.open("pog.csv"), r);
+    write_pcd(files.open("pcd.csv"), files.open("pcd_cycles.csv"), r);
+    std::ostream& pred = files.open("predictions.csv");
+    for (std::size_t c = 0; c < r.cells.size(); ++c)
+      write_predictions(pred, c < r.detail_spat.size() ? r.detail_spat[c] : std::vector<SpatRow>{}, r.signals, "cell,",
+                        std::to_string(c) + ",", c == 0);
     write_summary(files.open("summary.json"), r, aggs);
     files.commit();
+  }
+  if (!r.detail_events.empty()) {
+    sim::io::AtomicFileSet events(dir / "events");
+    for (std::size_t c = 0; c < r.detail_events.size(); ++c)
+      for (std::size_t twin = 0; twin < 2; ++twin)
+        sim::io::write_atspm_csv(events.open("cell" + std::to_string(c) + (twin == 0 ? "-sas.csv" : "-off.csv")), r.detail_events[c][twin]);
+    events.commit();
   }
   // Figures are drawn from the tables just written; the report then links whatever was drawn.
   std::vector<std::string> figures;

@@ -139,7 +139,7 @@ StudySpec load_study(const fs::path& file) {
   s.file = file;
   const toml::table* st = root["study"].as_table();
   if (!st) fail(f, nullptr, "study", "a [study] table is required");
-  only(f, *st, "study", {"name", "network", "replications", "seed", "duration_s", "description"});
+  only(f, *st, "study", {"name", "network", "replications", "seed", "duration_s", "description", "detail_replication"});
   s.name = st->get("name") ? st->get("name")->value_or(std::string()) : file.stem().string();
   const toml::node* net = st->get("network");
   if (!net || !net->is_string()) fail(f, st, "study.network", "the network scenario file is required");
@@ -154,6 +154,12 @@ StudySpec load_study(const fs::path& file) {
     auto v = n->value<std::int64_t>();
     if (!v || *v < 0) fail(f, n, "study.seed", "expected a non-negative integer");
     s.seed = static_cast<std::uint64_t>(*v);
+  }
+  if (const toml::node* n = st->get("detail_replication")) {
+    auto v = n->value<std::int64_t>();
+    if (!v || *v < 0 || static_cast<std::size_t>(*v) >= s.replications)
+      fail(f, n, "study.detail_replication", "expected a replication index from 0 to replications - 1");
+    s.detail_replication = static_cast<std::size_t>(*v);
   }
   if (const toml::node* n = st->get("duration_s")) {
     auto v = n->value<double>();
@@ -325,6 +331,8 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         for (std::size_t k = 0; k < spec.predictors.size(); ++k) res.cells.push_back({d, p, a, k});
   res.measures.assign(res.cells.size(), std::vector<TwinMeasures>(spec.replications));
   res.crossing_fuel_g.assign(res.cells.size(), std::vector<std::vector<std::array<double, 2>>>(spec.replications));
+  res.detail_spat.assign(res.cells.size(), {});
+  res.detail_events.assign(res.cells.size(), {});
   // Served-signal index of each scenario signal (-1: not served), for the crossing records.
   std::vector<int> served_of(res.network.signals.size(), -1);
   for (std::size_t i = 0; i < res.network.signals.size(); ++i)
@@ -380,6 +388,9 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         cfg.sas = spec.sas;
         cfg.prior_green_by_signal_s = prior;
         cfg.duration_s = spec.duration_s;
+        const bool detail = it.rep == spec.detail_replication;
+        cfg.record_spat = detail;
+        cfg.record_events = detail;
         const sim::Scenario& sc = scenarios[it.demand];
         const RunRecord off = run(sc, cfg, false, {});
         // The oracle reads the true greens of the no-SAS twin, one series per served signal.
@@ -391,14 +402,15 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
           on_cfg.penetration = spec.penetration[cell.penetration];
           on_cfg.predictor = spec.predictors[cell.predictor];
           // Without equipped vehicles the advised twin is the no-SAS twin itself.
-          if (on_cfg.penetration == 0) {
-            res.measures[c][it.rep] = compare(sc, off, off, res.signals);
-            res.crossing_fuel_g[c][it.rep] = crossing_fuel(off, off);
-          } else {
-            const RunRecord on = run(sc, on_cfg, true, oracle);
-            res.measures[c][it.rep] = compare(sc, on, off, res.signals);
+          auto keep = [&](const RunRecord& on) {
+            res.measures[c][it.rep] = compare(sc, on, off, res.signals, detail);
             res.crossing_fuel_g[c][it.rep] = crossing_fuel(on, off);
-          }
+            if (!detail) return;
+            res.detail_spat[c] = on.spat;
+            res.detail_events[c] = {on.events, off.events};
+          };
+          if (on_cfg.penetration == 0) keep(off);
+          else keep(run(sc, on_cfg, true, oracle));
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);

@@ -49,6 +49,9 @@ struct StudySpec {
   /// Algorithm B's prior: greens of a no-SAS run at this demand (same network and seed).
   double prior_demand_per_s = 0.1;
   std::vector<double> prior_green_s;  ///< explicit prior; overrides the pre-run when not empty
+  /// The replication whose details are written: Purdue Coordination Diagram points, SPaT
+  /// predictions and ATSPM controller logs of every cell.
+  std::size_t detail_replication = 0;
   PaperReference paper;
 };
 
@@ -70,6 +73,10 @@ struct StudyResult {
   /// Fuel in g of the equipped vehicles that crossed each served signal and finished in both
   /// twins, whole trips: crossing_fuel_g[cell][replication][signal] = {SAS twin, no-SAS twin}.
   std::vector<std::vector<std::vector<std::array<double, 2>>>> crossing_fuel_g;
+  /// Of the detail replication, per cell: the SAS twin's SPaT broadcasts and both twins' ATSPM
+  /// logs ([0] SAS twin, [1] no-SAS twin).
+  std::vector<std::vector<SpatRow>> detail_spat;
+  std::vector<std::array<std::vector<sim::io::AtspmEvent>, 2>> detail_events;
   double wall_s = 0.0;
   unsigned jobs = 1;
 };

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <ostream>
 #include <unordered_map>
+
+#include "sim/io/results.h"
 
 namespace sasim::study {
 
@@ -218,10 +221,12 @@ namespace {
 /// The native host: sasim's simulator feeding the shared advisory driver.
 class NativeHook final : public sim::StepHook {
  public:
-  NativeHook(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle)
-      : driver_(std::move(served), cfg, advise, oracle) {}
+  NativeHook(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
+             sim::StepHook* extra)
+      : driver_(std::move(served), cfg, advise, oracle), extra_(extra) {}
 
   void before_plan(sim::Simulation& sim) override {
+    if (extra_) extra_->before_plan(sim);
     const double now = static_cast<double>(sim.next_step());
     driver_.observe(now, [&](int s) -> const sim::SignalController& { return sim.signal(s); });
     if (!driver_.advising()) return;
@@ -238,20 +243,22 @@ class NativeHook final : public sim::StepHook {
     const std::span<const sim::LoopEvent> events = sim.last_events();
     std::unordered_map<std::uint64_t, VehicleTraits> by_key;
     if (driver_.needs_traits(events))
-      for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = {v.equipped, v.accel_mps2};
+      for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = {v.equipped, v.accel_mps2, v.fuel_mg};
     driver_.on_events(events, [&](std::uint64_t key) -> std::optional<VehicleTraits> {
       auto it = by_key.find(key);
       if (it == by_key.end()) return std::nullopt;
       return it->second;
     });
+    if (extra_) extra_->after_step(sim);
   }
 
   const sas::CorridorAdvisory& layer() const { return driver_.layer(); }
   const std::vector<Served>& served() const { return driver_.served(); }
-  const std::vector<std::vector<double>>& arrivals() const { return driver_.arrivals(); }
+  const AdvisoryDriver& driver() const { return driver_; }
 
  private:
   AdvisoryDriver driver_;
+  sim::StepHook* extra_;
   std::vector<EquippedVehicle> equipped_;
 };
 
@@ -284,10 +291,23 @@ std::vector<std::string> served_signals(const sim::Scenario& sc) {
 
 RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s) {
   sim::Simulation sim(sc, run_options(cfg));
-  NativeHook hook(discover(sc, sim), cfg, advise, oracle_green_s);
+  if (!cfg.record_events) return run_with_advisory(sim, sc, cfg, advise, oracle_green_s, nullptr);
+  struct PhaseHook final : sim::StepHook {
+    sim::io::PhaseLog log;
+    void before_plan(sim::Simulation& s) override { log.observe(s); }
+  } phases;
+  RunRecord r = run_with_advisory(sim, sc, cfg, advise, oracle_green_s, &phases);
+  r.events = sim::io::atspm_events(sc, sim, phases.log);
+  return r;
+}
+
+RunRecord run_with_advisory(sim::Simulation& sim, const sim::Scenario& sc, const TwinConfig& cfg, bool advise,
+                            const std::vector<double>& oracle_green_s, sim::StepHook* extra) {
+  NativeHook hook(discover(sc, sim), cfg, advise, oracle_green_s, extra);
   sim.set_hook(&hook);
   sim.run();
   sim.finish();
+  sim.set_hook(nullptr);
   RunRecord r;
   r.trips = sim.trips();
   for (sim::TripRecord& t : sim.unfinished_trips()) r.trips.push_back(std::move(t));
@@ -301,10 +321,27 @@ RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, 
   r.labels = hook.layer().final_labels();
   r.advised = hook.layer().advised();
   r.predictions = hook.layer().greens();
-  r.arrivals_s = hook.arrivals();
+  hook.driver().fill(r);
   r.replans = hook.layer().total_replans();
   r.vehicle_steps = sim.counters().vehicle_steps;
   return r;
+}
+
+void write_predictions(std::ostream& os, const std::vector<SpatRow>& rows, const std::vector<std::string>& names,
+                       const std::string& lead_header, const std::string& lead_value, bool header) {
+  // SAE J2735 TimeMark: tenths of a second within the hour (36000 and above are reserved).
+  auto mark = [](double t) { return std::to_string(((std::llround(t * 10.0) % 36000) + 36000) % 36000); };
+  auto num = [](double x, int d) { return std::isfinite(x) ? sim::io::fixed(x, d) : std::string(); };
+  if (header)
+    os << lead_header << "signal,time_s,green_start_s,predictor,min_end_s,max_end_s,likely_end_s,confidence,"
+          "min_end_time_mark,max_end_time_mark,likely_time_mark,actual_end_s,time_to_end_s,likely_error_s\n";
+  for (const SpatRow& r : rows) {
+    os << lead_value << names.at(r.signal) << ',' << sim::io::fixed(r.time_s, 1) << ',' << sim::io::fixed(r.green_start_s, 1) << ','
+       << r.predictor << ',' << sim::io::fixed(r.end.min_end_s, 1) << ',' << sim::io::fixed(r.end.max_end_s, 1) << ','
+       << sim::io::fixed(r.end.likely_end_s, 1) << ',' << num(r.end.confidence, 3) << ',' << mark(r.end.min_end_s) << ','
+       << mark(r.end.max_end_s) << ',' << mark(r.end.likely_end_s) << ',' << num(r.actual_end_s, 1) << ','
+       << num(r.actual_end_s - r.time_s, 1) << ',' << num(r.end.likely_end_s - r.actual_end_s, 1) << '\n';
+  }
 }
 
 std::vector<double> pack_greens(const RunRecord& r, std::size_t served) {
@@ -330,7 +367,37 @@ TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg) {
   return compare(sc, on, off, names);
 }
 
-TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off, const std::vector<std::string>& names) {
+namespace {
+
+/// Percent on green per cycle: arrivals inside each green over the arrivals of its cycle (from
+/// one green's start to the next; the last recorded cycle may be incomplete and is left out).
+std::vector<double> pog_per_cycle(const std::vector<const sim::GreenRecord*>& gs, const std::vector<double>& arrivals_s) {
+  std::vector<std::int64_t> total(gs.size(), 0), on_green(gs.size(), 0);
+  for (double t : arrivals_s) {
+    auto it = std::upper_bound(gs.begin(), gs.end(), t, [](double x, const sim::GreenRecord* g) { return x < g->start_s; });
+    if (it == gs.begin()) continue;
+    const std::size_t c = static_cast<std::size_t>(it - gs.begin()) - 1;
+    if (c + 1 == gs.size()) continue;
+    ++total[c];
+    on_green[c] += t < gs[c]->end_s;
+  }
+  std::vector<double> pog;
+  for (std::size_t c = 0; c < gs.size(); ++c)
+    if (total[c]) pog.push_back(100.0 * static_cast<double>(on_green[c]) / static_cast<double>(total[c]));
+  return pog;
+}
+
+/// The first crossing of scenario signal `signal` in a trip, or null.
+const sim::SignalCrossing* crossing_of(const sim::TripRecord& t, int signal) {
+  for (const sim::SignalCrossing& x : t.crossings)
+    if (x.signal == signal) return &x;
+  return nullptr;
+}
+
+}  // namespace
+
+TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off, const std::vector<std::string>& names,
+                     bool detail) {
   TwinMeasures m;
   m.replans = on.replans;
   m.vehicle_steps = on.vehicle_steps + off.vehicle_steps;
@@ -338,6 +405,49 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
   for (std::size_t i = 0; i < names.size(); ++i)
     for (std::size_t s = 0; s < sc.signals.size(); ++s)
       if (sc.signals[s].id == names[i]) served_of_signal[static_cast<int>(s)] = i;
+  std::vector<int> signal_of_served(names.size(), -1);
+  for (const auto& [sig, i] : served_of_signal) signal_of_served[i] = sig;
+  // Where counted vehicles arrived at served signal i (ATSPM: first stop on the approach, else the stop line).
+  auto arrivals_at = [&](const RunRecord& r, std::size_t i) {
+    std::vector<double> out;
+    if (i >= r.counted.size()) return out;
+    for (const sim::TripRecord& t : r.trips) {
+      if (!r.counted[i].count(t.key)) continue;
+      for (const sim::SignalCrossing& x : t.crossings)
+        if (x.signal == signal_of_served[i]) out.push_back(std::isfinite(x.arrival_s) ? x.arrival_s : x.time_s);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // Purdue Coordination Diagram points and bands of one twin at served signal i.
+  auto pcd = [&](const RunRecord& r, std::size_t i, const std::vector<const sim::GreenRecord*>& gs,
+                 const std::vector<double>& arrivals, SignalMeasures& sm, int twin) {
+    if (i >= r.cycle_starts_s.size()) return;
+    const std::vector<double>& starts = r.cycle_starts_s[i];
+    const sim::SignalSpec& spec = sc.signals[static_cast<std::size_t>(signal_of_served[i])];
+    for (double a : arrivals) {
+      auto it = std::upper_bound(starts.begin(), starts.end(), a);
+      if (it == starts.begin() || !std::isfinite(*(it - 1))) continue;
+      const double c0 = *(it - 1);
+      bool green = false;
+      for (const sim::GreenRecord* g : gs) green = green || (a >= g->start_s && a < g->end_s);
+      sm.pcd_arrivals[static_cast<std::size_t>(twin)].push_back({c0, a - c0, green ? 1.0 : 0.0});
+    }
+    const auto& ph = r.phases[i];
+    for (const sim::GreenRecord* g : gs) {
+      if (g->cycle < 0 || static_cast<std::size_t>(g->cycle) >= starts.size() || !std::isfinite(starts[static_cast<std::size_t>(g->cycle)])) continue;
+      const double c0 = starts[static_cast<std::size_t>(g->cycle)];
+      double yellow_end = g->end_s;
+      for (std::size_t k = 0; k + 1 < ph.size(); ++k) {
+        if (ph[k].first != g->start_s) continue;
+        const std::string& next = spec.phases[static_cast<std::size_t>(ph[k + 1].second)].state;
+        if (next.find('y') != std::string::npos)
+          yellow_end = k + 2 < ph.size() ? ph[k + 2].first : ph[k + 1].first + spec.phases[static_cast<std::size_t>(ph[k + 1].second)].duration_s;
+        break;
+      }
+      sm.pcd_cycles[static_cast<std::size_t>(twin)].push_back({c0, g->start_s - c0, g->end_s - c0, yellow_end - c0});
+    }
+  };
   // crossing cycle per (vehicle, served signal)
   using CycleMap = std::unordered_map<std::uint64_t, std::vector<std::int64_t>>;
   auto cycles_of = [&](const RunRecord& r) {
@@ -426,6 +536,49 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     m.fuel_advised_sas_g += t.fuel_mg / 1000.0;
     m.fuel_advised_off_g += it->second->fuel_mg / 1000.0;
   }
+  // Fuel by stretch and cut-off rule: advised vehicles and ordinary ones, finished in both twins.
+  for (const sim::TripRecord& t : on.trips) {
+    auto it = off_trip.find(t.key);
+    if (it == off_trip.end() || t.arrival_s < 0 || it->second->arrival_s < 0) continue;
+    const sim::TripRecord& u = *it->second;
+    FuelBySegment* group = advised.count(t.key) ? &m.fuel_advised : !t.equipped ? &m.fuel_ordinary : nullptr;
+    if (!group) continue;
+    ++group->vehicles;
+    for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) {
+      group->g[FuelBySegment::trip][rule][0] += t.fuel_by_rule_mg[rule] / 1000.0;
+      group->g[FuelBySegment::trip][rule][1] += u.fuel_by_rule_mg[rule] / 1000.0;
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (i >= on.counted.size() || i >= off.counted.size()) continue;
+      auto ct = on.counted[i].find(t.key), cu = off.counted[i].find(t.key);
+      const sim::SignalCrossing* xt = crossing_of(t, signal_of_served[i]);
+      const sim::SignalCrossing* xu = crossing_of(u, signal_of_served[i]);
+      if (ct == on.counted[i].end() || cu == off.counted[i].end() || !xt || !xu) continue;
+      if (!std::isfinite(ct->second[0]) || !std::isfinite(cu->second[0])) continue;
+      // The exit link ends where the next link of the route begins, or at the trip's end.
+      auto exit_end = [](const sim::TripRecord& tr, const sim::SignalCrossing& x) {
+        const auto next = static_cast<std::size_t>(x.route_index) + 1;
+        return next < tr.fuel_at_link_entry_mg.size() ? tr.fuel_at_link_entry_mg[next] : tr.fuel_by_rule_mg;
+      };
+      const sim::FuelSoFar et = exit_end(t, *xt), eu = exit_end(u, *xu);
+      ++group->approach_vehicles;
+      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) {
+        group->g[FuelBySegment::approach][rule][0] += (xt->fuel_mg[rule] - ct->second[rule]) / 1000.0;
+        group->g[FuelBySegment::approach][rule][1] += (xu->fuel_mg[rule] - cu->second[rule]) / 1000.0;
+        group->g[FuelBySegment::through_exit][rule][0] += (et[rule] - ct->second[rule]) / 1000.0;
+        group->g[FuelBySegment::through_exit][rule][1] += (eu[rule] - cu->second[rule]) / 1000.0;
+      }
+    }
+  }
+  // likelyTime error against the actual green end, by time to that end (SAS twin).
+  for (const SpatRow& row : on.spat) {
+    if (!std::isfinite(row.actual_end_s) || row.signal >= m.signals.size()) continue;
+    const double to_end = row.actual_end_s - row.time_s;
+    const std::size_t bin = std::min<std::size_t>(7, static_cast<std::size_t>(std::max(0.0, to_end) / kSpatBin_s));
+    const std::size_t p = row.predictor == 'A' ? 0 : 1;
+    m.signals[row.signal].spat_abs_err_s[p][bin] += std::abs(row.end.likely_end_s - row.actual_end_s);
+    ++m.signals[row.signal].spat_n[p][bin];
+  }
   for (SignalMeasures& sm : m.signals) {
     sm.mismatch_accuracy = sm.equipped_crossing ? 1.0 - static_cast<double>(sm.mismatches) / static_cast<double>(sm.equipped_crossing)
                                                 : std::numeric_limits<double>::quiet_NaN();
@@ -461,22 +614,13 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
       SignalMeasures& sm = m.signals[i];
       const std::int64_t n = sas_on ? sm.greens : sm.greens_off;
       (sas_on ? sm.mean_green_s : sm.mean_green_off_s) = n ? sum[i] / static_cast<double>(n) : 0.0;
-      // POG per cycle: projected arrivals falling inside the cycle's green.
       std::vector<const sim::GreenRecord*> gs;
       for (std::size_t k = 0; k < r.greens.size(); ++k)
         if (r.greens_signal[k] == i) gs.push_back(&r.greens[k]);
-      std::vector<std::int64_t> total(gs.size(), 0), on_green(gs.size(), 0);
-      for (double t : r.arrivals_s[i]) {
-        auto it = std::upper_bound(gs.begin(), gs.end(), t, [](double x, const sim::GreenRecord* g) { return x < g->start_s; });
-        if (it == gs.begin()) continue;
-        const std::size_t c = static_cast<std::size_t>(it - gs.begin()) - 1;
-        if (c + 1 == gs.size()) continue;  // the cycle of the last recorded green may be incomplete
-        ++total[c];
-        on_green[c] += t < gs[c]->end_s;
-      }
-      auto& pog = sas_on ? sm.pog : sm.pog_off;
-      for (std::size_t c = 0; c < gs.size(); ++c)
-        if (total[c]) pog.push_back(100.0 * static_cast<double>(on_green[c]) / static_cast<double>(total[c]));
+      (sas_on ? sm.pog_projected : sm.pog_projected_off) = pog_per_cycle(gs, r.arrivals_s[i]);
+      const std::vector<double> arrivals = arrivals_at(r, i);
+      (sas_on ? sm.pog : sm.pog_off) = pog_per_cycle(gs, arrivals);
+      if (detail) pcd(r, i, gs, arrivals, sm, sas_on ? 0 : 1);
     }
   };
   greens(on, true);

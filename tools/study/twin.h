@@ -2,12 +2,16 @@
 // Twin runs on sasim's own simulator: one scenario run with the speed advisory active on the
 // equipped vehicles and once with it off, on the same keyed random streams, then every
 // vehicle's crossing cycle compared signal by signal (ALGORITHMS.md §6).
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "sas/corridor_advisory.h"
+#include "sim/io/atspm.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 
@@ -40,6 +44,19 @@ struct TwinConfig {
   /// Per served signal (in discovery order): its own prior, used instead of the pooled one.
   std::vector<std::vector<double>> prior_green_by_signal_s;
   double duration_s = -1.0;           ///< < 0: the scenario's
+  bool record_spat = false;           ///< keep every step's SPaT broadcasts in RunRecord::spat
+  bool record_events = false;         ///< keep the ATSPM controller log in RunRecord::events (native host)
+};
+
+/// One row of predictions.csv: a predictor's SPaT broadcast for a running actuated green at one
+/// step, with the green's actual end joined after it ended (NaN while it had not).
+struct SpatRow {
+  std::size_t signal = 0;     ///< served-signal index
+  double time_s = 0.0;        ///< the step the broadcast is for
+  double green_start_s = 0.0;
+  char predictor = 'A';       ///< 'A' or 'B'
+  sas::GreenEndBroadcast end;
+  double actual_end_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One run's records, kept for the measures.
@@ -52,6 +69,15 @@ struct RunRecord {
   std::vector<sas::GreenOutcome> predictions;
   /// Projected undelayed stop-line arrivals (counter time + distance / limit), per served signal.
   std::vector<std::vector<double>> arrivals_s;
+  /// Per served signal: every vehicle that crossed one of its counters, with the fuel it had
+  /// burnt by the end of that step (NaN where the host does not know it).
+  std::vector<std::map<std::uint64_t, sim::FuelSoFar>> counted;
+  /// Per served signal: start of each cycle by cycle index (NaN for cycles not seen).
+  std::vector<std::vector<double>> cycle_starts_s;
+  /// Per served signal: every phase the controller showed, as (start time, phase index).
+  std::vector<std::vector<std::pair<double, int>>> phases;
+  std::vector<SpatRow> spat;  ///< filled when TwinConfig::record_spat
+  std::vector<sim::io::AtspmEvent> events;  ///< filled when TwinConfig::record_events
   std::int64_t replans = 0;
   std::int64_t vehicle_steps = 0;
 };
@@ -73,12 +99,38 @@ struct SignalMeasures {
   // phase termination counts (SAS twin, then no-SAS twin)
   std::int64_t omit = 0, gap_out = 0, max_out = 0, greens = 0;
   std::int64_t omit_off = 0, gap_out_off = 0, max_out_off = 0, greens_off = 0;
-  std::vector<double> pog, pog_off;  ///< percent on green per cycle
+  /// Percent on green per cycle (ATSPM arrival on green): a counted vehicle arrives when it first
+  /// stops on the approach, or else reaches the stop line, and is on green if the actuated green shows then.
+  std::vector<double> pog, pog_off;
+  /// Percent on green per cycle of the projected undelayed arrivals (counter time + distance / limit).
+  std::vector<double> pog_projected, pog_projected_off;
+  /// Purdue Coordination Diagram of the run (only when compare() is asked for detail): per
+  /// arrival {cycle start, arrival - cycle start, on green}, per cycle {cycle start, green start,
+  /// green end, yellow end} relative to the cycle start; [0] SAS twin, [1] no-SAS twin.
+  std::array<std::vector<std::array<double, 3>>, 2> pcd_arrivals;
+  std::array<std::vector<std::array<double, 4>>, 2> pcd_cycles;
+  /// Error of Algorithm A's and B's likelyTime against the actual green end (SAS twin), by time
+  /// to green end in bins of kSpatBin_s: sums of |error| and counts.
+  std::array<std::array<double, 8>, 2> spat_abs_err_s{};
+  std::array<std::array<std::int64_t, 8>, 2> spat_n{};
   double mean_green_s = 0.0, mean_green_off_s = 0.0;
+};
+
+/// Width of the time-to-green-end bins of SignalMeasures::spat_abs_err_s (the last is open).
+inline constexpr double kSpatBin_s = 5.0;
+
+/// Fuel of one group of vehicles over three stretches, under both HBEFA3 cut-off rules:
+/// g[segment][rule][twin], twin 0 the SAS twin, 1 the no-SAS twin.
+struct FuelBySegment {
+  enum Segment { trip = 0, approach = 1, through_exit = 2 };  ///< whole trip; counter to stop line; counter to the exit link's end
+  std::array<std::array<std::array<double, 2>, sim::kFuelCutoffs>, 3> g{};
+  std::int64_t vehicles = 0;           ///< in the trip totals
+  std::int64_t approach_vehicles = 0;  ///< vehicle-approaches in the segment totals
 };
 
 struct TwinMeasures {
   std::vector<SignalMeasures> signals;
+  FuelBySegment fuel_advised, fuel_ordinary;
   std::int64_t equipped = 0, ordinary = 0;  ///< finished in both twins
   double fuel_equipped_sas_g = 0, fuel_equipped_off_g = 0;
   double fuel_ordinary_sas_g = 0, fuel_ordinary_off_g = 0;
@@ -95,12 +147,22 @@ struct TwinMeasures {
 /// Runs one scenario once, with the advisory layer observing (and, if `advise`, advising).
 RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s);
 
+/// The same on a simulation the caller made (and reads afterwards), calling `extra` (if any)
+/// at every step before the advisory layer plans and after it took the step's events.
+RunRecord run_with_advisory(sim::Simulation& sim, const sim::Scenario& sc, const TwinConfig& cfg, bool advise,
+                            const std::vector<double>& oracle_green_s, sim::StepHook* extra);
+
+/// predictions.csv: one row per SPaT broadcast (see docs/study-format.md), optionally after
+/// leading columns (`lead_header` like "cell,", `lead_value` like "3,").
+void write_predictions(std::ostream& os, const std::vector<SpatRow>& rows, const std::vector<std::string>& signal_names,
+                       const std::string& lead_header, const std::string& lead_value, bool header);
+
 /// Runs both twins and compares them.
 TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg);
 
 /// Compares two records (SAS twin, no-SAS twin).
 TwinMeasures compare(const sim::Scenario& sc, const RunRecord& sas_on, const RunRecord& sas_off,
-                     const std::vector<std::string>& signal_names);
+                     const std::vector<std::string>& signal_names, bool detail = false);
 
 /// Names of the signals the advisory serves in a scenario (actuated signals with counters).
 std::vector<std::string> served_signals(const sim::Scenario& sc);

@@ -549,7 +549,7 @@ class SumoRun {
     r.labels = driver_->layer().final_labels();
     r.advised = driver_->layer().advised();
     r.predictions = driver_->layer().greens();
-    r.arrivals_s = driver_->arrivals();
+    driver_->fill(r);
     r.replans = driver_->layer().total_replans();
     r.vehicle_steps = vehicle_steps_;
     return r;

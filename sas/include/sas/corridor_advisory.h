@@ -96,6 +96,28 @@ struct GreenOutcome {
   double oracle_s = 0.0;       ///< the no-SAS twin's green of the same cycle (NaN if unknown)
 };
 
+/// When the running green will end, as a SAE J2735 SPaT message states it (absolute times in s).
+struct GreenEndBroadcast {
+  double min_end_s = 0.0;     ///< minEndTime
+  double max_end_s = 0.0;     ///< maxEndTime
+  double likely_end_s = 0.0;  ///< likelyTime
+  /// Probability that the end lies in [min_end_s, max_end_s] as the predictor sees it (J2735's
+  /// optional confidence); NaN when the predictor states none.
+  double confidence = 0.0;
+};
+
+/// The running actuated green of one served signal and both predictors' broadcasts for it.
+struct GreenEndPredictions {
+  double green_start_s = 0.0;
+  /// Algorithm A: likelyTime from the replayed chain; minEndTime and maxEndTime the controller's
+  /// minimum and maximum green until no vehicle crossing a counter now could reach an actuator
+  /// before the chain's end, then all three the replayed end.
+  GreenEndBroadcast a;
+  /// Algorithm B: the 10, 50 and 90 % quantiles of its green-length distribution given the
+  /// green has lasted until now; confidence the probability between the outer two.
+  GreenEndBroadcast b;
+};
+
 class CorridorAdvisory {
  public:
   CorridorAdvisory(std::vector<SignalSetup> setups, PredictorChoice choice, SasParams params = {},
@@ -123,6 +145,9 @@ class CorridorAdvisory {
   /// Every equipped vehicle that received advice (crossed a counter of a served signal), in order.
   const std::vector<std::uint64_t>& advised() const { return advised_; }
   const std::vector<GreenOutcome>& greens() const { return greens_; }
+  /// Both predictors' broadcasts for the running actuated green of signal `s` at `now_s` (after
+  /// observe_signal of this step); none outside that green. Times never lie before `now_s`.
+  std::optional<GreenEndPredictions> green_end(std::size_t s, double now_s) const;
   /// Labels issued by Algorithm A (its full history), per served signal.
   const std::vector<predictor::LabelRecord>& algorithm_a_history(std::size_t s) const;
   /// Total number of plans computed by all advisors (jerkiness measure).

@@ -2,6 +2,7 @@
 // The corridor simulator: SUMO 1.15's step at 1 s on a network of single- or multi-lane links.
 // Step order (sumo-internals §0.1): signals switch -> speeds planned from start-of-step state ->
 // dawdling -> move -> detectors -> arrivals -> insertion -> outputs.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -36,7 +37,12 @@ struct RunOptions {
   double equipped_share = 0.0;       ///< share of vehicles carrying the SAS (drawn by key)
   /// Maximum acceleration drawn per vehicle from [min, max] (keyed); unset (min > max): the type's
   AccelSpec accel_override{1.0, 0.0};
+  /// The HBEFA3 cut-off behind TripRecord::fuel_mg (both are always kept in fuel_by_rule_mg).
+  FuelCutoff fuel_cutoff = FuelCutoff::coasting;
 };
+
+/// Fuel burnt since departure, under each HBEFA3 cut-off rule (indexed by FuelCutoff), in mg.
+using FuelSoFar = std::array<double, kFuelCutoffs>;
 
 /// Vehicle keys are (flow index << 40) | index in flow; explicit vehicles use this flow index.
 inline constexpr std::uint64_t kExplicitVehicleFlow = (std::uint64_t{1} << 24) - 1;
@@ -48,6 +54,11 @@ struct SignalCrossing {
   std::int64_t cycle = 0;
   int phase = 0;
   char state = 'G';  ///< state of the vehicle's movement when it crossed
+  /// Arrival at the signal as ATSPM counts it: the vehicle's first stop since its previous
+  /// signal crossing (or departure) if it stopped, else `time_s`. NaN where the host does not track it.
+  double arrival_s = std::numeric_limits<double>::quiet_NaN();
+  int route_index = 0;  ///< index in the route of the link the vehicle entered by crossing
+  FuelSoFar fuel_mg{};  ///< fuel burnt up to the end of the step it crossed in
 };
 
 /// A finished trip, with SUMO tripinfo semantics.
@@ -64,7 +75,10 @@ struct TripRecord {
   double waiting_time_s = 0.0;
   int waiting_count = 0;
   double time_loss_s = 0.0;
-  double fuel_mg = 0.0;
+  double fuel_mg = 0.0;  ///< under RunOptions::fuel_cutoff
+  FuelSoFar fuel_by_rule_mg{};
+  /// Per route index: fuel burnt up to the end of the step the front entered that link (0 for the first).
+  std::vector<FuelSoFar> fuel_at_link_entry_mg;
   double speed_factor = 1.0;
   double accel_mps2 = 0.0;
   std::vector<SignalCrossing> crossings;
@@ -94,6 +108,7 @@ struct VehicleView {
   double decel_mps2 = 0.0;
   bool equipped = false;
   int route_index = 0;     ///< index of the current link in the route
+  FuelSoFar fuel_mg{};     ///< burnt since departure, up to the end of the last step
 };
 
 /// Lane and link metadata a host may need (geometry, signals ahead).
