@@ -13,6 +13,10 @@ green_errors.csv and pog.csv) and writes PNG figures into STUDY_DIR/figures/:
   green_errors_<signal>.png       histograms of green-length prediction errors per served signal
   termination.png                 shares of omitted, gapped-out and maxed-out greens
   pog.png                         per-cycle percent on green by penetration
+  pcd_<demand>_<signal>.png       Purdue Coordination Diagram of one replication per demand and
+                                  served signal: arrival time in cycle against cycle start, with
+                                  the green and yellow bands, without SAS beside the largest
+                                  penetration (from pcd.csv and pcd_cycles.csv)
   index.txt                       the names of the figures written, one per line
 
 Each written figure is printed on its own line. Figures whose data are missing are skipped
@@ -609,8 +613,64 @@ def plot_pog(study, pog_rows, figures_dir, written):
                           label="mean")]
     axes[0][ncols - 1].legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8)
     sub = ", ".join(t for t in ("SAS twin, per cycle, pooled over replications", study.combo_text(combo), note) if t)
-    titled(fig, "Percent on green (undelayed arrivals at the stop line)", sub)
+    titled(fig, "Percent on green (arrival on green: first stop, else stop line)", sub)
     save_figure(fig, figures_dir, "pog.png", written)
+
+
+def plot_pcd(study, arrivals, cycles, figures_dir, written):
+    """Purdue Coordination Diagrams: per demand and signal, SAS 0 % beside the largest penetration."""
+    combo = study.combos[0]
+    by_cell = {}
+    for row in arrivals:
+        by_cell.setdefault((row["cell"], row["signal"], row["twin"]), []).append(row)
+    bands = {}
+    for row in cycles:
+        bands.setdefault((row["cell"], row["signal"], row["twin"]), []).append(row)
+    for d in study.demands():
+        pens = study.penetrations(d)
+        if not pens:
+            continue
+        panels = [(study.find(d, pens[0], combo), "SAS %s" % penetration_label(pens[0]))]
+        if len(pens) > 1:
+            panels.append((study.find(d, pens[-1], combo), "SAS %s" % penetration_label(pens[-1])))
+        for signal in study.signals:
+            keys = [(cell["id"], signal, "sas") for cell, _ in panels if cell is not None]
+            if not any(k in by_cell for k in keys):
+                continue
+            fig, axes = plt.subplots(1, len(panels), figsize=(6.0 * len(panels), 4.2), squeeze=False, sharey=True)
+            for ax, (cell, label) in zip(axes[0], panels):
+                key = (cell["id"], signal, "sas") if cell is not None else None
+                pts = by_cell.get(key, [])
+                own = sorted(bands.get(key, []), key=lambda b: b["cycle_start_s"])
+                starts = [b["cycle_start_s"] / 60.0 for b in own]
+                gaps = sorted(b - a for a, b in zip(starts, starts[1:]) if b > a)
+                width = gaps[len(gaps) // 2] if gaps else 1.5  # one cycle, in minutes
+                for b in own:
+                    x0 = b["cycle_start_s"] / 60.0
+                    ax.bar(x0, b["green_end_in_cycle_s"] - b["green_start_in_cycle_s"], width=width, bottom=b["green_start_in_cycle_s"],
+                           align="edge", color="#a1d99b", linewidth=0)
+                    ax.bar(x0, b["yellow_end_in_cycle_s"] - b["green_end_in_cycle_s"], width=width, bottom=b["green_end_in_cycle_s"],
+                           align="edge", color="#fee391", linewidth=0)
+                if not pts:
+                    no_data(ax)
+                xs = [r["cycle_start_s"] / 60.0 for r in pts]
+                ys = [r["arrival_in_cycle_s"] for r in pts]
+                ax.scatter(xs, ys, s=3, color="#252525", linewidths=0)
+                on = sum(1 for r in pts if r["on_green"] > 0)
+                share = " (%.0f %% on green)" % (100.0 * on / len(pts)) if pts else ""
+                ax.set_title("%s%s" % (label, share), fontsize=10)
+                ax.set_xlabel("cycle start (min)")
+                ax.set_facecolor("#fcbba1")
+            axes[0][0].set_ylabel("arrival time in cycle (s)")
+            handles = [Patch(facecolor="#a1d99b", label="green"), Patch(facecolor="#fee391", label="yellow"),
+                       Patch(facecolor="#fcbba1", label="red"),
+                       plt.Line2D([], [], marker="o", color="none", markerfacecolor="#252525", markersize=3, label="arrival")]
+            axes[0][-1].legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8)
+            sub = ", ".join(t for t in ("signal %s" % signal, "demand %s" % demand_label(d),
+                                        "arrival: first stop on the approach, else the stop line", study.combo_text(combo)) if t)
+            fig.subplots_adjust(top=0.80, right=0.88, wspace=0.08)
+            titled(fig, "Purdue Coordination Diagram", sub)
+            save_figure(fig, figures_dir, "pcd_%s_%s.png" % (safe_name(demand_label(d).split(" ")[0]), safe_name(signal)), written)
 
 
 def main(argv):
@@ -652,6 +712,12 @@ def main(argv):
             notice("pog.csv has no pog_pct column: pog.png skipped")
     else:
         notice("%s not found: pog.png skipped" % pog_path)
+    pcd_path = os.path.join(study_dir, "pcd.csv")
+    cycles_path = os.path.join(study_dir, "pcd_cycles.csv")
+    if os.path.isfile(pcd_path) and os.path.isfile(cycles_path):
+        plot_pcd(study, read_csv(pcd_path)[0], read_csv(cycles_path)[0], figures_dir, written)
+    else:
+        notice("%s not found: Purdue Coordination Diagrams skipped" % pcd_path)
     write_index(figures_dir, written)
     if not written:
         notice("no figure could be drawn from %s" % study_dir)
