@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "sim/io/atspm.h"
@@ -20,17 +22,30 @@ struct PhaseHook final : StepHook {
   void before_plan(Simulation& s) override { log.observe(s); }
 };
 
+/// A run of `network` with its phases logged step by step.
+struct LoggedRun {
+  Scenario sc;
+  std::unique_ptr<Simulation> sim;
+  PhaseHook hook;
+  LoggedRun(const char* network, double duration_s)
+      : sc(load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks" / network)) {
+    RunOptions ro;
+    ro.duration_s = duration_s;
+    sim = std::make_unique<Simulation>(sc, ro);
+    sim->set_hook(&hook);
+    sim->run();
+    sim->finish();
+    sim->set_hook(nullptr);
+  }
+};
+
 class AtspmRoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AtspmRoundTrip, LogRebuildsGreensAndLoopEvents) {
-  const Scenario sc = load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks" / GetParam());
-  RunOptions ro;
-  ro.duration_s = 1800;
-  Simulation sim(sc, ro);
-  PhaseHook hook;
-  sim.set_hook(&hook);
-  sim.run();
-  sim.finish();
+  const LoggedRun run(GetParam(), 1800);
+  const Scenario& sc = run.sc;
+  const Simulation& sim = *run.sim;
+  const PhaseHook& hook = run.hook;
   const std::vector<AtspmEvent> events = atspm_events(sc, sim, hook.log);
   std::stringstream csv;
   write_atspm_csv(csv, events);
@@ -80,16 +95,9 @@ TEST_P(AtspmRoundTrip, LogRebuildsGreensAndLoopEvents) {
 INSTANTIATE_TEST_SUITE_P(ShippedNetworks, AtspmRoundTrip, ::testing::Values("simple-intersection.toml", "montgomery.toml"));
 
 TEST(Atspm, LogUsesTheIndianaCodes) {
-  const Scenario sc = load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
-  RunOptions ro;
-  ro.duration_s = 900;
-  Simulation sim(sc, ro);
-  PhaseHook hook;
-  sim.set_hook(&hook);
-  sim.run();
-  sim.finish();
+  const LoggedRun run("simple-intersection.toml", 900);
   std::map<int, int> count;
-  for (const AtspmEvent& e : atspm_events(sc, sim, hook.log)) ++count[e.code];
+  for (const AtspmEvent& e : atspm_events(run.sc, *run.sim, run.hook.log)) ++count[e.code];
   for (int code : {kBeginGreen, kGapOut, kGreenTermination, kBeginYellow, kEndYellow, kPhaseCall, kDetectorOff, kDetectorOn,
                    kCoordPatternChange, kCycleLengthChange, kOffsetLengthChange})
     EXPECT_GT(count[code], 0) << "code " << code;

@@ -2,27 +2,20 @@
 // along the route under both HBEFA3 cut-off rules, and the SPaT broadcasts of the predictors.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <numeric>
 
-#include "sim/io/scenario_file.h"
+#include "simple_network.h"
 #include "twin.h"
 
 namespace sasim::study {
 namespace {
 
-namespace fs = std::filesystem;
-
-sim::Scenario simple(double demand) {
-  sim::Scenario sc = sim::io::load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
-  for (sim::FlowSpec& f : sc.flows) f.probability_per_s = demand;
-  return sc;
-}
+using sasim::testing::simple_network;
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
 
 TEST(Arrivals, FirstStopOrStopLine) {
-  const sim::Scenario sc = simple(0.1);
+  const sim::Scenario sc = simple_network(0.1);
   sim::RunOptions ro;
   ro.duration_s = 1800;
   sim::Simulation s(sc, ro);
@@ -48,7 +41,7 @@ TEST(Arrivals, FirstStopOrStopLine) {
 TEST(Arrivals, AdviceRaisesArrivalOnGreenNotTheProjection) {
   // At low demand advised vehicles time their arrival to the green; the projected undelayed
   // arrival at the counter cannot see that.
-  const sim::Scenario sc = simple(1.0 / 40);
+  const sim::Scenario sc = simple_network(1.0 / 40);
   TwinConfig cfg;
   cfg.seed = 5;
   cfg.penetration = 1.0;
@@ -61,7 +54,7 @@ TEST(Arrivals, AdviceRaisesArrivalOnGreenNotTheProjection) {
 }
 
 TEST(FuelMarks, SegmentsNestAndTheEarlierRuleNeverBurnsMore) {
-  const sim::Scenario sc = simple(0.1);
+  const sim::Scenario sc = simple_network(0.1);
   TwinConfig cfg;
   cfg.seed = 2;
   cfg.penetration = 0.6;
@@ -99,7 +92,7 @@ TEST(FuelMarks, SegmentsNestAndTheEarlierRuleNeverBurnsMore) {
 }
 
 TEST(Spat, BroadcastsAreOrderedAndJoinedToTheActualEnd) {
-  const sim::Scenario sc = simple(0.1);
+  const sim::Scenario sc = simple_network(0.1);
   TwinConfig cfg;
   cfg.seed = 4;
   cfg.penetration = 0.5;

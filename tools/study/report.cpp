@@ -725,6 +725,10 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
          << ci(a.pog_proj, 1) << " | " << ci(a.pog_proj_off, 1) << " |\n";
     }
   }
+  std::string pcds;
+  for (const std::string& f : figures)
+    if (f.rfind("pcd_", 0) == 0) pcds += (pcds.empty() ? "" : ", ") + std::string("[") + f + "](figures/" + f + ")";
+  if (!pcds.empty()) os << "\nPurdue Coordination Diagrams (replication " << sp.detail_replication << "): " << pcds << ".\n";
   }
   if (!figures.empty()) {
     os << "\n## Figures\n\n";

@@ -60,6 +60,16 @@ const std::int64_t kEpochDays = days_from_civil(2000, 1, 1);  // the log's time 
   throw ScenarioError({i});
 }
 
+int integer_field(const std::string& text, const std::string& file, int line, const char* field) {
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception&) {
+  }
+  bad_row(file, line, field, "expected an integer, got '" + text + "'");
+}
+
 }  // namespace
 
 std::int64_t atspm_time_ds(double time_s) { return std::llround(time_s * 10.0); }
@@ -165,20 +175,8 @@ std::vector<AtspmEvent> read_atspm_csv(std::istream& is, const std::string& file
     e.signal = f[0];
     const std::int64_t days = days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) - kEpochDays;
     e.time_ds = days * 864000 + hh * 36000 + mm * 600 + sec * 10 + tenth;
-    try {
-      std::size_t used = 0;
-      e.code = std::stoi(f[2], &used);
-      if (used != f[2].size()) throw std::invalid_argument(f[2]);
-    } catch (const std::exception&) {
-      bad_row(file, n, "EventCode", "expected an integer, got '" + f[2] + "'");
-    }
-    try {
-      std::size_t used = 0;
-      e.param = std::stoi(f[3], &used);
-      if (used != f[3].size()) throw std::invalid_argument(f[3]);
-    } catch (const std::exception&) {
-      bad_row(file, n, "EventParam", "expected an integer, got '" + f[3] + "'");
-    }
+    e.code = integer_field(f[2], file, n, "EventCode");
+    e.param = integer_field(f[3], file, n, "EventParam");
     out.push_back(std::move(e));
   }
   return out;
