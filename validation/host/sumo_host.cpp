@@ -108,6 +108,7 @@ struct Live {
   std::size_t start_link = 0;
   int start_lane = 0;
   double start_pos_m = 0.0;
+  double first_stop_s = -1.0;  ///< first halt since the last signal crossing (ATSPM arrival), < 0 none
 };
 
 /// One run of a scenario in SUMO, stepped by the host.
@@ -389,6 +390,8 @@ class SumoRun {
     const int ri = libsumo::Vehicle::getRouteIndex(v.id);
     const double speed = libsumo::Vehicle::getSpeed(v.id);
     if (ri > v.route_index) cross(v, ri, speed, k);
+    // A halt (below 0.1 m/s, as the native simulator counts it) after the crossing belongs to the next approach.
+    if (speed < 0.1 && v.first_stop_s < 0) v.first_stop_s = static_cast<double>(k) + 1.0;
     v.route_index = ri;
     v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
     v.pos_m = libsumo::Vehicle::getLanePosition(v.id);
@@ -421,6 +424,8 @@ class SumoRun {
           x.cycle = ctl.cycle_index();
           x.phase = ctl.phase();
           x.state = ctl.link_state(cs.signal_index);
+          x.arrival_s = v.first_stop_s >= 0 ? std::min(v.first_stop_s, x.time_s) : x.time_s;
+          v.first_stop_s = -1.0;
           stats_.red_crossings += sim::is_red(x.state);
           ++stats_.crossings;
           trips_[v.trip].crossings.push_back(x);
