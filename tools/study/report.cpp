@@ -33,6 +33,7 @@ std::string pct(double share) { return fixed(100.0 * share, 0) + " %"; }
 struct Agg {
   MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01, mae_oracle, pog, pog_off, tt_e, tt_o;
   MeanCi pog_proj, pog_proj_off;
+  MeanCi full_cycles, full_cycles_off;  ///< cycles per replication with every arrival on green
   /// Fuel savings [group: 0 advised, 1 ordinary][segment][rule] (signal-independent).
   std::array<std::array<std::array<MeanCi, sim::kFuelCutoffs>, 3>, 2> fuel_seg;
   /// likelyTime MAE [predictor A, B][time-to-end bin], pooled over replications; counts.
@@ -62,7 +63,7 @@ const char* const kSegmentName[3] = {"trip", "approach", "through_exit"};
 
 Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   Agg a;
-  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to, pp, ppo;
+  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to, pp, ppo, fc, fco;
   std::array<std::array<std::array<std::vector<double>, sim::kFuelCutoffs>, 3>, 2> seg;
   std::array<std::array<double, 8>, 2> spat_sum{};
   std::int64_t n = 0, omit = 0, gap = 0, mx = 0, n_off = 0, omit_off = 0, gap_off = 0, mx_off = 0;
@@ -88,6 +89,11 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
     for (double x : s.pog_off) po += x;
     pg.push_back(s.pog.empty() ? std::numeric_limits<double>::quiet_NaN() : p / static_cast<double>(s.pog.size()));
     pgo.push_back(s.pog_off.empty() ? std::numeric_limits<double>::quiet_NaN() : po / static_cast<double>(s.pog_off.size()));
+    auto full = [](const std::vector<double>& v) {
+      return static_cast<double>(std::count_if(v.begin(), v.end(), [](double x) { return x >= 100.0 - 1e-9; }));
+    };
+    fc.push_back(full(s.pog));
+    fco.push_back(full(s.pog_off));
     pp.push_back(mean_of(s.pog_projected));
     ppo.push_back(mean_of(s.pog_projected_off));
     for (std::size_t grp = 0; grp < 2; ++grp) {
@@ -130,6 +136,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   a.pog = mean_ci(pg);
   a.pog_off = mean_ci(pgo);
   a.pog_proj = mean_ci(pp);
+  a.full_cycles = mean_ci(fc);
+  a.full_cycles_off = mean_ci(fco);
   a.pog_proj_off = mean_ci(ppo);
   for (std::size_t grp = 0; grp < 2; ++grp)
     for (std::size_t sg = 0; sg < 3; ++sg)
@@ -591,12 +599,12 @@ void write_spat_errors(std::ostream& os, const StudyResult& r, const std::vector
         "predictor | method |";
   for (std::size_t b = 0; b < 8; ++b)
     os << ' ' << fixed(kSpatBin_s * static_cast<double>(b), 0) << (b < 7 ? "–" + fixed(kSpatBin_s * static_cast<double>(b + 1), 0) : std::string("+")) << " s |";
-  os << " ≤ 30 s |\n|---|---|---|---|---|";
-  for (std::size_t b = 0; b < 9; ++b) os << "---|";
+  os << " ≤ 30 s | 20–30 s (field: 1.1–1.5) |\n|---|---|---|---|---|";
+  for (std::size_t b = 0; b < 10; ++b) os << "---|";
   os << "\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     for (std::size_t p = 0; p < 2; ++p) {
-      double sum = 0, within = 0;
+      double sum = 0, within = 0, far_sum = 0, far_n = 0;
       std::array<double, 8> mae{};
       std::array<double, 8> n{};
       for (std::size_t s = 0; s < r.signals.size(); ++s)
@@ -606,10 +614,12 @@ void write_spat_errors(std::ostream& os, const StudyResult& r, const std::vector
           mae[b] += aggs[c][s].spat_mae[p][b] * k;
           n[b] += k;
           if (b < 6) sum += aggs[c][s].spat_mae[p][b] * k, within += k;
+          if (b == 4 || b == 5) far_sum += aggs[c][s].spat_mae[p][b] * k, far_n += k;
         }
       os << cell_row_start(r, r.cells[c]) << (p == 0 ? " A |" : " B |");
       for (std::size_t b = 0; b < 8; ++b) os << ' ' << (n[b] > 0 ? fixed(mae[b] / n[b], 2) : std::string("–")) << " |";
-      os << ' ' << (within > 0 ? fixed(sum / within, 2) : std::string("–")) << " |\n";
+      os << ' ' << (within > 0 ? fixed(sum / within, 2) : std::string("–")) << " | "
+         << (far_n > 0 ? fixed(far_sum / far_n, 2) : std::string("–")) << " |\n";
     }
   }
 }
@@ -713,7 +723,8 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
         "cycles. *Projected*: the earlier measure, the undelayed arrival counter time + distance / limit, which no advice "
         "can move. The Purdue Coordination Diagrams among the figures plot the arrivals of replication "
      << sp.detail_replication << ".\n\n| demand | SAS % | acceleration | predictor | signal | omit % | gap-out % | max-out % | mean green s | POG % "
-        "| POG without SAS % | projected POG % | projected POG without SAS % |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| POG without SAS % | cycles at 100 % | without SAS | projected POG % | projected POG without SAS % |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
@@ -722,12 +733,17 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
          << fixed(100 * a.omit, 1) << " / " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap, 1) << " / "
          << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | "
          << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " | "
-         << ci(a.pog_proj, 1) << " | " << ci(a.pog_proj_off, 1) << " |\n";
+         << ci(a.full_cycles, 1) << " | " << ci(a.full_cycles_off, 1) << " | " << ci(a.pog_proj, 1) << " | " << ci(a.pog_proj_off, 1)
+         << " |\n";
     }
   }
   std::string pcds;
   for (const std::string& f : figures)
     if (f.rfind("pcd_", 0) == 0) pcds += (pcds.empty() ? "" : ", ") + std::string("[") + f + "](figures/" + f + ")";
+  os << "\n*Cycles at 100 %*: cycles per replication in which every counted arrival was on green. Paper (Fig. simPC, "
+        "one run each): POG reaches 100 % in several cycles at low demand with 20 % and 100 % SAS; at medium demand only "
+        "100 % SAS improves it (three cycles at 100 % against none without SAS; the abstract's \"20 % at peak\"); congested "
+        "traffic can hardly be improved.\n";
   if (!pcds.empty()) os << "\nPurdue Coordination Diagrams (replication " << sp.detail_replication << "): " << pcds << ".\n";
   }
   if (!figures.empty()) {
