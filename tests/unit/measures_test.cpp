@@ -2,9 +2,13 @@
 // along the route under both HBEFA3 cut-off rules, and the SPaT broadcasts of the predictors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <numeric>
+#include <unistd.h>
 
 #include "simple_network.h"
+#include "study.h"
 #include "twin.h"
 
 namespace sasim::study {
@@ -124,6 +128,24 @@ TEST(Spat, BroadcastsAreOrderedAndJoinedToTheActualEnd) {
   }
   EXPECT_GT(joined, 400);
   EXPECT_GT(settled, 50) << "Algorithm A never settled a green's end";
+}
+
+TEST(Study, DetailReplicationMustBeOneOfTheReplications) {
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / ("sasim_detail_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(tmp);
+  const std::filesystem::path file = tmp / "bad.toml";
+  {
+    std::ofstream s(file);
+    s << "[study]\nnetwork = \"" << (std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string()
+      << "\"\nreplications = 3\ndetail_replication = 3\n";
+  }
+  try {
+    load_study(file);
+    ADD_FAILURE() << "accepted detail_replication 3 of 3 replications";
+  } catch (const sim::io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.toml:4: study.detail_replication:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(tmp);
 }
 
 }  // namespace
