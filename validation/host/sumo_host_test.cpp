@@ -177,6 +177,21 @@ TEST_P(DeterministicTraffic, GivesTheNativeRecordsInSumo) {
     EXPECT_EQ(native.labels[i].label, sumo.labels[i].label);
     EXPECT_EQ(native.labels[i].cycle, sumo.labels[i].cycle);
   }
+  // Arrivals as ATSPM counts them (the first stop on the approach, else the stop line) agree.
+  std::map<std::uint64_t, const sim::TripRecord*> sumo_trip;
+  for (const sim::TripRecord& t : sumo.trips) sumo_trip[t.key] = &t;
+  int compared = 0, stopped = 0;
+  for (const sim::TripRecord& t : native.trips) {
+    auto it = sumo_trip.find(t.key);
+    if (it == sumo_trip.end() || it->second->crossings.size() != t.crossings.size()) continue;
+    for (std::size_t k = 0; k < t.crossings.size(); ++k) {
+      EXPECT_NEAR(t.crossings[k].arrival_s, it->second->crossings[k].arrival_s, 1e-6) << t.id;
+      ++compared;
+      stopped += t.crossings[k].arrival_s < t.crossings[k].time_s;
+    }
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(stopped, 0) << "no vehicle stopped: the first-stop arrival was not compared";
   // SUMO's loop times equal sasim's to rounding, not bit for bit, so two vehicles reaching
   // their counters at the same instant on different approaches may reach the advisory in
   // either order.
