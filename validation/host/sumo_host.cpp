@@ -91,6 +91,7 @@ struct Live {
   // internal lane, before its route index moves on: crossings up to this route index are recorded.
   int crossed_to = -1;
   bool on_internal = false;
+  double first_stop_s = -1.0;  ///< first halt since the last signal crossing (ATSPM arrival), < 0 none
 };
 
 /// One run of a scenario in SUMO, stepped by the host.
@@ -393,20 +394,16 @@ class SteppedSumoRun {
     const int ri = libsumo::Vehicle::getRouteIndex(v.id);
     const double speed = libsumo::Vehicle::getSpeed(v.id);
     v.speed_mps = speed;
-    if (!published_) {
-      if (ri > v.route_index) cross(v, ri, speed, k);
-      v.route_index = ri;
-      v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
-      v.pos_m = libsumo::Vehicle::getLanePosition(v.id);
-      return;
-    }
-    const std::string lane = libsumo::Vehicle::getLaneID(v.id);
+    const std::string lane = published_ ? libsumo::Vehicle::getLaneID(v.id) : std::string();
     const bool internal = !lane.empty() && lane.front() == ':';
-    // Entering a junction's internal lane passes the stop line of the link the vehicle came from;
-    // its lane and position on the link stay those before the junction until it reaches the next link.
+    // On the published network, entering a junction's internal lane passes the stop line of the
+    // link the vehicle came from; its lane and position on the link stay those before the
+    // junction until it reaches the next link.
     if (internal && !v.on_internal && ri + 1 < static_cast<int>(v.route.size())) cross(v, ri + 1, speed, k);
     if (!internal && ri > v.route_index) cross(v, ri, speed, k);
     v.on_internal = internal;
+    // A halt (below 0.1 m/s, as the native simulator counts it) after the crossing belongs to the next approach.
+    if (speed < 0.1 && v.first_stop_s < 0) v.first_stop_s = static_cast<double>(k) + 1.0;
     v.route_index = ri;
     if (internal) return;
     v.lane_index = libsumo::Vehicle::getLaneIndex(v.id);
@@ -454,6 +451,8 @@ class SteppedSumoRun {
           x.cycle = ctl.cycle_index();
           x.phase = ctl.phase();
           x.state = ctl.link_state(cs.signal_index);
+          x.arrival_s = v.first_stop_s >= 0 ? std::min(v.first_stop_s, x.time_s) : x.time_s;
+          v.first_stop_s = -1.0;
           stats_.red_crossings += sim::is_red(x.state);
           ++stats_.crossings;
           trips_[v.trip].crossings.push_back(x);
@@ -551,11 +550,10 @@ class SteppedSumoRun {
 
   /// Detector events to the advisory, through the driver both hosts share.
   void after_step() {
-    driver_->on_events(events_, [&](std::uint64_t key) -> std::optional<sim::VehicleTraits> {
+    driver_->on_events(events_, [&](std::uint64_t key) -> std::optional<study::CountedVehicle> {
       const auto id = key_to_live(key);
       if (!id) return std::nullopt;
-      const Live& v = live_.at(*id);
-      return v.traits;
+      return study::CountedVehicle{live_.at(*id).traits};
     });
     for (const sim::LoopEvent& e : events_) stats_.counter_events += e.entered && is_counter_.count(e.detector);
   }
@@ -601,7 +599,7 @@ class SteppedSumoRun {
     r.labels = driver_->layer().final_labels();
     r.advised = driver_->layer().advised();
     r.predictions = driver_->layer().greens();
-    r.arrivals_s = driver_->arrivals();
+    driver_->fill(r);
     r.replans = driver_->layer().total_replans();
     r.vehicle_steps = vehicle_steps_;
     return r;

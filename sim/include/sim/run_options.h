@@ -26,6 +26,8 @@ struct RunOptions {
   double equipped_share = 0.0;       ///< share of vehicles carrying the SAS (drawn by key)
   /// Maximum acceleration drawn per vehicle from [min, max] (keyed); unset (min > max): the type's
   AccelSpec accel_override{1.0, 0.0};
+  /// The HBEFA3 cut-off behind TripRecord::fuel_mg (both are always kept in fuel_by_rule_mg).
+  FuelCutoff fuel_cutoff = FuelCutoff::coasting;
 };
 
 }  // namespace sasim::sim

@@ -5,6 +5,7 @@
 // these calls, so the two hosts cannot drift apart.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
@@ -29,6 +30,13 @@ struct EquippedVehicle {
   double decel_mps2 = 0.0;
 };
 
+/// What the driver needs of a vehicle seen at a counter: its draws, and the fuel it has burnt
+/// since departure by the end of this step (NaN where the host does not track it).
+struct CountedVehicle {
+  sim::VehicleTraits traits;
+  sim::FuelSoFar fuel_mg{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
 class AdvisoryDriver {
  public:
   AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& packed_oracle);
@@ -42,12 +50,15 @@ class AdvisoryDriver {
   bool needs_traits(std::span<const sim::LoopEvent> events) const;
   /// Detector events of the movement step just finished, in time order.
   void on_events(std::span<const sim::LoopEvent> events,
-                 const std::function<std::optional<sim::VehicleTraits>(std::uint64_t)>& traits);
+                 const std::function<std::optional<CountedVehicle>(std::uint64_t)>& traits);
 
   bool advising() const { return advise_; }
   const sas::CorridorAdvisory& layer() const { return layer_; }
   const std::vector<Served>& served() const { return served_; }
   const std::vector<std::vector<double>>& arrivals() const { return arrivals_; }
+  /// Copies what the driver observed into a host's run record (arrivals, counted vehicles,
+  /// cycles, phases and, if configured, the SPaT broadcasts with their actual ends).
+  void fill(RunRecord& r) const;
 
  private:
   std::vector<Served> served_;
@@ -59,6 +70,11 @@ class AdvisoryDriver {
   std::map<std::uint64_t, std::size_t> heading_;
   std::vector<sas::ApproachingVehicle> approaching_;
   std::vector<std::vector<double>> arrivals_;
+  std::vector<std::map<std::uint64_t, sim::FuelSoFar>> counted_;
+  std::vector<std::vector<double>> cycle_starts_;
+  std::vector<std::vector<std::pair<double, int>>> phases_;
+  std::vector<SpatRow> spat_;
+  std::vector<std::size_t> spat_open_;  ///< per served signal: first row of the running green, npos none
 };
 
 }  // namespace sasim::study
