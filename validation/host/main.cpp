@@ -45,7 +45,7 @@ void print_summary(const validation::HostStudy& h, const fs::path& out) {
 
 int run_command(const std::string& scenario, std::uint64_t seed, double penetration, const std::string& predictor,
                 const std::string& accel, std::optional<double> demand, std::optional<double> duration, const fs::path& out,
-                bool keep_inputs, bool native) {
+                bool keep_inputs, bool native, const validation::SumoHostOptions::Published& published) {
   // A twin pair is a study of one cell and one replication: the study file written here is
   // read by the study loader, so predictors and accelerations are parsed exactly as in studies.
   fs::create_directories(out);
@@ -69,6 +69,7 @@ int run_command(const std::string& scenario, std::uint64_t seed, double penetrat
   }
   validation::SumoHostOptions options;
   if (keep_inputs) options.work_dir = out / "sumo-inputs";
+  options.published = published;
   const validation::HostStudy h = validation::run_study_sumo(spec, {}, options);
   validation::write_host_study(h, out, {});
   print_summary(h, out);
@@ -81,7 +82,8 @@ int run_command(const std::string& scenario, std::uint64_t seed, double penetrat
 }
 
 int study_command(const std::string& file, std::optional<std::size_t> replications, const fs::path& out,
-                  const std::string& native_out, unsigned jobs, bool quiet) {
+                  const std::string& native_out, unsigned jobs, bool quiet,
+                  const validation::SumoHostOptions::Published& published) {
   study::StudySpec spec;
   try {
     spec = study::load_study(file);
@@ -91,8 +93,11 @@ int study_command(const std::string& file, std::optional<std::size_t> replicatio
     return 1;
   }
   if (replications) spec.replications = *replications;
-  std::cout << "study " << spec.name << ": " << spec.replications << " replications per cell in SUMO\n";
-  const validation::HostStudy h = validation::run_study_sumo(spec, progress_display(quiet));
+  std::cout << "study " << spec.name << ": " << spec.replications << " replications per cell in SUMO"
+            << (published.net_file.empty() ? "" : " on " + published.net_file.filename().string() + " as published") << '\n';
+  validation::SumoHostOptions options;
+  options.published = published;
+  const validation::HostStudy h = validation::run_study_sumo(spec, progress_display(quiet), options);
   validation::write_host_study(h, out, plot_script());
   print_summary(h, out);
   if (!native_out.empty()) {
@@ -177,12 +182,32 @@ int main(int argc, char** argv) {
   c->add_option("--out", cmp.out, "Markdown report to write")->capture_default_str();
   c->add_option("--notes", cmp.notes, "Markdown appended to the report (findings)")->check(CLI::ExistingFile);
 
+  // SUMO's own inputs instead of the export of the scenario (both subcommands).
+  validation::SumoHostOptions::Published published;
+  std::vector<std::string> route_files;
+  for (CLI::App* sub : {r, s}) {
+    sub->add_option("--net", published.net_file,
+                    "Run SUMO on this network as published (internal lanes, SUMO's lane changing); the scenario must be its import")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--routes", route_files, "With --net: SUMO routes or flows files (vehicle ids <flow>.<n> of the scenario's flows)")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--time-to-teleport", published.time_to_teleport_s, "With --net: SUMO's --time-to-teleport")->capture_default_str();
+    sub->add_option("--sumo-arg", published.extra_args, "With --net: a further SUMO option (repeat: --sumo-arg=--ignore-junction-blocker --sumo-arg=10)")
+        ->allow_extra_args(false);
+  }
+
   CLI11_PARSE(app, argc, argv);
+  for (const std::string& f : route_files) published.route_files.emplace_back(f);
+  if (!published.net_file.empty() && published.route_files.empty()) {
+    std::cerr << "--net needs --routes\n";
+    return 1;
+  }
   try {
     if (app.got_subcommand("run"))
       return run_command(run.scenario, run.seed, run.penetration, run.predictor, run.accel, run.demand, run.duration, run.out,
-                         run.keep, run.native);
-    if (app.got_subcommand("study")) return study_command(st.file, st.replications, st.out, st.native_out, st.jobs, st.quiet);
+                         run.keep, run.native, published);
+    if (app.got_subcommand("study"))
+      return study_command(st.file, st.replications, st.out, st.native_out, st.jobs, st.quiet, published);
     if (app.got_subcommand("compare")) return compare_command(cmp.native_dir, cmp.sumo_dir, cmp.out, cmp.notes);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
