@@ -13,7 +13,7 @@ double actuator_to_stopline_s(const ApproachSpec& approach) {
   return sim::ceil_to_step_s(approach.actuator_to_stopline_m / approach.speed_limit_mps);
 }
 
-std::vector<std::string> validate(const PhaseSpec& spec) {
+std::vector<std::string> validate(const ActuatedPhase& spec) {
   std::vector<std::string> errors;
   const sim::TimeGapParams& g = spec.gap;
   if (!(g.min_dur_s >= 0.0)) errors.push_back("gap.min_dur_s must be >= 0");
@@ -33,7 +33,7 @@ std::vector<std::string> validate(const PhaseSpec& spec) {
   return errors;
 }
 
-AlgorithmA::AlgorithmA(PhaseSpec spec, AlgorithmAOptions options) : spec_(std::move(spec)), options_(options) {
+AlgorithmA::AlgorithmA(ActuatedPhase spec, AlgorithmAOptions options) : spec_(std::move(spec)), options_(options) {
   const std::vector<std::string> errors = validate(spec_);
   if (!errors.empty()) throw std::invalid_argument("AlgorithmA: " + errors.front());
   ratios_.resize(spec_.approaches.size());
@@ -92,7 +92,7 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
 
 void AlgorithmA::on_green_end(double /*time_s*/) { in_green_ = false; }
 
-std::size_t approach_index(const PhaseSpec& spec, int approach) {
+std::size_t approach_index(const ActuatedPhase& spec, int approach) {
   for (std::size_t i = 0; i < spec.approaches.size(); ++i)
     if (spec.approaches[i].approach == approach) return i;
   throw std::out_of_range("AlgorithmA: unknown approach " + std::to_string(approach));

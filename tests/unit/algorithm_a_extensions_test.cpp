@@ -51,7 +51,7 @@ TEST(AlgorithmAQueue, AnApproachOverTwoLanesDischargesTwiceAsOften) {
   o.queue_model = QueueModel::fifo;
   o.discharge_headway_s = 2.0;
   o.startup_lost_s = 2.0;
-  PhaseSpec two_lanes = table1_phase();
+  ActuatedPhase two_lanes = table1_phase();
   two_lanes.approaches[0].lanes = 2;
   AlgorithmA a(two_lanes, o);
   // 15 queued over two lanes: the last leaves the line at 2 + 15 s, passing the actuator 6 s earlier.

@@ -163,7 +163,7 @@ TEST(AlgorithmA, SortScopeGivesDifferentAnswers) {
 }
 
 TEST(AlgorithmA, ApproachesWithDifferentTaiShareOneChain) {
-  PhaseSpec spec = table1_phase();
+  ActuatedPhase spec = table1_phase();
   spec.approaches = {{0, 125.0, 87.5, kSl}, {1, 125.0, 50.0, kSl}};  // T_a-i 7 s and 4 s
   AlgorithmA a(spec);
   a.on_green_start(kGreenStart);
@@ -211,10 +211,10 @@ TEST(AlgorithmA, GreenStartClearsRecordsAndAdvancesCycle) {
 TEST(AlgorithmA, RejectsBadInput) {
   AlgorithmA a = started();
   EXPECT_THROW(a.on_counter({1, 5, 120.0, kSl, 2.5}), std::out_of_range);
-  PhaseSpec dup = table1_phase();
+  ActuatedPhase dup = table1_phase();
   dup.approaches[1].approach = 0;
   EXPECT_THROW(AlgorithmA{dup}, std::invalid_argument);
-  PhaseSpec bad = table1_phase();
+  ActuatedPhase bad = table1_phase();
   bad.gap.max_dur_s = 30.0;
   EXPECT_FALSE(validate(bad).empty());
   EXPECT_TRUE(validate(table1_phase()).empty());

@@ -38,7 +38,7 @@ TEST(Oracle, LabelsByTheTrueCrossingCycle) {
 // When Algorithm A's estimates are exact, it reproduces the controller's green and the oracle's
 // labels: the same rule decides both.
 TEST(Oracle, AlgorithmAWithExactEstimatesAgreesWithTheOracle) {
-  PhaseSpec spec;
+  ActuatedPhase spec;
   spec.gap = sim::TimeGapParams{39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
   spec.approaches = {{0, 125.0, 75.0, 12.5}, {1, 125.0, 50.0, 12.5}};  // T_a-i 6 s and 4 s
   const double tai_s[] = {6.0, 4.0};

@@ -10,8 +10,8 @@ inline constexpr double kSl = 12.5;
 inline constexpr double kGreenStart = 100.0;
 inline constexpr double kTravelAtSl = 10.0;
 
-inline PhaseSpec table1_phase() {
-  PhaseSpec spec;
+inline ActuatedPhase table1_phase() {
+  ActuatedPhase spec;
   spec.gap = sim::TimeGapParams{39.0, 48.0, 3.0, sim::GreenEndRule::last_vehicle_clears};
   spec.cycle_s = 90.0;
   spec.approaches = {{0, 125.0, 75.0, kSl}, {1, 125.0, 75.0, kSl}};

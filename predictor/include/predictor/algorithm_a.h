@@ -59,14 +59,14 @@ struct AlgorithmAOptions {
 };
 
 /// The actuated phase being predicted.
-struct PhaseSpec {
+struct ActuatedPhase {
   sim::TimeGapParams gap;                ///< min/max/minGap/end rule of the actuated green
   double cycle_s = 90.0;                 ///< fixed cycle length: the next green starts this long after the last
   std::vector<ApproachSpec> approaches;  ///< the phase's actuated approaches, distinct keys
 };
 
 /// Problems with a phase description, empty when it is usable.
-std::vector<std::string> validate(const PhaseSpec& spec);
+std::vector<std::string> validate(const ActuatedPhase& spec);
 
 /// A vehicle crossing the counter (what the infrastructure records).
 struct CounterEvent {
@@ -92,7 +92,7 @@ struct LabelRecord {
 class AlgorithmA {
  public:
   /// Throws std::invalid_argument when validate(spec) reports a problem.
-  explicit AlgorithmA(PhaseSpec spec, AlgorithmAOptions options = {});
+  explicit AlgorithmA(ActuatedPhase spec, AlgorithmAOptions options = {});
 
   /// The actuated green started at `time_s` (cycle boundary): the next cycle index, records cleared.
   void on_green_start(double time_s);
@@ -134,7 +134,7 @@ class AlgorithmA {
   /// Every record issued so far, in issue order.
   const std::vector<LabelRecord>& history() const { return history_; }
   /// The phase this predictor was built for.
-  const PhaseSpec& spec() const { return spec_; }
+  const ActuatedPhase& spec() const { return spec_; }
 
  private:
   struct Stored {
@@ -154,7 +154,7 @@ class AlgorithmA {
   /// QueueModel::fifo: pushes estimates back behind the vehicles ahead on the same approach.
   void apply_queue();
 
-  PhaseSpec spec_;
+  ActuatedPhase spec_;
   AlgorithmAOptions options_;
   std::vector<Stored> stored_;  // sorted by (t_est_s, vehicle)
   std::vector<double> queue_tail_s_;  // per approach (spec order): actuator time of the last queued vehicle

@@ -41,7 +41,7 @@ struct AdvisoryOptions {
 /// One actuated signal served by the layer.
 struct SignalSetup {
   int actuated_phase = 0;       ///< index of the actuated green in the signal's program
-  predictor::PhaseSpec phase;   ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
+  predictor::ActuatedPhase phase;   ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
   std::vector<double> counter_to_stopline_m;  ///< per approach
   /// Per approach: whether the host reports stop-line crossings (a stop-bar loop), so that the
   /// vehicles standing between counter and stop line can be counted for the queue model.
