@@ -5,7 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP_TOOLS REQUIRED IMPORTED_TARGET tomlplusplus)
 
 # Twin runs, studies and their reports: shared by the CLI and the SUMO validation host.
-add_library(sasim_study STATIC study/twin.cpp study/advisory_driver.cpp study/study.cpp study/report.cpp)
+add_library(sasim_study STATIC study/twin.cpp study/advisory_driver.cpp study/study.cpp study/report.cpp study/shard.cpp)
 add_library(sasim::study ALIAS sasim_study)
 target_include_directories(sasim_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
 target_link_libraries(sasim_study PUBLIC sasim::sim sasim::sim_io sasim::predictor sasim::sas

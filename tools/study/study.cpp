@@ -307,22 +307,39 @@ std::vector<std::vector<double>> prior_greens(const StudySpec& spec, const sim::
 
 }  // namespace
 
-StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress) {
-  return run_study(spec, jobs, progress, run_once);
+std::vector<Cell> grid_cells(const StudySpec& spec) {
+  std::vector<Cell> cells;
+  const std::size_t demands = std::max<std::size_t>(1, spec.demand_per_s.size());
+  for (std::size_t d = 0; d < demands; ++d)
+    for (std::size_t p = 0; p < spec.penetration.size(); ++p)
+      for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
+        for (std::size_t k = 0; k < spec.predictors.size(); ++k) cells.push_back({d, p, a, k});
+  return cells;
 }
 
-StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run) {
+std::vector<WorkItem> work_items(const StudySpec& spec) {
+  std::vector<WorkItem> items;
+  const std::size_t demands = std::max<std::size_t>(1, spec.demand_per_s.size());
+  for (std::size_t d = 0; d < demands; ++d)
+    for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
+      for (std::size_t r = 0; r < spec.replications; ++r) items.push_back({d, a, r});
+  return items;
+}
+
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const ShardSlice& shard) {
+  return run_study(spec, jobs, progress, run_once, shard);
+}
+
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run, const ShardSlice& shard) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyResult res;
   res.spec = spec;
   res.network = sim::io::load_scenario_file(spec.network);
   res.signals = served_signals(res.network);
   res.jobs = std::max(1u, jobs);
+  res.shard = shard;
   const std::vector<double> demands = spec.demand_per_s.empty() ? std::vector<double>{-1.0} : spec.demand_per_s;
-  for (std::size_t d = 0; d < demands.size(); ++d)
-    for (std::size_t p = 0; p < spec.penetration.size(); ++p)
-      for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
-        for (std::size_t k = 0; k < spec.predictors.size(); ++k) res.cells.push_back({d, p, a, k});
+  res.cells = grid_cells(spec);
   res.measures.assign(res.cells.size(), std::vector<TwinMeasures>(spec.replications));
   res.crossing_fuel_g.assign(res.cells.size(), std::vector<std::vector<std::array<double, 2>>>(spec.replications));
   // Served-signal index of each scenario signal (-1: not served), for the crossing records.
@@ -351,27 +368,34 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
   };
   const std::vector<std::vector<double>> prior = prior_greens(spec, res.network, run, res.signals.size());
 
-  // A work item is one (demand, acceleration, replication): its no-SAS twin is shared by every
-  // penetration and predictor, since without advice the equipped flag changes nothing.
-  struct Item {
-    std::size_t demand, accel, rep;
-  };
-  std::vector<Item> items;
-  for (std::size_t d = 0; d < demands.size(); ++d)
-    for (std::size_t a = 0; a < spec.acceleration.size(); ++a)
-      for (std::size_t r = 0; r < spec.replications; ++r) items.push_back({d, a, r});
+  // A work item's no-SAS twin is shared by every penetration and predictor, since without advice
+  // the equipped flag changes nothing. Items start largest first (runs times demand, the
+  // vehicle-steps they will take) so that no thread starts a long item when the others are done.
+  const std::vector<WorkItem> items = work_items(spec);
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (shard.holds(i)) res.items.push_back(i);
+  std::vector<double> cost(items.size(), 0.0);
+  for (std::size_t i : res.items) {
+    double runs = 1.0;
+    for (const Cell& cell : res.cells)
+      if (cell.demand == items[i].demand && cell.accel == items[i].accel && spec.penetration[cell.penetration] > 0) runs += 1.0;
+    cost[i] = runs * (demands[items[i].demand] < 0 ? 1.0 : demands[items[i].demand]);
+  }
+  std::vector<std::size_t> order = res.items;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   std::vector<sim::Scenario> scenarios;
   for (double d : demands) scenarios.push_back(d < 0 ? res.network : with_demand(res.network, d));
 
   std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::int64_t> steps{0};
   std::mutex report_mutex;
   std::exception_ptr error;
   auto worker = [&] {
     while (true) {
       const std::size_t i = next++;
-      if (i >= items.size()) return;
+      if (i >= order.size()) return;
       try {
-        const Item& it = items[i];
+        const WorkItem& it = items[order[i]];
         TwinConfig cfg;
         cfg.seed = spec.seed;
         cfg.replication = it.rep;
@@ -382,6 +406,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         cfg.duration_s = spec.duration_s;
         const sim::Scenario& sc = scenarios[it.demand];
         const RunRecord off = run(sc, cfg, false, {});
+        steps += off.vehicle_steps;
         // The oracle reads the true greens of the no-SAS twin, one series per served signal.
         const std::vector<double> oracle = pack_greens(off, res.signals.size());
         for (std::size_t c = 0; c < res.cells.size(); ++c) {
@@ -396,6 +421,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
             res.crossing_fuel_g[c][it.rep] = crossing_fuel(off, off);
           } else {
             const RunRecord on = run(sc, on_cfg, true, oracle);
+            steps += on.vehicle_steps;
             res.measures[c][it.rep] = compare(sc, on, off, res.signals);
             res.crossing_fuel_g[c][it.rep] = crossing_fuel(on, off);
           }
@@ -403,12 +429,12 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
         if (!error) error = std::current_exception();
-        next = items.size();
+        next = order.size();
       }
       const std::size_t n = ++done;
       if (progress) {
         std::lock_guard<std::mutex> lock(report_mutex);
-        progress(n, items.size());
+        progress(n, order.size());
       }
     }
   };
@@ -416,6 +442,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
   for (unsigned j = 0; j < res.jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  res.vehicle_steps = steps;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -60,6 +60,25 @@ struct Cell {
   std::size_t demand = 0, penetration = 0, accel = 0, predictor = 0;
 };
 
+/// The grid's cells, demand-major (demand, penetration, acceleration, predictor).
+std::vector<Cell> grid_cells(const StudySpec& spec);
+
+/// A unit of work: one (demand, acceleration, replication). Its no-SAS twin is shared by every
+/// penetration and predictor cell of that demand and acceleration, so the unit is run whole.
+struct WorkItem {
+  std::size_t demand = 0, accel = 0, rep = 0;
+};
+
+/// The study's work items, demand-major then acceleration then replication.
+std::vector<WorkItem> work_items(const StudySpec& spec);
+
+/// The K-th of N slices of the work items: item i belongs to slice i mod N, so every slice
+/// holds a share of each demand and acceleration (balanced when replications >= N).
+struct ShardSlice {
+  std::size_t index = 0, count = 1;
+  bool holds(std::size_t item) const { return item % count == index; }
+};
+
 struct StudyResult {
   StudySpec spec;
   sim::Scenario network;
@@ -72,6 +91,11 @@ struct StudyResult {
   std::vector<std::vector<std::vector<std::array<double, 2>>>> crossing_fuel_g;
   double wall_s = 0.0;
   unsigned jobs = 1;
+  /// The slice run and the indices (into work_items) of the items run: all of them unsharded.
+  ShardSlice shard;
+  std::vector<std::size_t> items;
+  /// Vehicle-steps simulated, counting each run once (a shared no-SAS twin once per item).
+  std::int64_t vehicle_steps = 0;
 };
 
 /// Progress callback: items done, items total.
@@ -80,11 +104,13 @@ using Progress = std::function<void(std::size_t, std::size_t)>;
 /// Runs one half of a twin pair on some host: (scenario, config, advise, packed oracle greens) -> record.
 using RunOnce = std::function<RunRecord(const sim::Scenario&, const TwinConfig&, bool, const std::vector<double>&)>;
 
-/// Runs every cell and replication on `jobs` threads, on sasim's own simulator.
-StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress);
+/// Runs every cell and replication (or the items of one slice) on `jobs` threads, on sasim's own
+/// simulator. Items start largest first, so no thread is left with a long item at the end.
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const ShardSlice& shard = {});
 
 /// The same grid with every run made by `run` (another host; `jobs` threads call it concurrently).
-StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run);
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run,
+                      const ShardSlice& shard = {});
 
 /// Writes summary.json, CSV tables and report.md into `dir` (atomically, as one set), then
 /// draws the figures with tools/plot when Python and matplotlib are available.
