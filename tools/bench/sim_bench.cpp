@@ -1,5 +1,6 @@
-// Throughput of the native simulator on the simple network at the paper's high demand
-// (1/3 veh/s per approach), one simulated hour: vehicle-steps per second of wall time.
+// Throughput of the native simulator, one simulated hour, in vehicle-steps per second of wall
+// time: the simple network at the paper's high demand (1/3 veh/s per approach) and the
+// Montgomery corridor with its published demand.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -30,6 +31,23 @@ void BM_SimpleNetworkHighDemandHour(benchmark::State& state) {
   state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimpleNetworkHighDemandHour)->Unit(benchmark::kMillisecond);
+
+void BM_MontgomeryHour(benchmark::State& state) {
+  const auto sc = sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/montgomery.toml");
+  std::int64_t vehicle_steps = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    sasim::sim::RunOptions ro;
+    ro.seed = seed++;
+    ro.duration_s = 3600;
+    sasim::sim::Simulation sim(sc, ro);
+    sim.run();
+    vehicle_steps += sim.counters().vehicle_steps;
+    benchmark::DoNotOptimize(sim.trips().size());
+  }
+  state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MontgomeryHour)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
