@@ -1,6 +1,7 @@
 #include "sim/io/results.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <stdexcept>
 #include <unistd.h>
@@ -50,9 +51,17 @@ std::string vehicle_id(const Scenario& s, std::uint64_t key) {
 }
 
 std::string fixed(double x, int digits) {
+  // std::to_chars prints exactly what printf's %.*f does (both round the exact binary value
+  // correctly) at a fraction of its cost: result files hold millions of numbers.
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-  std::string out(buf);
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, digits);
+  std::string out;
+  if (r.ec == std::errc()) {
+    out.assign(buf, r.ptr);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);  // beyond 64 characters: printf truncates
+    out = buf;
+  }
   if (out == "-0" || out.rfind("-0.", 0) == 0) {
     // Never print negative zero: it would make equal results differ byte-wise.
     bool all_zero = out.find_first_not_of("-0.") == std::string::npos;
