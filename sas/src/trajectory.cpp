@@ -211,6 +211,7 @@ double Trajectory::speed_mps(double t_s) const {
 
 double trajectory_fuel_mg(const Trajectory& t, double until_s, const SasParams& p) {
   double fuel_mg = 0.0;
+  const sim::Hbefa3Model model;  // fuel_rate_mgps's default body, its constants worked out once
   // First segment: the rate varies with speed (and jumps at the coasting cut-off), so integrate it
   // with the midpoint rule on a grid that ends exactly at the segment end.
   const double len1_s = std::max(0.0, std::min(t.t_switch_s, until_s) - t.t0_s);
@@ -219,12 +220,12 @@ double trajectory_fuel_mg(const Trajectory& t, double until_s, const SasParams& 
     const double h_s = len1_s / n;
     for (int k = 0; k < n; ++k) {
       const double v_mps = std::max(0.0, t.v0_mps + t.rate_mps2 * (k + 0.5) * h_s);
-      fuel_mg += sim::fuel_rate_mgps(v_mps, t.rate_mps2) * h_s;
+      fuel_mg += model.fuel_mgps(v_mps, t.rate_mps2) * h_s;
     }
   }
   // Cruise (or standstill): constant speed, constant rate, integrated exactly.
   const double len2_s = std::max(0.0, until_s - std::max(t.t_switch_s, t.t0_s));
-  if (len2_s > 0.0) fuel_mg += sim::fuel_rate_mgps(t.v_cruise_mps, 0.0) * len2_s;
+  if (len2_s > 0.0) fuel_mg += model.fuel_mgps(t.v_cruise_mps, 0.0) * len2_s;
   return fuel_mg;
 }
 
@@ -256,13 +257,18 @@ Trajectory plan_arrival_at(const VehicleView& v, double target_s, const SasParam
   const double earliest_s = earliest_arrival_s(v);
   if (v.distance_to_stopline_m <= 0.0 || target_s <= earliest_s + 1e-9) return plan_free_flow(v, p);
 
-  const std::vector<Trajectory> options = feasible_arrivals_at(v, target_s, p);
-  if (!options.empty()) {
-    // Options come in the paper's order: accelerate, glide, brake.
-    if (p.shape_choice == ShapeChoice::paper_order) return options.front();
-    const auto best = std::min_element(options.begin(), options.end(),
-                                       [](const Trajectory& a, const Trajectory& b) { return a.fuel_mg < b.fuel_mg; });
-    return *best;
+  if (p.shape_choice == ShapeChoice::paper_order) {
+    // The paper's order takes the first feasible shape of accelerate, glide, brake: the later
+    // ones need not be planned (the brake shape's search for the cheapest rate integrates the
+    // fuel of some hundred candidate plans). Same options as feasible_arrivals_at, in its order.
+    if (auto t = accelerate_cruise_at(v, target_s, p)) return *t;
+    if (auto t = slow_cruise_at(Shape::glide_cruise, v, target_s, p.glide_decel_mps2, p)) return *t;
+    if (auto t = cheapest_brake_cruise_at(v, target_s, p)) return *t;
+  } else {
+    const std::vector<Trajectory> options = feasible_arrivals_at(v, target_s, p);
+    if (!options.empty())
+      return *std::min_element(options.begin(), options.end(),
+                               [](const Trajectory& a, const Trajectory& b) { return a.fuel_mg < b.fuel_mg; });
   }
 
   // No cruise meets the target: it is later than the slowest allowed cruise can make it. Stopping at

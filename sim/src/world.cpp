@@ -783,11 +783,14 @@ struct Simulation::Impl {
     const double s = booked_speed;
     const double vmax = lane_max(v, v.lane);
     if (vmax > 0) v.time_loss_s += kDt * (1 - s / vmax);
-    const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
+    // Each type's fuel model, its body constants worked out once (the same bits as fuel_rate_mgps).
+    if (fuel_models.empty())
+      for (const VehicleTypeSpec& ty : sc.vehicle_types) fuel_models.emplace_back(0.0, ty.body);
     // The emission device sees the speed after the lane-end clamp, tripinfo's time loss the one
     // before it (both as in SUMO 1.15).
-    v.fuel_mg += fuel_rate_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt, 0.0, ty.body) * kDt;
+    v.fuel_mg += fuel_models[static_cast<std::size_t>(v.type)].fuel_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt) * kDt;
   }
+  std::vector<Hbefa3Model> fuel_models;
 
   void update_partials() {
     for (RtLane& ln : lanes) ln.partial = -1;

@@ -3,6 +3,8 @@
 // SUMO 1.15 evaluates it (HelpersHBEFA3::compute): a cubic in speed plus acceleration terms,
 // cut to zero while the car decelerates harder than it would when coasting.
 
+#include <numbers>
+
 namespace sasim::sim {
 
 /// Vehicle body data the coasting cut-off depends on (SUMO's defaults for a passenger car).
@@ -27,5 +29,56 @@ double hbefa3_pc_g_eu4_rate_mgps(Pollutant what, double speed_mps, double accel_
 inline double fuel_rate_mgps(double speed_mps, double accel_mps2, double slope_deg = 0.0, const BodyParams& body = {}) {
   return hbefa3_pc_g_eu4_rate_mgps(Pollutant::fuel, speed_mps, accel_mps2, slope_deg, body);
 }
+
+/// The model of one body on one slope, with what depends on them alone worked out once, for
+/// loops that evaluate it many times (a step's vehicles, a plan's fuel quadrature). Every rate is
+/// the functions' above to the last bit: the same operations on the same values, in SUMO's order
+/// (PollutantsInterface::Helper::getCoastingDecel, HelpersHBEFA3::compute).
+class Hbefa3Model {
+ public:
+  explicit Hbefa3Model(double slope_deg = 0.0, const BodyParams& body = {})
+      : inertia_(kPiQuarter * body.width_m * body.height_m / body.mass_kg * -9.05337017 - 0.00017774),
+        mass_term_(0.00001066 * body.mass_kg),
+        inertia_term_(20.0 * inertia_),
+        slope_term_(9.81 * slope_deg / 100.0),
+        decel_at_min_(at(kSpeedDcelMin_mps)) {}
+
+  double coasting_decel_mps2(double speed_mps) const {
+    if (speed_mps >= kSpeedDcelMin_mps) return at(speed_mps);
+    return speed_mps / kSpeedDcelMin_mps * decel_at_min_;
+  }
+
+  double rate_mgps(Pollutant what, double v, double a) const {
+    if (v > kZeroSpeedAccuracy_mps && a < coasting_decel_mps2(v)) return 0.0;
+    const double* f = kCoeff[static_cast<int>(what)];
+    double e = ((((f[0] + f[1] * a * v) + f[2] * a * a * v) + f[3] * v) + f[4] * v * v) + f[5] * v * v * v;
+    e /= 3.6;
+    return e < 0.0 ? 0.0 : e;  // std::max(e, 0.0), NaN and -0 included
+  }
+
+  double fuel_mgps(double speed_mps, double accel_mps2) const { return rate_mgps(Pollutant::fuel, speed_mps, accel_mps2); }
+
+ private:
+  static constexpr double kPiQuarter = std::numbers::pi / 4.0;
+  static constexpr double kZeroSpeedAccuracy_mps = 0.5;           // below this the car counts as standing
+  static constexpr double kSpeedDcelMin_mps = 10.0 / 3.6;
+  // f0..f5 of PC_G_EU4 for E = f0 + f1*a*v + f2*a*a*v + f3*v + f4*v*v + f5*v*v*v (units: per
+  // hour, divided by 3.6 to mg/s), read from SUMO 1.15's HelpersHBEFA3 table.
+  static constexpr double kCoeff[6][6] = {
+      {9449, 938.4, 0, -467.1, 28.26, 0},          // CO2
+      {593.2, 19.32, 0, -73.25, 2.086, 0},         // CO
+      {2.923, 0.1113, 0, -0.3476, 0.01032, 0},     // HC
+      {3014, 299.3, 0, -149, 9.014, 0},            // fuel
+      {4.336, 0.4428, 0, -0.3204, 0.01371, 0},     // NOx
+      {0.2375, 0.0245, 0, -0.03251, 0.001325, 0},  // PMx
+  };
+
+  double at(double v) const {
+    const double d = inertia_ * v + mass_term_ - 0.38347107 - inertia_term_ - slope_term_;
+    return d < 0.0 ? d : 0.0;  // std::min(0.0, d)
+  }
+
+  double inertia_, mass_term_, inertia_term_, slope_term_, decel_at_min_;
+};
 
 }  // namespace sasim::sim
