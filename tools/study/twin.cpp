@@ -236,12 +236,16 @@ class NativeHook final : public sim::StepHook {
 
   void after_step(sim::Simulation& sim) override {
     const std::span<const sim::LoopEvent> events = sim.last_events();
-    std::unordered_map<std::uint64_t, VehicleTraits> by_key;
-    if (driver_.needs_traits(events))
-      for (const sim::VehicleView& v : sim.vehicles()) by_key[v.key] = {v.equipped, v.accel_mps2};
+    // Traits by key, sorted: one buffer reused every step (a hash map here allocated a node per
+    // vehicle whenever a counter fired).
+    traits_.clear();
+    if (driver_.needs_traits(events)) {
+      for (const sim::VehicleView& v : sim.vehicles()) traits_.push_back({v.key, {v.equipped, v.accel_mps2}});
+      std::sort(traits_.begin(), traits_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
     driver_.on_events(events, [&](std::uint64_t key) -> std::optional<VehicleTraits> {
-      auto it = by_key.find(key);
-      if (it == by_key.end()) return std::nullopt;
+      auto it = std::lower_bound(traits_.begin(), traits_.end(), key, [](const auto& e, std::uint64_t k) { return e.first < k; });
+      if (it == traits_.end() || it->first != key) return std::nullopt;
       return it->second;
     });
   }
@@ -253,6 +257,7 @@ class NativeHook final : public sim::StepHook {
  private:
   AdvisoryDriver driver_;
   std::vector<EquippedVehicle> equipped_;
+  std::vector<std::pair<std::uint64_t, VehicleTraits>> traits_;
 };
 
 }  // namespace
