@@ -16,24 +16,8 @@ sasim::sim::Scenario high_demand() {
   return sc;
 }
 
-void BM_SimpleNetworkHighDemandHour(benchmark::State& state) {
-  const auto sc = high_demand();
-  std::int64_t vehicle_steps = 0;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    sasim::sim::RunOptions ro;
-    ro.seed = seed++;
-    sasim::sim::Simulation sim(sc, ro);
-    sim.run();
-    vehicle_steps += sim.counters().vehicle_steps;
-    benchmark::DoNotOptimize(sim.trips().size());
-  }
-  state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_SimpleNetworkHighDemandHour)->Unit(benchmark::kMillisecond);
-
-void BM_MontgomeryHour(benchmark::State& state) {
-  const auto sc = sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/montgomery.toml");
+/// One simulated hour per iteration, a new seed each, counting vehicle-steps.
+void run_hours(benchmark::State& state, const sasim::sim::Scenario& sc) {
   std::int64_t vehicle_steps = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -46,6 +30,13 @@ void BM_MontgomeryHour(benchmark::State& state) {
     benchmark::DoNotOptimize(sim.trips().size());
   }
   state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
+}
+
+void BM_SimpleNetworkHighDemandHour(benchmark::State& state) { run_hours(state, high_demand()); }
+BENCHMARK(BM_SimpleNetworkHighDemandHour)->Unit(benchmark::kMillisecond);
+
+void BM_MontgomeryHour(benchmark::State& state) {
+  run_hours(state, sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/montgomery.toml"));
 }
 BENCHMARK(BM_MontgomeryHour)->Unit(benchmark::kMillisecond);
 
