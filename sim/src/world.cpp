@@ -591,8 +591,9 @@ struct Simulation::Impl {
     insertion(k);
     // 7. Outputs.
     if (opt.record_trajectories) record_trajectories(k);
-    std::stable_sort(events_step.begin(), events_step.end(),
-                     [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
+    // Events come mostly in time order already; stable_sort would allocate its buffer anyway.
+    const auto by_time = [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; };
+    if (!std::is_sorted(events_step.begin(), events_step.end(), by_time)) std::stable_sort(events_step.begin(), events_step.end(), by_time);
     events_all.insert(events_all.end(), events_step.begin(), events_step.end());
     ++step;
     if (hook) hook->after_step(*outer);
@@ -703,9 +704,12 @@ struct Simulation::Impl {
       if (leaving)
         std::erase_if(ln.vehicles, [&](int x) { return veh[static_cast<std::size_t>(x)].lane != static_cast<int>(l); });
     }
-    std::stable_sort(entries.begin(), entries.end(), [](const MoveEntry& a, const MoveEntry& b) {
+    const auto by_lane_front_first = [](const MoveEntry& a, const MoveEntry& b) {
       return a.lane != b.lane ? a.lane < b.lane : a.pos > b.pos;
-    });
+    };
+    // A sorted list needs no sort (which allocates a buffer every step).
+    if (!std::is_sorted(entries.begin(), entries.end(), by_lane_front_first))
+      std::stable_sort(entries.begin(), entries.end(), by_lane_front_first);
     for (const MoveEntry& en : entries) lanes[static_cast<std::size_t>(en.lane)].vehicles.push_back(en.slot);
     detect_leaves(k);
     update_partials();
@@ -808,6 +812,7 @@ struct Simulation::Impl {
   }
 
   void arrivals(std::int64_t k) {
+    bool any = false;
     for (RtLane& ln : lanes) {
       while (!ln.vehicles.empty()) {
         const int s = ln.vehicles.front();
@@ -823,9 +828,11 @@ struct Simulation::Impl {
         v.alive = false;
         ++count.arrived;
         free_slots.push_back(s);
+        any = true;
       }
     }
-    update_partials();
+    // Without an arrival the lanes are as move_all left them, partial occupants included.
+    if (any) update_partials();
   }
 
   TripRecord trip_record(const RtVeh& v, double arrival_s) const {
