@@ -218,10 +218,13 @@ double trajectory_fuel_mg(const Trajectory& t, double until_s, const SasParams& 
   if (len1_s > 0.0) {
     const int n = std::max(1, static_cast<int>(std::ceil(len1_s / p.fuel_quadrature_step_s)));
     const double h_s = len1_s / n;
-    for (int k = 0; k < n; ++k) {
-      const double v_mps = std::max(0.0, t.v0_mps + t.rate_mps2 * (k + 0.5) * h_s);
-      fuel_mg += model.fuel_mgps(v_mps, t.rate_mps2) * h_s;
-    }
+    const auto midpoint_mps = [&](int k) { return std::max(0.0, t.v0_mps + t.rate_mps2 * (k + 0.5) * h_s); };
+    // Most candidate brake plans decelerate harder than coasting all the way: every term is then
+    // HBEFA3's zero and the sum stays 0. The two ends decide for all: the computed midpoint speeds
+    // are monotone in k and the computed coasting deceleration does not rise with speed (IEEE
+    // rounding is monotone), so if both ends are cut off so is every midpoint between them.
+    if (!(model.cut_off(midpoint_mps(0), t.rate_mps2) && model.cut_off(midpoint_mps(n - 1), t.rate_mps2)))
+      for (int k = 0; k < n; ++k) fuel_mg += model.fuel_mgps(midpoint_mps(k), t.rate_mps2) * h_s;
   }
   // Cruise (or standstill): constant speed, constant rate, integrated exactly.
   const double len2_s = std::max(0.0, until_s - std::max(t.t_switch_s, t.t0_s));

@@ -48,8 +48,11 @@ class Hbefa3Model {
     return speed_mps / kSpeedDcelMin_mps * decel_at_min_;
   }
 
+  /// Whether HBEFA3 cuts every rate to zero: moving, and decelerating harder than coasting.
+  bool cut_off(double v, double a) const { return v > kZeroSpeedAccuracy_mps && a < coasting_decel_mps2(v); }
+
   double rate_mgps(Pollutant what, double v, double a) const {
-    if (v > kZeroSpeedAccuracy_mps && a < coasting_decel_mps2(v)) return 0.0;
+    if (cut_off(v, a)) return 0.0;
     const double* f = kCoeff[static_cast<int>(what)];
     double e = ((((f[0] + f[1] * a * v) + f[2] * a * a * v) + f[3] * v) + f[4] * v * v) + f[5] * v * v * v;
     e /= 3.6;
