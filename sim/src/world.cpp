@@ -475,8 +475,9 @@ struct Simulation::Impl {
     insertion(k);
     // 7. Outputs.
     if (opt.record_trajectories) record_trajectories(k);
-    std::stable_sort(events_step.begin(), events_step.end(),
-                     [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
+    // Events come mostly in time order already; stable_sort would allocate its buffer anyway.
+    const auto by_time = [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; };
+    if (!std::is_sorted(events_step.begin(), events_step.end(), by_time)) std::stable_sort(events_step.begin(), events_step.end(), by_time);
     events_all.insert(events_all.end(), events_step.begin(), events_step.end());
     ++step;
     if (hook) hook->after_step(*outer);
@@ -587,9 +588,12 @@ struct Simulation::Impl {
       if (leaving)
         std::erase_if(ln.vehicles, [&](int x) { return veh[static_cast<std::size_t>(x)].lane != static_cast<int>(l); });
     }
-    std::stable_sort(entries.begin(), entries.end(), [](const MoveEntry& a, const MoveEntry& b) {
+    const auto by_lane_front_first = [](const MoveEntry& a, const MoveEntry& b) {
       return a.lane != b.lane ? a.lane < b.lane : a.pos > b.pos;
-    });
+    };
+    // A sorted list needs no sort (which allocates a buffer every step).
+    if (!std::is_sorted(entries.begin(), entries.end(), by_lane_front_first))
+      std::stable_sort(entries.begin(), entries.end(), by_lane_front_first);
     for (const MoveEntry& en : entries) lanes[static_cast<std::size_t>(en.lane)].vehicles.push_back(en.slot);
     detect_leaves(k);
     update_partials();
@@ -672,11 +676,14 @@ struct Simulation::Impl {
     const double s = booked_speed;
     const double vmax = lane_max(v, v.lane);
     if (vmax > 0) v.time_loss_s += kDt * (1 - s / vmax);
-    const VehicleTypeSpec& ty = sc.vehicle_types[static_cast<std::size_t>(v.type)];
+    // Each type's fuel model, its body constants worked out once (the same bits as fuel_rate_mgps).
+    if (fuel_models.empty())
+      for (const VehicleTypeSpec& ty : sc.vehicle_types) fuel_models.emplace_back(0.0, ty.body);
     // The emission device sees the speed after the lane-end clamp, tripinfo's time loss the one
     // before it (both as in SUMO 1.15).
     if (v.fuel_at_link_entry.empty()) v.fuel_at_link_entry.push_back({});
-    const std::array<double, kFuelCutoffs> rate = fuel_rates_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt, 0.0, ty.body);
+    const std::array<double, kFuelCutoffs> rate =
+        fuel_models[static_cast<std::size_t>(v.type)].fuel_rates_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt);
     for (std::size_t r = 0; r < kFuelCutoffs; ++r) v.fuel_mg[r] += rate[r] * kDt;
     // Marks for fuel over parts of the route: the step's fuel counts up to where it ended.
     while (v.fuel_at_link_entry.size() <= static_cast<std::size_t>(v.ri)) v.fuel_at_link_entry.push_back(v.fuel_mg);
@@ -685,6 +692,7 @@ struct Simulation::Impl {
       v.crossing_fuel_due = false;
     }
   }
+  std::vector<Hbefa3Model> fuel_models;
 
   void update_partials() {
     for (RtLane& ln : lanes) ln.partial = -1;
@@ -702,6 +710,7 @@ struct Simulation::Impl {
   }
 
   void arrivals(std::int64_t k) {
+    bool any = false;
     for (RtLane& ln : lanes) {
       while (!ln.vehicles.empty()) {
         const int s = ln.vehicles.front();
@@ -717,9 +726,11 @@ struct Simulation::Impl {
         v.alive = false;
         ++count.arrived;
         free_slots.push_back(s);
+        any = true;
       }
     }
-    update_partials();
+    // Without an arrival the lanes are as move_all left them, partial occupants included.
+    if (any) update_partials();
   }
 
   TripRecord trip_record(const RtVeh& v, double arrival_s) const {
