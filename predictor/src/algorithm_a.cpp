@@ -127,7 +127,7 @@ void AlgorithmA::on_actuator(std::uint64_t vehicle, int approach, double time_s)
 void AlgorithmA::on_counter(const CounterEvent& event) {
   const ApproachSpec& a = approach_spec(event.approach);
   const double raw_travel_s =
-      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.accel_mps2, options_.overspeed);
+      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.max_accel_mps2, options_.overspeed);
   if (options_.calibrate_travel && raw_travel_s > 0) {
     // Every vehicle calibrates, whether or not it is predicted (it may be counted at red).
     std::erase_if(pending_, [&](const Pending& p) { return p.vehicle == event.vehicle || event.time_s - p.counter_time_s > 300.0; });

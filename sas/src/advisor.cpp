@@ -24,7 +24,7 @@ const char* to_string(Advice a) {
   return "?";
 }
 
-std::optional<GreenWindow> first_reachable_window(const VehicleView& v, std::span<const GreenWindow> greens) {
+std::optional<GreenWindow> first_reachable_window(const VehicleState& v, std::span<const GreenWindow> greens) {
   const double earliest_s = earliest_arrival_s(v);
   for (const GreenWindow& w : greens) {
     if (earliest_s <= w.end_s) return w;
@@ -44,7 +44,7 @@ void Advisor::report_driven_speed(double speed_mps) {
   constrained_ = speed_mps < free_speed_mps_ - params_.constrained_speed_tolerance_mps;
 }
 
-void Advisor::replan_(const VehicleView& now, bool pass, const std::optional<GreenWindow>& window) {
+void Advisor::replan_(const VehicleState& now, bool pass, const std::optional<GreenWindow>& window) {
   if (pass || !window) {
     plan_ = plan_free_flow(now, params_);
     window_.reset();
@@ -59,7 +59,7 @@ void Advisor::replan_(const VehicleView& now, bool pass, const std::optional<Gre
   ++replans_;
 }
 
-double Advisor::step(const VehicleView& now, Advice label, const std::vector<GreenWindow>& upcoming_greens,
+double Advisor::step(const VehicleState& now, Advice label, const std::vector<GreenWindow>& upcoming_greens,
                      double dt_s) {
   const double limit_mps = now.speed_limit_mps;
   const bool constrained_last_step = constrained_;
@@ -122,7 +122,7 @@ double Advisor::step(const VehicleView& now, Advice label, const std::vector<Gre
       cap_mps = speed_cap_mps(*plan_, now, dt_s);
     }
   }
-  free_speed_mps_ = std::min({cap_mps, now.speed_mps + now.accel_mps2 * dt_s, limit_mps});
+  free_speed_mps_ = std::min({cap_mps, now.speed_mps + now.max_accel_mps2 * dt_s, limit_mps});
   return cap_mps;
 }
 

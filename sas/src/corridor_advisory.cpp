@@ -218,12 +218,12 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     // back from the green it is queued for. Holding it would leave gaps at the actuator and end
     // the green early (beyond the paper, which leaves congestion out).
     if (st.in_green && !about_running_green) advice = Advice::pass;
-    VehicleView view;
+    VehicleState view;
     view.time_s = now_s;
     view.distance_to_stopline_m = v.distance_to_stopline_m;
     view.speed_mps = v.speed_mps;
     view.speed_limit_mps = v.speed_limit_mps;
-    view.accel_mps2 = v.accel_mps2;
+    view.max_accel_mps2 = v.max_accel_mps2;
     view.decel_mps2 = v.decel_mps2;
     // Only a WAIT about the running green rules that green out; a vehicle labelled in an
     // earlier cycle, or not at all, may use it.

@@ -33,14 +33,14 @@ double arrival_of(const Trajectory& t) {
 }
 
 // Free flow without its price: full acceleration (or braking, above the limit) to the limit.
-Trajectory free_flow_kinematics(const VehicleView& v) {
+Trajectory free_flow_kinematics(const VehicleState& v) {
   Trajectory t;
   t.shape = Shape::free_flow;
   t.t0_s = v.time_s;
   t.distance0_m = std::max(0.0, v.distance_to_stopline_m);
   t.v0_mps = v.speed_mps;
   t.v_cruise_mps = v.speed_limit_mps;
-  if (v.speed_mps < v.speed_limit_mps) t.rate_mps2 = v.accel_mps2;
+  if (v.speed_mps < v.speed_limit_mps) t.rate_mps2 = v.max_accel_mps2;
   if (v.speed_mps > v.speed_limit_mps) t.rate_mps2 = -v.decel_mps2;
   t.t_switch_s = t.rate_mps2 == 0.0 ? v.time_s : v.time_s + (t.v_cruise_mps - t.v0_mps) / t.rate_mps2;
   t.arrival_s = arrival_of(t);
@@ -49,7 +49,7 @@ Trajectory free_flow_kinematics(const VehicleView& v) {
 }
 
 // A plan from the vehicle's state: constant signed rate until the speed reaches v_cruise, then cruise.
-Trajectory make_plan(Shape shape, const VehicleView& v, double rate_mps2, double v_cruise_mps, double target_s,
+Trajectory make_plan(Shape shape, const VehicleState& v, double rate_mps2, double v_cruise_mps, double target_s,
                      const SasParams& p) {
   Trajectory t;
   t.shape = shape;
@@ -83,16 +83,16 @@ std::optional<double> solve_cruise_speed_mps(double v0_mps, double d_m, double t
   return faster ? v0_mps + u_mps : v0_mps - u_mps;
 }
 
-std::optional<Trajectory> accelerate_cruise_at(const VehicleView& v, double target_s, const SasParams& p) {
+std::optional<Trajectory> accelerate_cruise_at(const VehicleState& v, double target_s, const SasParams& p) {
   const double tau_s = target_s - v.time_s;
   const double d_m = v.distance_to_stopline_m;
   if (d_m < v.speed_mps * tau_s) return std::nullopt;
-  const auto vc = solve_cruise_speed_mps(v.speed_mps, d_m, tau_s, v.accel_mps2, true);
+  const auto vc = solve_cruise_speed_mps(v.speed_mps, d_m, tau_s, v.max_accel_mps2, true);
   if (!vc || *vc < p.min_cruise_speed_mps || *vc > v.speed_limit_mps * (1.0 + 1e-9)) return std::nullopt;
-  return make_plan(Shape::accelerate_cruise, v, v.accel_mps2, std::min(*vc, v.speed_limit_mps), target_s, p);
+  return make_plan(Shape::accelerate_cruise, v, v.max_accel_mps2, std::min(*vc, v.speed_limit_mps), target_s, p);
 }
 
-std::optional<Trajectory> slow_cruise_at(Shape shape, const VehicleView& v, double target_s, double rate_mps2,
+std::optional<Trajectory> slow_cruise_at(Shape shape, const VehicleState& v, double target_s, double rate_mps2,
                                          const SasParams& p) {
   const double tau_s = target_s - v.time_s;
   const double d_m = v.distance_to_stopline_m;
@@ -106,7 +106,7 @@ std::optional<Trajectory> slow_cruise_at(Shape shape, const VehicleView& v, doub
 // exceeds the coasting deceleration at v0 (from there HBEFA3 cuts fuel for the whole braking), so that
 // rate is tried explicitly beside a grid dense near the low end, and the best grid cell is refined by
 // golden section.
-std::optional<Trajectory> cheapest_brake_cruise_at(const VehicleView& v, double target_s, const SasParams& p) {
+std::optional<Trajectory> cheapest_brake_cruise_at(const VehicleState& v, double target_s, const SasParams& p) {
   const double tau_s = target_s - v.time_s;
   const double d_m = v.distance_to_stopline_m;
   if (tau_s <= 0.0 || d_m >= v.speed_mps * tau_s) return std::nullopt;
@@ -232,20 +232,20 @@ double trajectory_fuel_mg(const Trajectory& t, double until_s, const SasParams& 
   return fuel_mg;
 }
 
-double earliest_arrival_s(const VehicleView& v) { return free_flow_kinematics(v).arrival_s; }
+double earliest_arrival_s(const VehicleState& v) { return free_flow_kinematics(v).arrival_s; }
 
-Trajectory plan_free_flow(const VehicleView& v, const SasParams& p) {
+Trajectory plan_free_flow(const VehicleState& v, const SasParams& p) {
   Trajectory t = free_flow_kinematics(v);
   t.fuel_mg = std::isfinite(t.arrival_s) ? trajectory_fuel_mg(t, t.arrival_s, p) : kInf;
   return t;
 }
 
-std::optional<Trajectory> plan_brake_cruise_at(const VehicleView& v, double target_s, double brake_mps2,
+std::optional<Trajectory> plan_brake_cruise_at(const VehicleState& v, double target_s, double brake_mps2,
                                                const SasParams& p) {
   return slow_cruise_at(Shape::brake_cruise, v, target_s, brake_mps2, p);
 }
 
-std::vector<Trajectory> feasible_arrivals_at(const VehicleView& v, double target_s, const SasParams& p) {
+std::vector<Trajectory> feasible_arrivals_at(const VehicleState& v, double target_s, const SasParams& p) {
   std::vector<Trajectory> out;
   if (v.distance_to_stopline_m <= 0.0) return out;
   if (target_s < earliest_arrival_s(v)) return out;
@@ -255,7 +255,7 @@ std::vector<Trajectory> feasible_arrivals_at(const VehicleView& v, double target
   return out;
 }
 
-Trajectory plan_arrival_at(const VehicleView& v, double target_s, const SasParams& p) {
+Trajectory plan_arrival_at(const VehicleState& v, double target_s, const SasParams& p) {
   // Within rounding of the earliest arrival the cruise speed is the limit: that is free flow.
   const double earliest_s = earliest_arrival_s(v);
   if (v.distance_to_stopline_m <= 0.0 || target_s <= earliest_s + 1e-9) return plan_free_flow(v, p);
@@ -287,7 +287,7 @@ Trajectory plan_arrival_at(const VehicleView& v, double target_s, const SasParam
   return make_plan(Shape::brake_cruise, v, -v.decel_mps2, v_line_mps, target_s, p);
 }
 
-double speed_cap_mps(const Trajectory& t, const VehicleView& now, double dt_s) {
+double speed_cap_mps(const Trajectory& t, const VehicleState& now, double dt_s) {
   const double limit_mps = now.speed_limit_mps;
   if (t.shape == Shape::free_flow || !(dt_s > 0.0)) return limit_mps;
   // The host moves x += v_new*dt, so the speed that lands on the planned position at t+dt is the

@@ -83,10 +83,10 @@ double free_speed_mps(double decel_mps2, double dist_m, double target_speed_mps,
 
 double dawdle_mps(const KraussParams& p, double speed_mps, double uniform01, double dt_s) {
   // A starting vehicle loses at most a share of its own speed, so dawdling never keeps it standing.
-  if (speed_mps < p.accel_mps2) {
+  if (speed_mps < p.max_accel_mps2) {
     speed_mps -= (p.sigma * speed_mps * uniform01) * dt_s;
   } else {
-    speed_mps -= (p.sigma * p.accel_mps2 * uniform01) * dt_s;
+    speed_mps -= (p.sigma * p.max_accel_mps2 * uniform01) * dt_s;
   }
   return std::max(0.0, speed_mps);
 }

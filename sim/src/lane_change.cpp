@@ -552,7 +552,7 @@ double anticipate_follow_speed_mps(const LcVehicle& ego, const LcNeighbour& lead
   double future;
   if (accelerating_leader) {
     // with accelerating leaders compare the speeds reachable within 1 s
-    const double max_speed_1s = ego.speed_mps + ego.cf.accel_mps2 - ego.cf.accel_mps2 * dt_s;
+    const double max_speed_1s = ego.speed_mps + ego.cf.max_accel_mps2 - ego.cf.max_accel_mps2 * dt_s;
     future = leader.present ? lc_follow_speed_mps(ego.cf, max_speed_1s, leader.gap_m, leader.v.speed_mps,
                                                   leader.v.cf.decel_mps2, dt_s)
                             : lc_follow_speed_mps(ego.cf, max_speed_1s, dist_m, 0, 0, dt_s);

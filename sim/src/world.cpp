@@ -755,7 +755,7 @@ struct Simulation::Impl {
     t.fuel_by_rule_mg = v.fuel_mg;
     t.fuel_at_link_entry_mg = v.fuel_at_link_entry;
     t.speed_factor = v.speed_factor;
-    t.accel_mps2 = v.kp.accel_mps2;
+    t.max_accel_mps2 = v.kp.max_accel_mps2;
     t.crossings = v.crossings;
     return t;
   }
@@ -812,7 +812,7 @@ struct Simulation::Impl {
                                          ty.speed_factor_max, [&] { return ks.uniform(); });
     }
     const VehicleTraits traits = draw_vehicle_traits(opt, ty, v.key);
-    v.kp.accel_mps2 = traits.max_accel_mps2;
+    v.kp.max_accel_mps2 = traits.max_accel_mps2;
     v.equipped = traits.equipped;
     if (flow >= 0) {
       draw_route(v, sc.flows[static_cast<std::size_t>(flow)]);
@@ -1026,7 +1026,7 @@ std::vector<VehicleView> Simulation::vehicles() const {
       w.pos_m = v.pos_m;
       w.speed_mps = v.speed_mps;
       w.lane_max_mps = impl_->lane_max(v, v.lane);
-      w.accel_mps2 = v.kp.accel_mps2;
+      w.max_accel_mps2 = v.kp.max_accel_mps2;
       w.decel_mps2 = v.kp.decel_mps2;
       w.equipped = v.equipped;
       w.route_index = v.ri;

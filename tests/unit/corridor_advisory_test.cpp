@@ -31,7 +31,7 @@ ApproachingVehicle at(std::uint64_t key, double dist, double speed) {
   v.distance_to_stopline_m = dist;
   v.speed_mps = speed;
   v.speed_limit_mps = 13.89;
-  v.accel_mps2 = 2.5;
+  v.max_accel_mps2 = 2.5;
   v.decel_mps2 = 4.5;
   return v;
 }

@@ -11,7 +11,7 @@ namespace {
 // The vType of the SUMO reference cases: default passenger car without dawdling.
 KraussParams sumo_default() {
   KraussParams p;
-  p.accel_mps2 = 2.6;
+  p.max_accel_mps2 = 2.6;
   p.decel_mps2 = 4.5;
   p.emergency_decel_mps2 = 9.0;
   p.apparent_decel_mps2 = 4.5;
@@ -109,7 +109,7 @@ TEST(Krauss, FollowSpeedAtAGenerousGapNeverBrakesHarderThanDecel) {
       const double gap = brake_gap_m(v, p.decel_mps2, p.tau_s, kDt) + v * kDt + 1.0;
       const double f = follow_speed_mps(p, v, gap, u, p.apparent_decel_mps2, kDt);
       ASSERT_GE(f, std::max(0.0, v - p.decel_mps2 * kDt) - 1e-9) << "v=" << v << " u=" << u << " gap=" << gap;
-      ASSERT_LE(f, v + p.accel_mps2 * kDt + 1e-12) << "v=" << v << " u=" << u;
+      ASSERT_LE(f, v + p.max_accel_mps2 * kDt + 1e-12) << "v=" << v << " u=" << u;
       ++checked;
     }
   }
@@ -167,7 +167,7 @@ TEST(Krauss, DawdleNeverNegativeNeverAboveInput) {
       ASSERT_GE(d, 0.0) << "v=" << v << " r=" << r;
       ASSERT_LE(d, v) << "v=" << v << " r=" << r;
       // At most sigma * accel lost per step (sigma * v when slower than accel).
-      ASSERT_GE(d, v - p.sigma * std::min(v, p.accel_mps2) - 1e-12);
+      ASSERT_GE(d, v - p.sigma * std::min(v, p.max_accel_mps2) - 1e-12);
     }
     EXPECT_EQ(dawdle_mps(p, v, 0.0, kDt), v);
   }
@@ -190,7 +190,7 @@ TEST(Krauss, FinalizeSpeedStaysWithinEmergencyBrakingAndAcceleration) {
       for (double r : {0.0, 0.3, 0.999}) {
         const double f = finalize_speed_mps(p, v, safe, 13.89, r, kDt);
         ASSERT_GE(f, std::max(v - p.emergency_decel_mps2 * kDt, 0.0) - 1e-12) << "v=" << v << " safe=" << safe;
-        ASSERT_LE(f, v + p.accel_mps2 * kDt + 1e-12) << "v=" << v << " safe=" << safe;
+        ASSERT_LE(f, v + p.max_accel_mps2 * kDt + 1e-12) << "v=" << v << " safe=" << safe;
         // Never above the lane limit from below it, nor above the safe speed unless braking to
         // it would exceed the comfortable rate.
         if (v <= 13.89) {

@@ -126,7 +126,7 @@ TEST(VehicleTraits, AreTheDrawsTheNativeSimulatorMade) {
   for (const sim::TripRecord& t : world.trips()) {
     const sim::VehicleTraits d = sim::draw_vehicle_traits(ro, sim::vehicle_type(sc, t.key), t.key);
     EXPECT_EQ(d.equipped, t.equipped) << t.id;
-    EXPECT_EQ(d.max_accel_mps2, t.accel_mps2) << t.id;
+    EXPECT_EQ(d.max_accel_mps2, t.max_accel_mps2) << t.id;
     EXPECT_EQ(sim::vehicle_key(sc, t.id), t.key) << t.id;
     equipped += t.equipped;
   }

@@ -12,13 +12,13 @@ namespace {
 constexpr double kLimit_mps = 13.89;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-VehicleView view(double t_s, double d_m, double v_mps) {
-  VehicleView v;
+VehicleState view(double t_s, double d_m, double v_mps) {
+  VehicleState v;
   v.time_s = t_s;
   v.distance_to_stopline_m = d_m;
   v.speed_mps = v_mps;
   v.speed_limit_mps = kLimit_mps;
-  v.accel_mps2 = 2.5;
+  v.max_accel_mps2 = 2.5;
   v.decel_mps2 = 4.5;
   return v;
 }
@@ -36,12 +36,12 @@ struct Scenario {
   std::function<double(double)> leader_speed_mps = [](double) { return kInf; };  // car-following bound
 };
 
-Approach drive(Advisor& adv, VehicleView v, const Scenario& s, double until_s) {
+Approach drive(Advisor& adv, VehicleState v, const Scenario& s, double until_s) {
   Approach out;
   while (v.time_s < until_s) {
     const double cap_mps = adv.step(v, s.label(v.time_s), s.greens(v.time_s), 1.0);
     out.caps_mps.push_back(cap_mps);
-    double v_new = std::min({cap_mps, v.speed_mps + v.accel_mps2, v.speed_limit_mps, s.leader_speed_mps(v.time_s)});
+    double v_new = std::min({cap_mps, v.speed_mps + v.max_accel_mps2, v.speed_limit_mps, s.leader_speed_mps(v.time_s)});
     v_new = std::max(v_new, v.speed_mps - v.decel_mps2);
     adv.report_driven_speed(v_new);
     out.replans_by_step.push_back(adv.replans());
@@ -159,7 +159,7 @@ TEST(SasAdvisor, SmallDisturbanceWithinToleranceDoesNotReplan) {
 
 TEST(SasAdvisor, UnreachableStartPassesInsideWindow) {
   Advisor adv;
-  const VehicleView v = view(0.0, 300.0, kLimit_mps);  // earliest arrival about 21.6 s
+  const VehicleState v = view(0.0, 300.0, kLimit_mps);  // earliest arrival about 21.6 s
   const double cap_mps = adv.step(v, Advice::wait, {{10.0, 40.0}, {100.0, 130.0}}, 1.0);
   ASSERT_NE(adv.plan(), nullptr);
   EXPECT_EQ(adv.plan()->shape, Shape::free_flow);
@@ -168,7 +168,7 @@ TEST(SasAdvisor, UnreachableStartPassesInsideWindow) {
 
 TEST(SasAdvisor, MissedWindowTargetsNextGreen) {
   Advisor adv;
-  const VehicleView v = view(0.0, 300.0, kLimit_mps);
+  const VehicleState v = view(0.0, 300.0, kLimit_mps);
   adv.step(v, Advice::wait, {{5.0, 15.0}, {100.0, 130.0}}, 1.0);
   ASSERT_NE(adv.plan(), nullptr);
   EXPECT_NE(adv.plan()->shape, Shape::free_flow);

@@ -13,13 +13,13 @@ namespace {
 constexpr double kLimit_mps = 13.89;
 constexpr double kT0_s = 1000.0;
 
-VehicleView view(double d_m, double v_mps, double accel_mps2 = 2.5) {
-  VehicleView v;
+VehicleState view(double d_m, double v_mps, double accel_mps2 = 2.5) {
+  VehicleState v;
   v.time_s = kT0_s;
   v.distance_to_stopline_m = d_m;
   v.speed_mps = v_mps;
   v.speed_limit_mps = kLimit_mps;
-  v.accel_mps2 = accel_mps2;
+  v.max_accel_mps2 = accel_mps2;
   v.decel_mps2 = 4.5;
   return v;
 }
@@ -32,11 +32,11 @@ struct HostRun {
   double final_distance_m = 0.0;        // distance to the line when the run ended
 };
 
-HostRun drive(const Trajectory& plan, VehicleView v, double until_s, double dt_s = 1.0) {
+HostRun drive(const Trajectory& plan, VehicleState v, double until_s, double dt_s = 1.0) {
   HostRun run;
   while (v.time_s < until_s) {
     const double cap_mps = speed_cap_mps(plan, v, dt_s);
-    double v_new = std::min({cap_mps, v.speed_mps + v.accel_mps2 * dt_s, v.speed_limit_mps});
+    double v_new = std::min({cap_mps, v.speed_mps + v.max_accel_mps2 * dt_s, v.speed_limit_mps});
     run.worst_brake_excess_mps = std::max(run.worst_brake_excess_mps, (v.speed_mps - v.decel_mps2 * dt_s) - v_new);
     v_new = std::max(v_new, v.speed_mps - v.decel_mps2 * dt_s);
     run.max_speed_mps = std::max(run.max_speed_mps, v_new);
@@ -56,9 +56,9 @@ HostRun drive(const Trajectory& plan, VehicleView v, double until_s, double dt_s
 
 // Arrival of "reach the slowest allowed cruise as fast as possible, then hold it": the latest a
 // cruise shape can arrive, derived independently of the planner.
-double slowest_cruise_arrival_s(const VehicleView& v, const SasParams& p) {
+double slowest_cruise_arrival_s(const VehicleState& v, const SasParams& p) {
   const double vl_mps = p.min_cruise_speed_mps;
-  const double rate_mps2 = v.speed_mps > vl_mps ? v.decel_mps2 : v.accel_mps2;
+  const double rate_mps2 = v.speed_mps > vl_mps ? v.decel_mps2 : v.max_accel_mps2;
   const double t1_s = std::abs(v.speed_mps - vl_mps) / rate_mps2;
   const double d1_m = 0.5 * (v.speed_mps + vl_mps) * t1_s;
   if (d1_m >= v.distance_to_stopline_m) return -std::numeric_limits<double>::infinity();
@@ -94,7 +94,7 @@ TEST(SasTrajectory, TrackedCapReachesLineAtTargetWithinLimits) {
   for (double a_mps2 : {2.0, 2.5, 3.5}) {
     for (double d_m : kDistances_m) {
       for (double v_mps : kSpeeds_mps) {
-        const VehicleView v = view(d_m, v_mps, a_mps2);
+        const VehicleState v = view(d_m, v_mps, a_mps2);
         const double earliest_s = plan_free_flow(v).arrival_s;
         for (double extra_s : kExtras_s) {
           const double target_s = earliest_s + extra_s;
@@ -118,7 +118,7 @@ TEST(SasTrajectory, TrackedCapReachesLineAtTargetWithinLimits) {
 }
 
 TEST(SasTrajectory, AccelerateCruiseFromLowSpeed) {
-  const VehicleView v = view(300.0, 2.0);
+  const VehicleState v = view(300.0, 2.0);
   const double target_s = plan_free_flow(v).arrival_s + 10.0;
   const Trajectory t = plan_arrival_at(v, target_s);
   ASSERT_EQ(t.shape, Shape::accelerate_cruise);
@@ -136,7 +136,7 @@ TEST(SasTrajectory, GlideChosenWheneverFeasibleBrakeOnlyWhenNeeded) {
   int brakes = 0;
   for (double d_m : kDistances_m) {
     for (double v_mps : kSpeeds_mps) {
-      const VehicleView v = view(d_m, v_mps);
+      const VehicleState v = view(d_m, v_mps);
       for (double extra_s : kExtras_s) {
         const double target_s = plan_free_flow(v).arrival_s + extra_s;
         const std::vector<Trajectory> options = feasible_arrivals_at(v, target_s, p);
@@ -172,7 +172,7 @@ TEST(SasTrajectory, Hbefa3PricesMildBrakingBelowEngineOffGlide) {
   // The glide at 0.15 m/s^2 is milder than HBEFA3's coasting deceleration (about 0.29 m/s^2 at 50 km/h),
   // so the model still burns fuel while gliding; braking just past the coasting deceleration burns none.
   // Hence the fuel model does not by itself prefer the glide, and paper_order is a named reading.
-  const VehicleView v = view(300.0, kLimit_mps);
+  const VehicleState v = view(300.0, kLimit_mps);
   const double target_s = plan_free_flow(v).arrival_s + 3.0;
   SasParams p;
   p.shape_choice = ShapeChoice::least_fuel;
@@ -194,7 +194,7 @@ TEST(SasTrajectory, ChosenShapeCostsNoMoreThanAnyFeasibleShape) {
     p.shape_choice = choice;
     for (double d_m : kDistances_m) {
       for (double v_mps : kSpeeds_mps) {
-        const VehicleView v = view(d_m, v_mps);
+        const VehicleState v = view(d_m, v_mps);
         for (double extra_s : kExtras_s) {
           const double target_s = plan_free_flow(v).arrival_s + extra_s;
           const Trajectory chosen = plan_arrival_at(v, target_s, p);
@@ -221,7 +221,7 @@ TEST(SasTrajectory, ChosenShapeCostsNoMoreThanAnyFeasibleShape) {
 }
 
 TEST(SasTrajectory, FuelIntegralMatchesFineQuadrature) {
-  const VehicleView v = view(400.0, 4.0);
+  const VehicleState v = view(400.0, 4.0);
   const Trajectory t = plan_arrival_at(v, plan_free_flow(v).arrival_s + 3.0);
   ASSERT_EQ(t.shape, Shape::accelerate_cruise);
   double fine_mg = 0.0;
@@ -234,7 +234,7 @@ TEST(SasTrajectory, FuelIntegralMatchesFineQuadrature) {
 }
 
 TEST(SasTrajectory, BrakeToStopStandsAtLineUntilTarget) {
-  const VehicleView v = view(100.0, kLimit_mps);
+  const VehicleState v = view(100.0, kLimit_mps);
   const double target_s = kT0_s + 200.0;
   const SasParams p;
   const Trajectory t = plan_arrival_at(v, target_s, p);
@@ -253,7 +253,7 @@ TEST(SasTrajectory, BrakeToStopStandsAtLineUntilTarget) {
 }
 
 TEST(SasTrajectory, TooCloseToStopBrakesHardestAndArrivesAsLateAsPossible) {
-  const VehicleView v = view(12.0, kLimit_mps);  // stopping would need 8 m/s^2
+  const VehicleState v = view(12.0, kLimit_mps);  // stopping would need 8 m/s^2
   const Trajectory t = plan_arrival_at(v, kT0_s + 60.0);
   EXPECT_EQ(t.shape, Shape::brake_cruise);
   EXPECT_DOUBLE_EQ(t.rate_mps2, -4.5);
@@ -264,7 +264,7 @@ TEST(SasTrajectory, TooCloseToStopBrakesHardestAndArrivesAsLateAsPossible) {
 TEST(SasTrajectory, TargetsJustAfterEarliestArrivalStayNearFreeFlow) {
   for (double d_m : {20.0, 100.0, 400.0}) {
     for (double v_mps : {0.0, 7.0, kLimit_mps}) {
-      const VehicleView v = view(d_m, v_mps);
+      const VehicleState v = view(d_m, v_mps);
       const double earliest_s = earliest_arrival_s(v);
       EXPECT_DOUBLE_EQ(earliest_s, plan_free_flow(v).arrival_s);
       for (double extra_s : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) {
@@ -280,7 +280,7 @@ TEST(SasTrajectory, TargetsJustAfterEarliestArrivalStayNearFreeFlow) {
 }
 
 TEST(SasTrajectory, TargetBeforeEarliestArrivalGivesFreeFlow) {
-  const VehicleView v = view(300.0, 8.0);
+  const VehicleState v = view(300.0, 8.0);
   const Trajectory t = plan_arrival_at(v, kT0_s + 1.0);
   EXPECT_EQ(t.shape, Shape::free_flow);
   EXPECT_DOUBLE_EQ(t.arrival_s, plan_free_flow(v).arrival_s);
@@ -288,12 +288,12 @@ TEST(SasTrajectory, TargetBeforeEarliestArrivalGivesFreeFlow) {
 }
 
 TEST(SasTrajectory, CapStaysWithinZeroAndLimit) {
-  const VehicleView v = view(300.0, 10.0);
+  const VehicleState v = view(300.0, 10.0);
   const Trajectory t = plan_arrival_at(v, plan_free_flow(v).arrival_s + 20.0);
-  VehicleView ahead = v;
+  VehicleState ahead = v;
   ahead.distance_to_stopline_m = 200.0;  // far ahead of the plan: the cap cannot go negative
   EXPECT_EQ(speed_cap_mps(t, ahead, 1.0), 0.0);
-  VehicleView behind = v;
+  VehicleState behind = v;
   behind.time_s += 20.0;  // far behind the plan: the cap cannot exceed the limit
   EXPECT_EQ(speed_cap_mps(t, behind, 1.0), kLimit_mps);
 }

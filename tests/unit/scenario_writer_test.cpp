@@ -88,7 +88,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.id, y.id);
     EXPECT_EQ(x.accel.min_mps2, y.accel.min_mps2);
     EXPECT_EQ(x.accel.max_mps2, y.accel.max_mps2);
-    EXPECT_EQ(x.krauss.accel_mps2, y.krauss.accel_mps2);
+    EXPECT_EQ(x.krauss.max_accel_mps2, y.krauss.max_accel_mps2);
     EXPECT_EQ(x.krauss.decel_mps2, y.krauss.decel_mps2);
     EXPECT_EQ(x.krauss.emergency_decel_mps2, y.krauss.emergency_decel_mps2);
     EXPECT_EQ(x.krauss.apparent_decel_mps2, y.krauss.apparent_decel_mps2);
@@ -241,7 +241,7 @@ Scenario awkward() {
   VehicleTypeSpec t0;
   t0.id = "car";
   t0.accel = {2.0, 3.5};
-  t0.krauss.accel_mps2 = 2.0;
+  t0.krauss.max_accel_mps2 = 2.0;
   t0.krauss.sigma = 0.33;
   t0.speed_factor_dev = 0;
   VehicleTypeSpec t1;

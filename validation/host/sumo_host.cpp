@@ -314,7 +314,7 @@ class SteppedSumoRun {
       }
       ev.speed_mps = v.speed_mps;
       ev.limit_mps = libsumo::Vehicle::getAllowedSpeed(v.id);
-      ev.accel_mps2 = v.traits.max_accel_mps2;
+      ev.max_accel_mps2 = v.traits.max_accel_mps2;
       ev.decel_mps2 = v.decel_mps2;
       handles_.push_back(v.id);
       equipped_.push_back(ev);
@@ -357,7 +357,7 @@ class SteppedSumoRun {
     v.decel_mps2 = ty.krauss.decel_mps2;
     // Inserted at the end of this step, the vehicle first moves in the next one: an
     // acceleration set now governs its whole trip, as sasim's drawn value does.
-    if (v.traits.max_accel_mps2 != ty.krauss.accel_mps2) libsumo::Vehicle::setAccel(id, v.traits.max_accel_mps2);
+    if (v.traits.max_accel_mps2 != ty.krauss.max_accel_mps2) libsumo::Vehicle::setAccel(id, v.traits.max_accel_mps2);
     v.route = libsumo::Vehicle::getRoute(id);
     v.route_index = libsumo::Vehicle::getRouteIndex(id);
     v.lane_index = libsumo::Vehicle::getLaneIndex(id);
@@ -368,7 +368,7 @@ class SteppedSumoRun {
     t.key = *key;
     t.type = type;
     t.equipped = v.traits.equipped;
-    t.accel_mps2 = v.traits.max_accel_mps2;
+    t.max_accel_mps2 = v.traits.max_accel_mps2;
     v.trip = trips_.size();
     trips_.push_back(std::move(t));
     if (v.traits.equipped) equipped_live_[*key] = id;

@@ -124,7 +124,7 @@ TEST(SumoHost, DrawsEquipmentAndAccelerationAsTheNativeSimulator) {
     ASSERT_EQ(sim::vehicle_key(sc, t.id), t.key) << t.id;
     const sim::VehicleTraits d = sim::draw_vehicle_traits(ro, sc.vehicle_types.front(), t.key);
     EXPECT_EQ(d.equipped, t.equipped) << t.id;
-    EXPECT_EQ(d.max_accel_mps2, t.accel_mps2) << t.id;
+    EXPECT_EQ(d.max_accel_mps2, t.max_accel_mps2) << t.id;
     equipped += t.equipped;
   }
   EXPECT_GT(equipped, 0u);

@@ -74,7 +74,7 @@ struct CounterEvent {
   int approach = 0;           ///< key of the approach whose counter was crossed
   double time_s = 0;          ///< absolute simulation time of the crossing (fractional)
   double speed_mps = 0;       ///< speed measured at the counter
-  double accel_mps2 = 2.5;    ///< a_max assumed for this vehicle (its true value, or 2.75 when unknown)
+  double max_accel_mps2 = 2.5;  ///< a_max assumed for this vehicle (its true value, or 2.75 when unknown)
 };
 
 /// One label as issued, kept so accuracy can be judged after the run.

@@ -28,7 +28,7 @@ enum class Advice : std::uint8_t {
 const char* to_string(Advice a);
 
 /// First window, in the given order, whose end the vehicle can reach at full performance.
-std::optional<GreenWindow> first_reachable_window(const VehicleView& v, std::span<const GreenWindow> greens);
+std::optional<GreenWindow> first_reachable_window(const VehicleState& v, std::span<const GreenWindow> greens);
 
 /// Per-vehicle advisory state: holds one plan and replans only when the label or the green window
 /// changes, or when a leader forced the vehicle off the plan and has released it.
@@ -38,7 +38,7 @@ class Advisor {
   explicit Advisor(SasParams p = {});
 
   /// Speed cap for [now, now+dt] over car following (+inf: none); greens in time order, the current one included.
-  double step(const VehicleView& now, Advice label, const std::vector<GreenWindow>& upcoming_greens, double dt_s);
+  double step(const VehicleState& now, Advice label, const std::vector<GreenWindow>& upcoming_greens, double dt_s);
 
   /// The speed the host actually drove in the step just advised, after car following.
   void report_driven_speed(double speed_mps);
@@ -53,7 +53,7 @@ class Advisor {
   bool constrained() const;
 
  private:
-  void replan_(const VehicleView& now, bool pass, const std::optional<GreenWindow>& window);
+  void replan_(const VehicleState& now, bool pass, const std::optional<GreenWindow>& window);
 
   SasParams params_;
   std::optional<Trajectory> plan_;

@@ -66,7 +66,7 @@ struct ApproachingVehicle {
   double distance_to_stopline_m = 0.0;
   double speed_mps = 0.0;
   double speed_limit_mps = 13.89;  ///< the limit the vehicle drives to (lane limit times its speed factor)
-  double accel_mps2 = 2.5;
+  double max_accel_mps2 = 2.5;
   double decel_mps2 = 4.5;
 };
 

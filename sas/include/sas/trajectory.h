@@ -43,12 +43,12 @@ struct SasParams {
 };
 
 /// What the vehicle knows of itself, independent of the host simulator.
-struct VehicleView {
+struct VehicleState {
   double time_s = 0.0;                  ///< absolute simulation time of this observation
   double distance_to_stopline_m = 0.0;  ///< distance still to drive to the stop line
   double speed_mps = 0.0;               ///< current speed
   double speed_limit_mps = 13.89;       ///< the highest speed the vehicle may drive (lane limit times speed factor)
-  double accel_mps2 = 2.5;              ///< a_max, the acceleration of the accelerate shape
+  double max_accel_mps2 = 2.5;          ///< a_max, the acceleration of the accelerate shape
   double decel_mps2 = 4.5;              ///< the hardest comfortable braking
 };
 
@@ -84,19 +84,19 @@ struct Trajectory {
 };
 
 /// Absolute time of the earliest possible stop-line arrival (the free-flow arrival), without pricing fuel.
-double earliest_arrival_s(const VehicleView& v);
+double earliest_arrival_s(const VehicleState& v);
 
 /// Earliest arrival: accelerate at a_max to the speed limit, then cruise.
-Trajectory plan_free_flow(const VehicleView& v, const SasParams& p = {});
+Trajectory plan_free_flow(const VehicleState& v, const SasParams& p = {});
 
 /// Cheapest shape reaching the stop line no earlier than target_s, as close to it as the vehicle can.
-Trajectory plan_arrival_at(const VehicleView& v, double target_s, const SasParams& p = {});
+Trajectory plan_arrival_at(const VehicleState& v, double target_s, const SasParams& p = {});
 
 /// Every shape that meets target_s, each with its best parameters; empty when none does (for comparisons).
-std::vector<Trajectory> feasible_arrivals_at(const VehicleView& v, double target_s, const SasParams& p = {});
+std::vector<Trajectory> feasible_arrivals_at(const VehicleState& v, double target_s, const SasParams& p = {});
 
 /// The brake_cruise plan with braking rate brake_mps2 meeting target_s, if its cruise speed is allowed.
-std::optional<Trajectory> plan_brake_cruise_at(const VehicleView& v, double target_s, double brake_mps2,
+std::optional<Trajectory> plan_brake_cruise_at(const VehicleState& v, double target_s, double brake_mps2,
                                                const SasParams& p = {});
 
 /// Fuel of a plan from t0 to until_s (unit: mg), standing time priced at the idle rate.
@@ -104,7 +104,7 @@ double trajectory_fuel_mg(const Trajectory& t, double until_s, const SasParams& 
 
 /// Speed for the step [t, t+dt] that, under x += v_new*dt, puts the vehicle back on the planned
 /// position at t+dt, clamped to [0, speed limit]; the speed limit for free_flow.
-double speed_cap_mps(const Trajectory& t, const VehicleView& now, double dt_s);
+double speed_cap_mps(const Trajectory& t, const VehicleState& now, double dt_s);
 
 /// +inf, the "no cap" value.
 inline constexpr double kNoCap_mps = std::numeric_limits<double>::infinity();

@@ -86,7 +86,7 @@ std::vector<sas::SpeedCommand> AdvisoryDriver::advise(double now_s, std::span<co
     av.distance_to_stopline_m = v.distance_m;
     av.speed_mps = v.speed_mps;
     av.speed_limit_mps = v.limit_mps;
-    av.accel_mps2 = v.accel_mps2;
+    av.max_accel_mps2 = v.max_accel_mps2;
     av.decel_mps2 = v.decel_mps2;
     approaching_.push_back(av);
   }

@@ -224,7 +224,7 @@ class NativeHook final : public sim::StepHook {
     for (const sim::VehicleView& v : sim.vehicles()) {
       if (!v.equipped) continue;
       const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
-      equipped_.push_back({v.key, v.slot, sig, dist, v.speed_mps, v.lane_max_mps, v.accel_mps2, v.decel_mps2});
+      equipped_.push_back({v.key, v.slot, sig, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
     }
     for (const sas::SpeedCommand& cmd : driver_.advise(now, equipped_)) sim.command_speed(cmd.handle, cmd.speed_mps);
   }
@@ -235,7 +235,7 @@ class NativeHook final : public sim::StepHook {
     // map here allocated a node per vehicle whenever a counter fired).
     traits_.clear();
     if (driver_.needs_traits(events)) {
-      for (const sim::VehicleView& v : sim.vehicles()) traits_.push_back({v.key, {{v.equipped, v.accel_mps2}, v.fuel_mg}});
+      for (const sim::VehicleView& v : sim.vehicles()) traits_.push_back({v.key, {{v.equipped, v.max_accel_mps2}, v.fuel_mg}});
       std::sort(traits_.begin(), traits_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     }
     driver_.on_events(events, [&](std::uint64_t key) -> std::optional<CountedVehicle> {

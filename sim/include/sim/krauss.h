@@ -7,7 +7,7 @@ namespace sasim::sim {
 
 /// Car-following parameters of one vehicle (SUMO's defaults for a passenger car).
 struct KraussParams {
-  double accel_mps2 = 2.6;            ///< maximum acceleration
+  double max_accel_mps2 = 2.6;        ///< maximum acceleration (SUMO vType accel)
   double decel_mps2 = 4.5;            ///< comfortable (maximum planned) deceleration
   double emergency_decel_mps2 = 9.0;  ///< the hardest braking physically possible
   double apparent_decel_mps2 = 4.5;   ///< deceleration followers assume this vehicle can do
@@ -41,7 +41,7 @@ double max_safe_follow_speed_mps(const KraussParams& p, double gap_m, double ego
 
 /// Highest speed reachable in one step (acceleration and top-speed bound).
 inline double max_next_speed_mps(const KraussParams& p, double speed_mps, double dt_s) {
-  const double v = speed_mps + p.accel_mps2 * dt_s;
+  const double v = speed_mps + p.max_accel_mps2 * dt_s;
   return v < p.max_speed_mps ? v : p.max_speed_mps;
 }
 

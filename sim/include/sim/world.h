@@ -54,7 +54,7 @@ struct TripRecord {
   /// Per route index: fuel burnt up to the end of the step the front entered that link (0 for the first).
   std::vector<FuelSoFar> fuel_at_link_entry_mg;
   double speed_factor = 1.0;
-  double accel_mps2 = 0.0;
+  double max_accel_mps2 = 0.0;  ///< the vehicle's maximum acceleration
   std::vector<SignalCrossing> crossings;
 };
 
@@ -78,7 +78,7 @@ struct VehicleView {
   double pos_m = 0.0;      ///< front position on its lane
   double speed_mps = 0.0;
   double lane_max_mps = 0.0;  ///< lane limit times speed factor, capped by the type's top speed
-  double accel_mps2 = 0.0;    ///< the vehicle's maximum acceleration
+  double max_accel_mps2 = 0.0;  ///< the vehicle's maximum acceleration
   double decel_mps2 = 0.0;
   bool equipped = false;
   int route_index = 0;     ///< index of the current link in the route

@@ -126,7 +126,7 @@ void write_trips(std::ostream& os, const std::vector<TripRecord>& trips) {
        << fixed(t.depart_delay_s, 3) << ',' << fixed(t.arrival_s, 2) << ',' << fixed(t.travel_time_s, 2) << ','
        << fixed(t.route_length_m, 2) << ',' << fixed(t.waiting_time_s, 2) << ',' << t.waiting_count << ','
        << fixed(t.time_loss_s, 4) << ',' << fixed(t.fuel_mg, 4) << ',' << fixed(t.speed_factor, 4) << ','
-       << fixed(t.accel_mps2, 4) << '\n';
+       << fixed(t.max_accel_mps2, 4) << '\n';
   }
 }
 

@@ -313,10 +313,10 @@ Scenario parse(const toml::table& root, const std::string& file) {
         v.accel = {*a->get(0)->value<double>(), *a->get(1)->value<double>()};
       }
     } else {
-      const double a0 = r.num(t, p, "accel_mps2", v.krauss.accel_mps2);
+      const double a0 = r.num(t, p, "accel_mps2", v.krauss.max_accel_mps2);
       v.accel = {a0, a0};
     }
-    v.krauss.accel_mps2 = v.accel.min_mps2;
+    v.krauss.max_accel_mps2 = v.accel.min_mps2;
     v.krauss.decel_mps2 = r.num(t, p, "decel_mps2", v.krauss.decel_mps2);
     v.krauss.emergency_decel_mps2 = r.num(t, p, "emergency_decel_mps2", v.krauss.emergency_decel_mps2);
     v.krauss.apparent_decel_mps2 = r.num(t, p, "apparent_decel_mps2", v.krauss.decel_mps2);

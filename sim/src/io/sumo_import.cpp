@@ -429,7 +429,7 @@ class Importer {
     t.where = f.at(n);
     const double a = attr_d(n, "accel", 2.6);
     t.accel = {a, a};
-    t.krauss.accel_mps2 = a;
+    t.krauss.max_accel_mps2 = a;
     t.krauss.decel_mps2 = attr_d(n, "decel", 4.5);
     t.krauss.emergency_decel_mps2 = attr_d(n, "emergencyDecel", 9.0);
     t.krauss.apparent_decel_mps2 = attr_d(n, "apparentDecel", t.krauss.decel_mps2);

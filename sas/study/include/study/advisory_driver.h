@@ -26,7 +26,7 @@ struct EquippedVehicle {
   double distance_m = 0.0;   ///< to that stop line
   double speed_mps = 0.0;
   double limit_mps = 0.0;    ///< lane limit times the vehicle's speed factor
-  double accel_mps2 = 0.0;
+  double max_accel_mps2 = 0.0;
   double decel_mps2 = 0.0;
 };
 
