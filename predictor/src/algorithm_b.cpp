@@ -74,9 +74,9 @@ double AlgorithmB::cdf(double excess_s) const {
   return cumulative / total_weight_;
 }
 
-Label AlgorithmB::label(double distance_m, double speed_mps, double speed_limit_mps, double accel_mps2,
+Label AlgorithmB::label(double distance_m, double speed_mps, double speed_limit_mps, double max_accel_mps2,
                         double green_start_s, double now_s, double eta) const {
-  return full_speed_label(distance_m, speed_mps, speed_limit_mps, accel_mps2, green_start_s, predict_green_s(eta),
+  return full_speed_label(distance_m, speed_mps, speed_limit_mps, max_accel_mps2, green_start_s, predict_green_s(eta),
                           now_s);
 }
 

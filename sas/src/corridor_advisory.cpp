@@ -131,13 +131,13 @@ std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, bool i
 }
 
 predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
-                                             double limit_mps, double accel_mps2, double now_s) const {
+                                             double limit_mps, double max_accel_mps2, double now_s) const {
   switch (choice_.kind) {
     case PredictorKind::algorithm_a: return st.a->label(key).value_or(predictor::Label::wait);
     case PredictorKind::algorithm_b:
-      return st.b->label(distance_m, speed_mps, limit_mps, accel_mps2, st.green_start_s, now_s, choice_.eta);
+      return st.b->label(distance_m, speed_mps, limit_mps, max_accel_mps2, st.green_start_s, now_s, choice_.eta);
     case PredictorKind::oracle: {
-      const double arrival = now_s + predictor::travel_time_s(distance_m, speed_mps, limit_mps, accel_mps2);
+      const double arrival = now_s + predictor::travel_time_s(distance_m, speed_mps, limit_mps, max_accel_mps2);
       if (st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count())
         return st.oracle->label_by_arrival(st.cycle, st.green_start_s, arrival);
       return predictor::Label::wait;
@@ -147,11 +147,11 @@ predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_
 }
 
 void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps,
-                                  double accel_mps2, bool equipped) {
+                                  double max_accel_mps2, bool equipped) {
   SignalState& st = signals_.at(s);
   ++st.in_segment.at(static_cast<std::size_t>(approach));
   const std::int64_t sequence = st.entered.at(static_cast<std::size_t>(approach))++;
-  if (st.in_green) st.a->on_counter({key, approach, time_s, speed_mps, accel_mps2});
+  if (st.in_green) st.a->on_counter({key, approach, time_s, speed_mps, max_accel_mps2});
   if (!equipped) return;
   Tracked t;
   t.signal = s;
@@ -162,7 +162,7 @@ void CorridorAdvisory::on_counter(std::size_t s, int approach, std::uint64_t key
   if (st.in_green) {
     const auto& ap = st.setup.phase.approaches.at(static_cast<std::size_t>(approach));
     t.label = label_for(st, key, st.setup.counter_to_stopline_m.at(static_cast<std::size_t>(approach)), speed_mps,
-                        ap.speed_limit_mps, accel_mps2, time_s);
+                        ap.speed_limit_mps, max_accel_mps2, time_s);
     t.cycle = st.cycle;
   } else {
     // Outside the actuated green the next green is on the cycle grid: no label is needed.

@@ -126,8 +126,8 @@ class CorridorAdvisory {
   /// The state of served signal `s` at the start of step `now_s` (after it switched).
   void observe_signal(std::size_t s, const SignalObservation& obs, double now_s);
   /// A vehicle's front reached the counter of approach `approach` of signal `s`. Every vehicle
-  /// counts (the infrastructure sees all of them); `accel_mps2` is what the predictor assumes.
-  void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double accel_mps2,
+  /// counts (the infrastructure sees all of them); `max_accel_mps2` is what the predictor assumes.
+  void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double max_accel_mps2,
                   bool equipped);
   /// A vehicle's front reached the actuator of approach `approach` of signal `s` (every vehicle).
   void on_actuator(std::size_t s, int approach, std::uint64_t key, double time_s);
@@ -186,7 +186,7 @@ class CorridorAdvisory {
   /// Time after a green's start until the vehicles now ahead of `t` have crossed the stop line.
   double queue_delay_s(const SignalState& st, const Tracked& t) const;
   predictor::Label label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
-                             double limit_mps, double accel_mps2, double now_s) const;
+                             double limit_mps, double max_accel_mps2, double now_s) const;
 
   std::vector<SignalState> signals_;
   PredictorChoice choice_;
