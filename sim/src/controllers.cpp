@@ -40,7 +40,8 @@ void SignalController::switch_to(int next, double time_s, Termination how) {
     running_ = GreenRecord{};
     green_running_ = false;
   }
-  if (next == 0 && phase_ != 0) {
+  // Returning to phase 0 starts a cycle; a one-phase program returns to it from itself.
+  if (next == 0 && (phase_ != 0 || phases_.size() == 1)) {
     ++cycle_index_;
     cycle_start_s_ = time_s;
   }

@@ -11,8 +11,9 @@ namespace sasim::sim {
 
 std::string to_string(const ScenarioIssue& issue) {
   std::ostringstream os;
-  os << (issue.where.file.empty() ? "<scenario>" : issue.where.file) << ':' << issue.where.line << ": " << issue.field
-     << ": " << issue.message;
+  os << (issue.where.file.empty() ? "<scenario>" : issue.where.file) << ':' << issue.where.line << ": ";
+  if (!issue.where.element.empty()) os << issue.where.element << ": ";
+  os << issue.field << ": " << issue.message;
   return os.str();
 }
 
@@ -24,6 +25,7 @@ class Checker {
 
   std::vector<ScenarioIssue> run() {
     check_run();
+    if (s_.links.empty()) add(file_level(), "links", "the scenario has no links: there is nothing to simulate");
     check_nodes_links();
     check_connections();
     check_detectors();
@@ -42,10 +44,19 @@ class Checker {
   }
   static std::string idx(const char* what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
   static bool finite(double x) { return std::isfinite(x); }
+  /// Whether `x` lies in [lo, hi]; false for NaN.
+  static bool within(double x, double lo, double hi) { return x >= lo && x <= hi; }
+  /// Where an issue about the whole file goes: its [run] table, else its first line.
+  SourceLocation file_level() const { return s_.run.where.line ? s_.run.where : SourceLocation{s_.source_file, 1}; }
+  /// A time in [0, kMaxTime_s] s; NaN and infinity are refused.
+  void time(const SourceLocation& w, const std::string& field, double x) {
+    if (!within(x, 0.0, kMaxTime_s)) add(w, field, "must be a number of seconds in [0, " + num(kMaxTime_s) + "]; got " + num(x));
+  }
 
   void check_run() {
-    const SourceLocation w = s_.run.where.line ? s_.run.where : SourceLocation{s_.source_file, 0};
+    const SourceLocation w = file_level();
     if (!(s_.run.duration_s > 0) || !finite(s_.run.duration_s)) add(w, "run.duration_s", "must be a positive number of seconds");
+    else if (s_.run.duration_s > kMaxTime_s) add(w, "run.duration_s", "must be at most " + num(kMaxTime_s) + " s; got " + num(s_.run.duration_s));
     if (s_.run.step_s != 1.0) add(w, "run.step_s", "the simulator runs at a 1 s step; got " + num(s_.run.step_s));
   }
 
@@ -60,6 +71,9 @@ class Checker {
       const NodeSpec& n = s_.nodes[i];
       if (n.id.empty()) add(n.where, idx("nodes", i) + ".id", "is empty");
       if (!node_ids_.insert(n.id).second) add(n.where, idx("nodes", i) + ".id", "duplicate node id '" + n.id + "'");
+      // Coordinates only place the network (exports, figures): any finite value will do.
+      if (!finite(n.x_m)) add(n.where, idx("nodes", i) + ".x_m", "must be a finite coordinate; got " + num(n.x_m));
+      if (!finite(n.y_m)) add(n.where, idx("nodes", i) + ".y_m", "must be a finite coordinate; got " + num(n.y_m));
     }
     for (std::size_t i = 0; i < s_.links.size(); ++i) {
       const LinkSpec& l = s_.links[i];
@@ -70,9 +84,13 @@ class Checker {
       if (!node_ids_.count(l.from_node)) add(l.where, f + ".from", "unknown node '" + l.from_node + "'");
       if (!node_ids_.count(l.to_node)) add(l.where, f + ".to", "unknown node '" + l.to_node + "'");
       if (!(l.length_m > 0) || !finite(l.length_m)) add(l.where, f + ".length_m", "must be positive; got " + num(l.length_m));
+      else if (l.length_m > kMaxLength_m) add(l.where, f + ".length_m", "must be at most " + num(kMaxLength_m) + " m; got " + num(l.length_m));
       if (!(l.speed_limit_mps > 0) || !finite(l.speed_limit_mps))
         add(l.where, f + ".speed_mps", "must be positive; got " + num(l.speed_limit_mps));
-      if (l.lanes < 1) add(l.where, f + ".lanes", "must be at least 1; got " + std::to_string(l.lanes));
+      else if (l.speed_limit_mps > kMaxSpeed_mps)
+        add(l.where, f + ".speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(l.speed_limit_mps));
+      if (l.lanes < 1 || l.lanes > kMaxLanes)
+        add(l.where, f + ".lanes", "must be between 1 and " + std::to_string(kMaxLanes) + "; got " + std::to_string(l.lanes));
     }
   }
 
@@ -162,8 +180,13 @@ class Checker {
         if (ph.state.find_first_not_of("rygGsuoO") != std::string::npos)
           add(w, pf + ".state", "unknown state character in '" + ph.state + "' (SUMO's r y g G s u o O)");
         if (ph.duration_s < 0) add(w, pf + ".duration_s", "is negative: " + num(ph.duration_s));
+        else time(w, pf + ".duration_s", ph.duration_s);
         if (ph.min_dur_s < 0) add(w, pf + ".min_s", "is negative: " + num(ph.min_dur_s));
+        else time(w, pf + ".min_s", ph.min_dur_s);
         if (ph.max_dur_s < 0) add(w, pf + ".max_s", "is negative: " + num(ph.max_dur_s));
+        else time(w, pf + ".max_s", ph.max_dur_s);
+        if (ph.earliest_end_s != -1.0) time(w, pf + ".earliest_end_s", ph.earliest_end_s);
+        if (ph.latest_end_s != -1.0) time(w, pf + ".latest_end_s", ph.latest_end_s);
         if (ph.role == PhaseRole::fixed) {
           if (!(ph.duration_s > 0)) add(w, pf + ".duration_s", "a fixed phase needs a positive duration");
           sum_min += ph.duration_s;
@@ -192,24 +215,27 @@ class Checker {
         add(sg.where, f + ".controller", "a fixed_time signal cannot have actuated or coordinated phases");
       const double cycle = sg.cycle_s > 0 ? sg.cycle_s : sum_dur;
       if (sg.cycle_s < 0) add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
+      else time(sg.where, f + ".cycle_s", sg.cycle_s);
+      // At a 1 s step a shorter cycle would run several cycles within one step.
+      if (cycle > 0 && cycle < 1.0) add(sg.where, f + ".cycle_s", "the cycle must last at least the 1 s step; it lasts " + num(cycle) + " s");
       if (sg.kind == ControllerKind::fixed_time && sg.cycle_s > 0 && std::abs(sum_dur - sg.cycle_s) > 1e-9)
         add(sg.where, f + ".cycle_s", "phases last " + num(sum_dur) + " s but the cycle is " + num(sg.cycle_s) + " s");
       if (sg.kind == ControllerKind::time_gap && !(sg.cycle_s > 0))
         add(sg.where, f + ".cycle_s", "a time_gap signal needs its fixed cycle length");
-      if (!(cycle > 0)) add(sg.where, f + ".cycle_s", "the cycle is 0 s: give cycle_s or phase durations");
+      if (!(cycle > 0) && finite(cycle)) add(sg.where, f + ".cycle_s", "the cycle is 0 s: give cycle_s or phase durations");
       if (sg.kind == ControllerKind::sumo_actuated) {
-        if (!(sg.sumo.max_gap_s > 0)) add(sg.where, f + ".max_gap_s", "must be positive");
-        if (!(sg.sumo.detector_gap_s >= 0)) add(sg.where, f + ".detector_gap_s", "must not be negative");
-        if (!(sg.sumo.passing_time_s > 0)) add(sg.where, f + ".passing_time_s", "must be positive");
+        if (!(sg.sumo.max_gap_s > 0) || sg.sumo.max_gap_s > kMaxTime_s) add(sg.where, f + ".max_gap_s", "must be positive and finite; got " + num(sg.sumo.max_gap_s));
+        if (!within(sg.sumo.detector_gap_s, 0.0, kMaxTime_s)) add(sg.where, f + ".detector_gap_s", "must not be negative, and be finite; got " + num(sg.sumo.detector_gap_s));
+        if (!(sg.sumo.passing_time_s > 0) || sg.sumo.passing_time_s > kMaxTime_s) add(sg.where, f + ".passing_time_s", "must be positive and finite; got " + num(sg.sumo.passing_time_s));
       }
       if (sg.kind == ControllerKind::time_gap) {
         if (sum_min > cycle + 1e-9 || sum_max < cycle - 1e-9)
           add(sg.where, f + ".phases", "phases do not fill the cycle: their durations span [" + num(sum_min) + ", " + num(sum_max) +
                                            "] s, the cycle is " + num(cycle) + " s");
         if (coordinated != 1) add(sg.where, f + ".phases", "a time_gap signal needs exactly one coordinated phase");
-        if (!(sg.min_gap_s > 0)) add(sg.where, f + ".min_gap_s", "must be positive");
+        if (!(sg.min_gap_s > 0) || sg.min_gap_s > kMaxTime_s) add(sg.where, f + ".min_gap_s", "must be positive and finite; got " + num(sg.min_gap_s));
       }
-      if (!(sg.offset_s > -1e12 && sg.offset_s < 1e12)) add(sg.where, f + ".offset_s", "is not a finite number");
+      if (!within(sg.offset_s, -kMaxTime_s, kMaxTime_s)) add(sg.where, f + ".offset_s", "must be a finite number of seconds within " + num(kMaxTime_s) + "; got " + num(sg.offset_s));
       signal_width_[sg.id] = n;
     }
     for (std::size_t i : signal_refs_) {
@@ -235,22 +261,33 @@ class Checker {
       const std::string f = idx("vehicle_types", i);
       if (t.id.empty()) add(t.where, f + ".id", "is empty");
       if (!types_.insert(t.id).second) add(t.where, f + ".id", "duplicate vehicle type id '" + t.id + "'");
-      auto pos = [&](double x, const char* name) {
+      // Upper bounds far beyond any vehicle: they keep the physics finite.
+      auto pos = [&](double x, const char* name, double max) {
         if (!(x > 0) || !finite(x)) add(t.where, f + "." + name, "must be positive; got " + num(x));
+        else if (x > max) add(t.where, f + "." + name, "must be at most " + num(max) + "; got " + num(x));
       };
-      pos(t.krauss.decel_mps2, "decel_mps2");
-      pos(t.krauss.emergency_decel_mps2, "emergency_decel_mps2");
-      pos(t.krauss.apparent_decel_mps2, "apparent_decel_mps2");
-      pos(t.krauss.tau_s, "tau_s");
-      pos(t.krauss.max_speed_mps, "max_speed_mps");
-      pos(t.length_m, "length_m");
-      pos(t.accel.min_mps2, "accel_mps2");
-      if (t.accel.max_mps2 < t.accel.min_mps2) add(t.where, f + ".accel_mps2", "range has max below min");
-      if (t.min_gap_m < 0) add(t.where, f + ".min_gap_m", "is negative");
-      if (t.krauss.sigma < 0 || t.krauss.sigma > 1) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
-      if (t.speed_factor_dev < 0) add(t.where, f + ".speed_factor_dev", "is negative");
-      if (!(t.speed_factor_mean > 0)) add(t.where, f + ".speed_factor_mean", "must be positive");
+      pos(t.krauss.decel_mps2, "decel_mps2", 1000);
+      pos(t.krauss.emergency_decel_mps2, "emergency_decel_mps2", 1000);
+      pos(t.krauss.apparent_decel_mps2, "apparent_decel_mps2", 1000);
+      pos(t.krauss.tau_s, "tau_s", 1000);
+      pos(t.krauss.max_speed_mps, "max_speed_mps", kMaxSpeed_mps);
+      pos(t.length_m, "length_m", 1000);
+      pos(t.accel.min_mps2, "accel_mps2", 1000);
+      pos(t.body.mass_kg, "mass_kg", 1e6);
+      pos(t.body.width_m, "width_m", 100);
+      pos(t.body.height_m, "height_m", 100);
+      if (!(t.accel.max_mps2 >= t.accel.min_mps2) || t.accel.max_mps2 > 1000) add(t.where, f + ".accel_mps2", "range must be ordered and at most 1000; got max " + num(t.accel.max_mps2));
+      if (!within(t.min_gap_m, 0, 1000)) add(t.where, f + ".min_gap_m", "must lie in [0, 1000] m; got " + num(t.min_gap_m));
+      if (!within(t.krauss.sigma, 0, 1)) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
+      if (!within(t.speed_factor_dev, 0, 100)) add(t.where, f + ".speed_factor_dev", "must lie in [0, 100]; got " + num(t.speed_factor_dev));
+      if (!(t.speed_factor_mean > 0) || t.speed_factor_mean > 100) add(t.where, f + ".speed_factor_mean", "must be positive and at most 100; got " + num(t.speed_factor_mean));
+      if (!within(t.speed_factor_min, -100, 100)) add(t.where, f + ".speed_factor_min", "must be a finite number; got " + num(t.speed_factor_min));
+      if (!within(t.speed_factor_max, -100, 100)) add(t.where, f + ".speed_factor_max", "must be a finite number; got " + num(t.speed_factor_max));
       if (t.speed_factor_min > t.speed_factor_max) add(t.where, f + ".speed_factor_min", "exceeds speed_factor_max");
+      else if (!speed_factor_reachable(t.speed_factor_mean, t.speed_factor_dev, t.speed_factor_min, t.speed_factor_max))
+        add(t.where, f + ".speed_factor_min",
+            "the window [" + num(t.speed_factor_min) + ", " + num(t.speed_factor_max) + "] holds less than 1e-4 of the normal(" +
+                num(t.speed_factor_mean) + ", " + num(t.speed_factor_dev) + ") draws, so drawing a speed factor would not end");
     }
   }
 
@@ -279,11 +316,11 @@ class Checker {
       if (turns_.count(t.at_link)) add(t.where, f + ".at", "turning fractions at '" + t.at_link + "' are given twice");
       double sum = 0;
       for (const auto& [to, frac] : t.to) {
-        if (frac < 0) add(t.where, f + ".to." + to, "fraction is negative");
+        if (!within(frac, 0, 1)) add(t.where, f + ".to." + to, "fraction must lie in [0, 1]; got " + num(frac));
         sum += frac;
         if (!successors_[t.at_link].count(to)) add(t.where, f + ".to." + to, "no connection from '" + t.at_link + "' to '" + to + "'");
       }
-      if (t.to.empty() || std::abs(sum - 1.0) > 1e-6) add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
+      if (t.to.empty() || !(std::abs(sum - 1.0) <= 1e-6)) add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
       turns_[t.at_link] = &t;
     }
     std::set<std::string> flow_ids;
@@ -297,9 +334,11 @@ class Checker {
       if (!link(fl.from_link)) add(fl.where, f + ".from", "unknown link '" + fl.from_link + "'");
       if (fl.mode == FlowMode::probability && (!(fl.probability_per_s >= 0) || fl.probability_per_s > 1))
         add(fl.where, f + ".probability_per_s", "must lie in [0, 1]; got " + num(fl.probability_per_s));
-      if (fl.mode == FlowMode::period && !(fl.period_s > 0)) add(fl.where, f + ".period_s", "must be positive; got " + num(fl.period_s));
+      if (fl.mode == FlowMode::period && (!(fl.period_s > 0) || fl.period_s > kMaxTime_s))
+        add(fl.where, f + ".period_s", "must be positive and finite; got " + num(fl.period_s));
       if (fl.begin_s < 0) add(fl.where, f + ".begin_s", "is negative");
-      if (fl.end_s < fl.begin_s) add(fl.where, f + ".end_s", "is before begin_s");
+      else time(fl.where, f + ".begin_s", fl.begin_s);
+      if (!(fl.end_s >= fl.begin_s)) add(fl.where, f + ".end_s", "is before begin_s (or not a number)");
       if (fl.number && *fl.number < 0) add(fl.where, f + ".number", "is negative");
       for (const auto& [rid, w] : fl.routes) {
         auto it = routes.find(rid);
@@ -308,8 +347,11 @@ class Checker {
         } else if (!it->second->links.empty() && it->second->links.front() != fl.from_link) {
           add(fl.where, f + ".routes", "route '" + rid + "' does not start at '" + fl.from_link + "'");
         }
-        if (w < 0) add(fl.where, f + ".routes", "weight of '" + rid + "' is negative");
+        if (!(w >= 0) || !finite(w)) add(fl.where, f + ".routes", "weight of '" + rid + "' must be a finite non-negative number; got " + num(w));
       }
+      double weights = 0;
+      for (const auto& [rid, w] : fl.routes) weights += w;
+      if (!fl.routes.empty() && !(weights > 0)) add(fl.where, f + ".routes", "the route weights sum to 0: no route can be drawn");
       if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
     }
     double last_depart = -1;
@@ -323,9 +365,12 @@ class Checker {
       auto it = routes.find(v.route);
       if (it == routes.end()) add(v.where, f + ".route", "unknown route '" + v.route + "'");
       if (v.depart_s < 0) add(v.where, f + ".depart_s", "is negative");
+      else time(v.where, f + ".depart_s", v.depart_s);
       if (v.depart_s < last_depart) add(v.where, f + ".depart_s", "vehicles must be listed in departure order");
       last_depart = v.depart_s;
       if (v.depart_speed_mps < 0) add(v.where, f + ".depart_speed_mps", "is negative");
+      else if (!within(v.depart_speed_mps, 0, kMaxSpeed_mps)) add(v.where, f + ".depart_speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(v.depart_speed_mps));
+      if (!finite(v.depart_pos_m)) add(v.where, f + ".depart_pos_m", "is not a finite number");
       if (it != routes.end() && !it->second->links.empty()) {
         const LinkSpec* l = link(it->second->links.front());
         if (l && v.depart_pos_m > l->length_m) add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
@@ -401,5 +446,20 @@ class Checker {
 }  // namespace
 
 std::vector<ScenarioIssue> validate(const Scenario& s) { return Checker(s).run(); }
+
+bool speed_factor_reachable(double mean, double dev, double min, double max) {
+  if (!(dev > 0)) return true;  // no spread: the mean is taken as it is, without re-drawing
+  const double k = 1.0 / (dev * std::sqrt(2.0));
+  const double mass = 0.5 * (std::erfc((min - mean) * k) - std::erfc((max - mean) * k));
+  return mass >= 1e-4;
+}
+
+std::vector<ScenarioIssue> scenario_warnings(const Scenario& s) {
+  std::vector<ScenarioIssue> out;
+  const SourceLocation at = s.run.where.line ? s.run.where : SourceLocation{s.source_file, 1};
+  if (s.flows.empty() && s.vehicles.empty()) out.push_back({at, "flows", "the scenario has no demand (no flows, no vehicles): no vehicle will drive"});
+  if (s.signals.empty()) out.push_back({at, "signals", "the scenario has no signal"});
+  return out;
+}
 
 }  // namespace sasim::sim

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -421,6 +422,135 @@ TEST(ScenarioErrors, MissingFileNamesTheFile) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/missing.toml"), std::string::npos) << e.what();
   }
+}
+
+// ------------------------------------------------------------- numbers no run can use
+
+/// The vehicle type of the base with one more field.
+std::string type_with(const std::string& field) { return with(kBase, "accel_mps2 = 2.5", "accel_mps2 = 2.5\n" + field); }
+
+TEST(ScenarioErrors, NanSigmaIsRefused) {
+  const std::string text = type_with("sigma = nan");
+  const int line = line_of(text, "sigma = nan");
+  check_error(text, {"vehicle_types[0].sigma", {line, header_before(text, line)}, "must lie in [0, 1]; got nan"});
+}
+
+TEST(ScenarioErrors, InfiniteMinGapIsRefused) {
+  const std::string text = type_with("min_gap_m = inf");
+  const int line = line_of(text, "min_gap_m = inf");
+  check_error(text, {"vehicle_types[0].min_gap_m", {line, header_before(text, line)}, "must lie in [0, 1000] m; got inf"});
+}
+
+TEST(ScenarioErrors, NanTurnRatioIsRefused) {
+  const std::string text = with(kBase, "to = { CE = 0.9, CN = 0.1 }", "to = { CE = nan, CN = 0.1 }");
+  const int line = line_of(text, "CE = nan");
+  check_error(text, {"turns[0].to.CE", {line, header_before(text, line)}, "fraction must lie in [0, 1]; got nan"});
+}
+
+TEST(ScenarioErrors, NanCoordinateIsRefused) {
+  const std::string text = with(kBase, "x_m = -300", "x_m = nan");
+  const int line = line_of(text, "x_m = nan");
+  check_error(text, {"nodes[0].x_m", {line, header_before(text, line)}, "must be a finite coordinate"});
+}
+
+TEST(ScenarioErrors, InfiniteSpeedLimitIsRefused) {
+  const std::string text = with(kBase, "speed_mps = 13.89", "speed_mps = inf");
+  const int line = line_of(text, "speed_mps = inf");
+  check_error(text, {"links[0].speed_mps", {line, header_before(text, line)}, "must be positive; got inf"});
+}
+
+TEST(ScenarioErrors, NanFlowBeginIsRefused) {
+  const std::string text = with(kBase, "probability_per_s = 0.1", "probability_per_s = 0.1\nbegin_s = nan");
+  const int line = line_of(text, "begin_s = nan");
+  check_error(text, {"flows[0].begin_s", {line, header_before(text, line)}, "must be a number of seconds"});
+}
+
+TEST(ScenarioErrors, NanMinGapOfATimeGapSignalIsRefused) {
+  const std::string text = with(kBase, "min_gap_s = 3.0", "min_gap_s = nan");
+  const int line = line_of(text, "min_gap_s = nan");
+  check_error(text, {"signals[0].min_gap_s", {line, header_before(text, line)}, "must be positive and finite; got nan"});
+}
+
+TEST(ScenarioErrors, HugeLaneCountIsRefused) {
+  // 2^32 + 1 lanes once wrapped to 1 lane.
+  const std::string text = with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n", "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 4294967297\n");
+  const int line = line_of(text, "lanes = 4294967297");
+  check_error(text, {"links[1].lanes", {line, header_before(text, line)}, "is out of range"});
+}
+
+// C3: actuated phase durations no controller can run (once: signed overflow, wrong results, exit 0).
+TEST(ScenarioErrors, ActuatedPhaseWithHugeMaximumIsRefused) {
+  const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 39, max_s = 1e20");
+  check_error(text, {"signals[0].phases[0].max_s", {line_of(text, "max_s = 1e20")}, "must be a number of seconds in [0, 1e+07]; got 1e+20"});
+}
+
+TEST(ScenarioErrors, ActuatedPhaseWithNanMaximumIsRefused) {
+  const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 39, max_s = nan");
+  check_error(text, {"signals[0].phases[0].max_s", {line_of(text, "max_s = nan")}, "got nan"});
+}
+
+TEST(ScenarioErrors, ActuatedPhaseWithInfiniteMinimumIsRefused) {
+  const std::string text = with(kBase, "min_s = 30, max_s = 39", "min_s = inf, max_s = 39");
+  check_error(text, {"signals[0].phases[2].min_s", {line_of(text, "min_s = inf")}, "got inf"});
+}
+
+// H1: speed-factor windows that the re-drawing cannot reach (once: an endless loop).
+TEST(ScenarioErrors, SpeedFactorWindowBelowTheMeanIsRefused) {
+  const std::string text = type_with("speed_factor_mean = 3\nspeed_factor_max = 2");
+  const int line = line_of(text, "speed_factor_mean = 3");
+  check_error(text, {"vehicle_types[0].speed_factor_min", {line, header_before(text, line)}, "drawing a speed factor would not end"});
+}
+
+TEST(ScenarioErrors, EmptySpeedFactorWindowIsRefused) {
+  const std::string text = type_with("speed_factor_min = 1.0\nspeed_factor_max = 1.0");
+  const int line = line_of(text, "speed_factor_min = 1.0");
+  check_error(text, {"vehicle_types[0].speed_factor_min", {line, header_before(text, line)}, "holds less than 1e-4"});
+}
+
+TEST(SpeedFactorWindow, ReachableOnlyWithEnoughMass) {
+  EXPECT_TRUE(speed_factor_reachable(1.0, 0.1, 0.2, 2.0));
+  EXPECT_TRUE(speed_factor_reachable(1.0, 0.0, 1.0, 1.0));  // no spread: no re-drawing
+  EXPECT_TRUE(speed_factor_reachable(1.0, 0.1, 1.3, 2.0));  // 3 sigma out: 1.3e-3 of the draws
+  EXPECT_FALSE(speed_factor_reachable(1.0, 0.1, 1.4, 2.0));  // 4 sigma out: 3.2e-5
+  EXPECT_FALSE(speed_factor_reachable(3.0, 0.1, 0.2, 2.0));
+  EXPECT_FALSE(speed_factor_reachable(1.0, 0.1, 1.0, 1.0));
+  EXPECT_FALSE(speed_factor_reachable(1.0, std::numeric_limits<double>::quiet_NaN(), 0.2, 2.0) &&
+               speed_factor_reachable(std::numeric_limits<double>::quiet_NaN(), 0.1, 0.2, 2.0));
+}
+
+// --------------------------------------------------------------- empty scenarios, exit codes
+
+TEST(ScenarioErrors, ScenarioWithoutLinksIsRefused) {
+  const std::string text = "[scenario]\nname = \"empty\"\n\n[run]\nduration_s = 60\n";
+  check_error(text, {"links", {line_of(text, "duration_s = 60"), line_of(text, "[run]")}, "has no links"});
+}
+
+TEST(ScenarioErrors, ScenarioWithoutDemandRunsWithAWarning) {
+  const std::string text = std::string(kBase).substr(0, std::string(kBase).find("[[flows]]"));
+  const Scenario s = load_scenario_text(text, "nodemand.toml");
+  const std::vector<ScenarioIssue> w = scenario_warnings(s);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].field, "flows");
+  EXPECT_EQ(to_string(w[0]), "nodemand.toml:" + std::to_string(line_of(text, "duration_s = 600")) + ": flows: the scenario has no demand (no flows, no vehicles): no vehicle will drive");
+  const fs::path cli = cli_path();
+  if (cli.empty() || !fs::exists(cli)) GTEST_SKIP() << "sasim CLI not found at " << cli;
+  TempDir tmp;
+  const fs::path file = tmp.path() / "nodemand.toml";
+  std::ofstream(file, std::ios::binary) << text;
+  const CliResult r = run_cli(file, tmp.path() / "out", "--duration 60");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + file.string() + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no vehicle will drive"), std::string::npos) << r.err;
+}
+
+TEST(ScenarioErrors, RunOnAMissingFileExitsWithStatusOne) {
+  const fs::path cli = cli_path();
+  if (cli.empty() || !fs::exists(cli)) GTEST_SKIP() << "sasim CLI not found at " << cli;
+  TempDir tmp;
+  const CliResult r = run_cli(tmp.path() / "missing.toml", tmp.path() / "out");
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // CLI11's own code for a failed check is 105
+  EXPECT_NE(r.err.find("missing.toml"), std::string::npos) << r.err;
+  EXPECT_TRUE(empty_or_missing(tmp.path() / "out"));
 }
 
 }  // namespace

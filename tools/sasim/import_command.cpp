@@ -19,6 +19,7 @@ Runner add_import_command(CLI::App& app) {
     std::optional<double> duration_s;
     std::optional<std::uint64_t> seed;
     bool junction_lane_changes = false;
+    std::vector<std::string> time_gap;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("import-sumo", "Convert a SUMO network (and routes, or jtrrouter flows and turns) into a scenario file");
@@ -31,6 +32,10 @@ Runner add_import_command(CLI::App& app) {
   routes->excludes(flows);
   cmd->add_option("--signals", opt->signals, "Actuation settings per intersection; every signal becomes time-gap actuated")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--time-gap", opt->time_gap,
+                  "Make this signal (tlLogic id; repeatable; 'all' for every one) time-gap actuated, min/max green derived from its "
+                  "programme, with the paper's actuator, counter and stop-bar loops on its phase-0 approaches, so a study can serve it")
+      ->excludes("--signals");
   cmd->add_option("--additional", opt->additional, "Additional files: induction loops, tlLogics")->check(CLI::ExistingFile);
   cmd->add_flag("--junction-lane-changes", opt->junction_lane_changes,
                "Connect lanes so that every turn of the next junction is reachable, as if vehicles changed lanes right after a junction "
@@ -51,6 +56,7 @@ Runner add_import_command(CLI::App& app) {
     if (!opt->signals.empty()) files.signals = opt->signals;
     sim::io::SumoImportOptions io;
     io.junction_lane_changes = opt->junction_lane_changes;
+    io.time_gap_signals = opt->time_gap;
     sim::io::SumoImport imp = sim::io::import_sumo(files, io);
     if (!opt->name.empty()) imp.scenario.name = opt->name;
     if (opt->duration_s) imp.scenario.run.duration_s = *opt->duration_s;
@@ -62,13 +68,20 @@ Runner add_import_command(CLI::App& app) {
       ss << in.rdbuf();
       header = ss.str();
     }
+    // A scenario the simulator would refuse is not written. Its items still carry the SUMO
+    // file, line and element they came from, so the problems are told there.
+    if (const std::vector<sim::ScenarioIssue> issues = sim::validate(imp.scenario); !issues.empty()) {
+      for (const sim::ScenarioIssue& i : issues) std::cerr << sim::to_string(i) << '\n';
+      std::cerr << "sasim: nothing written: the SUMO input gives a scenario that cannot be run (" << issues.size() << " problems above)\n";
+      return 1;
+    }
     const sim::io::ScenarioWriteOptions wo = sim::io::import_write_options(files, imp, header);
     const std::string text = sim::io::write_scenario_text(imp.scenario, wo);
-    // What is written must load: a scenario the simulator would reject is not written at all.
+    // What is written must also read back as it was meant.
     try {
       sim::io::load_scenario_text(text, opt->out);
     } catch (const sim::io::ScenarioError& e) {
-      std::cerr << "the imported scenario does not validate:\n" << e.what() << '\n';
+      std::cerr << "sasim: nothing written: the scenario text does not read back (a fault of the writer):\n" << e.what() << '\n';
       return 1;
     }
     sim::io::write_scenario_file(imp.scenario, opt->out, wo);

@@ -11,7 +11,13 @@ int main(int argc, char** argv) {
   const sasim::cli::Runner export_sumo = sasim::cli::add_export_command(app);
   const sasim::cli::Runner validate = sasim::cli::add_validate_command(app);
   const sasim::cli::Runner import_sumo = sasim::cli::add_import_command(app);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and succeeds; every other command-line error (a missing file included) is
+    // an error like any other: status 1.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("study")) return study();

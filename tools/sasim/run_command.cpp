@@ -40,6 +40,7 @@ Runner add_run_command(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return 1;
     }
+    for (const sim::ScenarioIssue& w : sim::scenario_warnings(sc)) std::cerr << "warning: " << sim::to_string(w) << '\n';
     sim::RunOptions ro;
     ro.seed = opt->seed.value_or(sc.run.seed);
     ro.rng = opt->rng == "sumo" ? sim::RngMode::sumo : sim::RngMode::keyed;

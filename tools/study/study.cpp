@@ -145,9 +145,15 @@ StudySpec load_study(const fs::path& file) {
   if (!net || !net->is_string()) fail(f, st, "study.network", "the network scenario file is required");
   s.network = file.parent_path() / *net->value<std::string>();
   if (!fs::exists(s.network)) fail(f, net, "study.network", "no such file: " + s.network.string());
+  // Without a served signal there is nothing to advise on or predict: refuse before simulating.
+  if (served_signals(sim::io::load_scenario_file(s.network)).empty())
+    fail(f, net, "study.network",
+         s.network.string() + " serves no signal. A served signal is a time_gap signal with an actuated phase whose actuators "
+         "(detectors of role \"actuator\", signal = its id) have counters (role \"counter\") upstream on their approaches; "
+         "`sasim import-sumo --time-gap ID` makes such a signal from a SUMO tlLogic");
   if (const toml::node* n = st->get("replications")) {
     auto v = n->value<std::int64_t>();
-    if (!v || *v < 1) fail(f, n, "study.replications", "expected a positive integer");
+    if (!v || *v < 1 || *v > 1'000'000) fail(f, n, "study.replications", "expected a positive integer (at most 1000000)");
     s.replications = static_cast<std::size_t>(*v);
   }
   if (const toml::node* n = st->get("seed")) {
@@ -157,7 +163,7 @@ StudySpec load_study(const fs::path& file) {
   }
   if (const toml::node* n = st->get("duration_s")) {
     auto v = n->value<double>();
-    if (!v || !(*v > 0)) fail(f, n, "study.duration_s", "expected a positive number of seconds");
+    if (!v || !(*v > 0 && *v <= sim::kMaxTime_s)) fail(f, n, "study.duration_s", "expected a positive number of seconds, at most 1e7");
     s.duration_s = *v;
   }
   if (const toml::table* g = root["grid"].as_table()) {
@@ -222,13 +228,17 @@ StudySpec load_study(const fs::path& file) {
     s.accel.random_min_mps2 = a->get("random_min_mps2") ? a->get("random_min_mps2")->value_or(2.0) : 2.0;
     s.accel.random_max_mps2 = a->get("random_max_mps2") ? a->get("random_max_mps2")->value_or(3.5) : 3.5;
     s.accel.assumed_mps2 = a->get("assumed_mps2") ? a->get("assumed_mps2")->value_or(2.75) : 2.75;
-    if (!(s.accel.fixed_mps2 > 0) || !(s.accel.random_min_mps2 > 0) || s.accel.random_max_mps2 < s.accel.random_min_mps2 ||
-        !(s.accel.assumed_mps2 > 0))
+    const auto ok = [](double x) { return x > 0 && x <= 1000; };  // false for NaN
+    if (!ok(s.accel.fixed_mps2) || !ok(s.accel.random_min_mps2) || !ok(s.accel.random_max_mps2) ||
+        s.accel.random_max_mps2 < s.accel.random_min_mps2 || !ok(s.accel.assumed_mps2))
       fail(f, a, "accel", "accelerations must be positive and the range ordered");
   }
   if (const toml::table* p = root["prior"].as_table()) {
     only(f, *p, "prior", {"demand_per_s", "greens_s"});
-    if (const toml::node* n = p->get("demand_per_s")) s.prior_demand_per_s = n->value_or(0.1);
+    if (const toml::node* n = p->get("demand_per_s")) {
+      s.prior_demand_per_s = n->value_or(0.1);
+      if (!(s.prior_demand_per_s >= 0 && s.prior_demand_per_s <= 1)) fail(f, n, "prior.demand_per_s", "probabilities per second must lie in [0, 1]");
+    }
     s.prior_green_s = numbers(f, *p, "greens_s", "prior");
   }
   if (const toml::table* p = root["sas"].as_table()) {
@@ -242,6 +252,8 @@ StudySpec load_study(const fs::path& file) {
     if (const toml::node* n = p->get("glide_decel_mps2")) s.sas.glide_decel_mps2 = n->value_or(0.15);
     if (const toml::node* n = p->get("arrival_margin_s")) s.sas.arrival_margin_s = n->value_or(0.0);
     if (const toml::node* n = p->get("min_cruise_speed_mps")) s.sas.min_cruise_speed_mps = n->value_or(1.0);
+    for (const double x : {s.sas.glide_decel_mps2, s.sas.arrival_margin_s, s.sas.min_cruise_speed_mps})
+      if (!std::isfinite(x)) fail(f, p, "sas", "every number must be finite");
     const auto problems = s.sas.validate();
     if (!problems.empty()) fail(f, p, "sas", problems.front());
   }

@@ -17,6 +17,7 @@ namespace sasim::sim {
 struct SourceLocation {
   std::string file;
   int line = 0;
+  std::string element = {};  ///< for items read from XML (SUMO import): the element, e.g. <edge id="x">
 };
 
 struct NodeSpec {
@@ -203,10 +204,25 @@ struct ScenarioIssue {
   std::string message;
 };
 
+/// Bounds of the numbers a scenario may hold. Beyond them the model means nothing, and times in
+/// integer milliseconds or positions in doubles would overflow or lose their resolution.
+inline constexpr double kMaxTime_s = 1e7;          ///< durations, times and offsets (about 115 days)
+inline constexpr double kMaxLength_m = 1e6;        ///< link lengths
+inline constexpr double kMaxSpeed_mps = 1000.0;    ///< speed limits and top speeds
+inline constexpr int kMaxLanes = 64;
+
+/// Whether normal(mean, dev) draws fall into [min, max] often enough (at least 1e-4 of them)
+/// for the re-drawing of a truncated speed factor to end; always true without spread.
+bool speed_factor_reachable(double mean, double dev, double min, double max);
+
 /// Checks a scenario for consistency (references resolve, durations and lengths make sense,
 /// phases fill the cycle, detectors lie on their links, every route is connected). Returns
 /// every issue found, in definition order; empty means valid.
 std::vector<ScenarioIssue> validate(const Scenario& s);
+
+/// What is legal but probably not meant: no demand, no signal. The commands print these as
+/// warnings; a command that cannot do its job without the thing refuses on its own.
+std::vector<ScenarioIssue> scenario_warnings(const Scenario& s);
 
 /// Formats an issue as `file:line: field: message`.
 std::string to_string(const ScenarioIssue& issue);

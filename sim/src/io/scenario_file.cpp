@@ -67,6 +67,16 @@ class Reader {
     return def;
   }
 
+  /// An integer that must fit the simulator's int indices (lanes, movement indices).
+  int index(const toml::table& t, const std::string& path, const char* key, int def) {
+    const std::int64_t v = integer(t, path, key, def);
+    if (v < -1'000'000 || v > 1'000'000) {
+      issue(*t.get(key), path + "." + key, "is out of range: " + std::to_string(v));
+      return def;
+    }
+    return static_cast<int>(v);
+  }
+
   std::string str(const toml::table& t, const std::string& path, const char* key, const std::string& def, bool required = false) {
     const toml::node* n = t.get(key);
     if (!n) {
@@ -168,7 +178,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     l.to_node = r.str(t, p, "to", "", true);
     l.length_m = r.num(t, p, "length_m", 0, true);
     l.speed_limit_mps = r.num(t, p, "speed_mps", 0, true);
-    l.lanes = static_cast<int>(r.integer(t, p, "lanes", 1));
+    l.lanes = r.index(t, p, "lanes", 1);
     l.where = r.at(t);
     s.links.push_back(l);
   });
@@ -184,11 +194,11 @@ Scenario parse(const toml::table& root, const std::string& file) {
     r.only(t, p, {"from", "from_lane", "to", "to_lane", "signal", "link_index", "dir", "yields_to"});
     ConnectionSpec c;
     c.from_link = r.str(t, p, "from", "", true);
-    c.from_lane = static_cast<int>(r.integer(t, p, "from_lane", 0));
+    c.from_lane = r.index(t, p, "from_lane", 0);
     c.to_link = r.str(t, p, "to", "", true);
-    c.to_lane = static_cast<int>(r.integer(t, p, "to_lane", 0));
+    c.to_lane = r.index(t, p, "to_lane", 0);
     c.signal = r.str(t, p, "signal", "");
-    c.signal_index = static_cast<int>(r.integer(t, p, "link_index", -1));
+    c.signal_index = r.index(t, p, "link_index", -1);
     const std::string dir = r.str(t, p, "dir", "s");
     if (dir.size() != 1 || std::string("srlt").find(dir[0]) == std::string::npos) r.issue(t, p + ".dir", "must be one of s, r, l, t");
     c.direction = dir.empty() ? 's' : dir[0];
@@ -207,7 +217,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     auto split_lane = [](const std::string& lane, std::string& link, int& index) {
       const auto us = lane.rfind('_');
       if (us == std::string::npos || us == 0 || us + 1 == lane.size()) return false;
-      if (lane.find_first_not_of("0123456789", us + 1) != std::string::npos) return false;
+      if (lane.find_first_not_of("0123456789", us + 1) != std::string::npos || lane.size() - us - 1 > 6) return false;
       link = lane.substr(0, us);
       index = std::stoi(lane.substr(us + 1));
       return true;
@@ -235,7 +245,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     DetectorSpec d;
     d.id = r.str(t, p, "id", "", true);
     d.link = r.str(t, p, "link", "", true);
-    d.lane = static_cast<int>(r.integer(t, p, "lane", 0));
+    d.lane = r.index(t, p, "lane", 0);
     d.where = r.at(t);
     const bool has_pos = t.contains("pos_m"), has_dist = t.contains("distance_to_stopline_m");
     if (has_pos == has_dist) r.issue(t, p + ".pos_m", "give exactly one of pos_m and distance_to_stopline_m");

@@ -16,32 +16,52 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// An element as a user finds it in the file: its tag and its id (or index) attribute.
+std::string element(const pugi::xml_node& n) {
+  std::string s = "<" + std::string(n.name());
+  for (const char* key : {"id", "index"})
+    if (const pugi::xml_attribute a = n.attribute(key)) {
+      s += " " + std::string(key) + "=\"" + a.as_string() + "\"";
+      break;
+    }
+  return s + ">";
+}
+
 struct XmlFile {
   pugi::xml_document doc;
   std::string path;
   std::vector<std::ptrdiff_t> line_starts;  // byte offset of every line, for line numbers
 
   explicit XmlFile(const fs::path& p) : path(p.string()) {
-    const pugi::xml_parse_result r = doc.load_file(p.c_str(), pugi::parse_default | pugi::parse_comments);
-    if (!r) throw std::runtime_error(path + ": " + r.description() + " at byte " + std::to_string(r.offset));
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ":0: file: cannot be read");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    line_starts.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts.push_back(static_cast<std::ptrdiff_t>(i + 1));
+    const pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_comments);
+    if (!r) throw std::runtime_error(path + ":" + std::to_string(line_at(r.offset)) + ": XML: " + r.description());
+  }
+  /// 1-based line of a byte offset.
+  int line_at(std::ptrdiff_t off) const {
+    return static_cast<int>(std::upper_bound(line_starts.begin(), line_starts.end(), std::max<std::ptrdiff_t>(off, 0)) - line_starts.begin());
   }
   /// 1-based line of a node (pugixml keeps byte offsets only).
-  int line(const pugi::xml_node& n) {
-    if (line_starts.empty()) {
-      std::ifstream in(path, std::ios::binary);
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      const std::string text = ss.str();
-      line_starts.push_back(0);
-      for (std::size_t i = 0; i < text.size(); ++i)
-        if (text[i] == '\n') line_starts.push_back(static_cast<std::ptrdiff_t>(i + 1));
-    }
+  int line(const pugi::xml_node& n) const {
     const std::ptrdiff_t off = n.offset_debug();
     if (off < 0) return 0;
-    return static_cast<int>(std::upper_bound(line_starts.begin(), line_starts.end(), off) - line_starts.begin());
+    return line_at(off);
   }
-  SourceLocation at(const pugi::xml_node& n) { return {path, line(n)}; }
-  std::string where(const pugi::xml_node& n) { return path + ":" + std::to_string(line(n)); }
+  /// `file:line: ` of the document's root element, for problems with the file as a whole.
+  std::string top() const {
+    const pugi::xml_node root = doc.document_element();
+    return path + ":" + std::to_string(root ? line(root) : 1) + ": ";
+  }
+  SourceLocation at(const pugi::xml_node& n) const { return {path, line(n), element(n)}; }
+  /// `file:line: <tag id="...">` of a node, the prefix of every message about it.
+  std::string where(const pugi::xml_node& n) const { return path + ":" + std::to_string(line(n)) + ": " + element(n); }
 };
 
 double attr_d(const pugi::xml_node& n, const char* name, double def) {
@@ -90,6 +110,12 @@ bool permits_passenger(const std::string& allow, const std::string& disallow) {
   return !has(disallow, "passenger") && !has(disallow, "all");
 }
 
+/// Signal state of movement `index` in a phase; 0 when the index lies outside the state string
+/// (a broken file: validation reports it).
+char state_at(const PhaseSpec& ph, int index) {
+  return index >= 0 && static_cast<std::size_t>(index) < ph.state.size() ? ph.state[static_cast<std::size_t>(index)] : '\0';
+}
+
 bool is_transition(const std::string& state) { return state.find_first_of("yYu") != std::string::npos; }
 bool has_green(const std::string& state) { return state.find_first_of("Gg") != std::string::npos; }
 
@@ -104,6 +130,11 @@ std::string fmt_m(double x) {
   os.precision(1);
   os << x;
   return os.str();
+}
+
+/// `file:line: <element>: ` of a location read from XML.
+std::string where_of(const SourceLocation& w) {
+  return w.file + ":" + std::to_string(w.line) + ": " + (w.element.empty() ? std::string() : w.element + ": ");
 }
 
 /// A list of names, shortened after `max` entries.
@@ -153,14 +184,16 @@ class Importer {
       read_flows(*files.flows);
       read_turns(*files.turns);
     }
-    if (files.signals) {
-      read_signal_settings(*files.signals);
-      actuate_all();
-    }
+    if (files.signals) read_signal_settings(*files.signals);
+    for (const std::string& id : opt_.time_gap_signals)
+      if (id != "all" && !signals_.count(id))
+        throw std::runtime_error(files.net.string() + ":0: --time-gap: '" + id + "' is not a signal (tlLogic id) of the network");
+    const bool actuate = files.signals || !opt_.time_gap_signals.empty();
+    if (actuate) actuate_all(files.signals.has_value());
     for (auto& [id, sig] : signals_) out_.scenario.signals.push_back(sig);
     derive_yields();
     if (opt_.junction_lane_changes) junction_lane_changes();
-    if (files.signals) place_paper_detectors();
+    if (actuate) place_paper_detectors();
     if (!moved_loops_.empty()) warn("loops beyond their lane's end moved onto it: " + listing(moved_loops_));
     check_turn_walks();
     if (files.seed) out_.scenario.run.seed = *files.seed;
@@ -190,7 +223,7 @@ class Importer {
   void read_net(const fs::path& p) {
     XmlFile f(p);
     const pugi::xml_node net = f.doc.child("net");
-    if (!net) throw std::runtime_error(f.path + ": not a SUMO network (no <net> element)");
+    if (!net) throw std::runtime_error(f.top() + "not a SUMO network (no <net> element)");
     std::map<std::string, int> skipped;
     std::vector<std::string> restricted, dropped_edges, other_functions;
     int minor_uncontrolled = 0;
@@ -204,7 +237,14 @@ class Importer {
         JunctionData& j = junctions_[n.attribute("id").as_string()];
         j.int_lanes = words(n.attribute("intLanes").as_string());
         for (const pugi::xml_node& r : n.children("request")) {
-          const auto k = static_cast<std::size_t>(r.attribute("index").as_int());
+          // A junction has one request per internal lane (SUMO caps junctions at 256 links);
+          // anything else is a broken file, not a reason to index far outside the table.
+          const long long index = r.attribute("index").as_llong(-1);
+          const std::size_t bound = std::max<std::size_t>(j.int_lanes.size(), 256);
+          if (index < 0 || static_cast<unsigned long long>(index) >= bound)
+            throw std::runtime_error(f.where(r) + ": index must lie in [0, " + std::to_string(bound) + "); got '" +
+                                     r.attribute("index").as_string() + "'");
+          const auto k = static_cast<std::size_t>(index);
           if (j.responses.size() <= k) j.responses.resize(k + 1);
           j.responses[k] = r.attribute("response").as_string();
         }
@@ -300,7 +340,7 @@ class Importer {
     warn_not_represented(f.path, skipped);
     for (std::size_t i = 0; i < out_.scenario.connections.size(); ++i) {
       const ConnectionSpec& c = out_.scenario.connections[i];
-      if (!link(c.from_link) || !link(c.to_link)) throw std::runtime_error(f.path + ":" + std::to_string(c.where.line) + ": connection to an unknown edge");
+      if (!link(c.from_link) || !link(c.to_link)) throw std::runtime_error(where_of(c.where) + "connection to an unknown edge");
     }
   }
 
@@ -372,7 +412,7 @@ class Importer {
   void read_additional(const fs::path& p) {
     XmlFile f(p);
     const pugi::xml_node root = f.doc.child("additional");
-    if (!root) throw std::runtime_error(f.path + ": no <additional> element");
+    if (!root) throw std::runtime_error(f.top() + "no <additional> element");
     std::map<std::string, int> skipped;
     for (const pugi::xml_node& n : root.children()) {
       if (n.type() != pugi::node_element) continue;
@@ -439,8 +479,15 @@ class Importer {
     t.length_m = attr_d(n, "length", 5.0);
     t.min_gap_m = attr_d(n, "minGap", 2.5);
     if (n.attribute("speedFactor")) {
-      if (!parse_speed_factor(n.attribute("speedFactor").as_string(), t))
-        throw std::runtime_error(f.where(n) + ": vType " + t.id + ": unsupported speedFactor");
+      bool ok = false;
+      try {
+        ok = parse_speed_factor(n.attribute("speedFactor").as_string(), t);
+      } catch (const std::exception&) {
+        ok = false;  // std::stod: not a number
+      }
+      if (!ok)
+        throw std::runtime_error(f.where(n) + ": speedFactor '" + n.attribute("speedFactor").as_string() +
+                                 "' is neither a number nor normc(mean,dev[,min,max])");
     }
     if (n.attribute("speedDev")) t.speed_factor_dev = attr_d(n, "speedDev", 0.1);
     const std::string cf = n.attribute("carFollowModel").as_string("Krauss");
@@ -460,7 +507,7 @@ class Importer {
   void read_routes(const fs::path& p) {
     XmlFile f(p);
     pugi::xml_node root = f.doc.child("routes");
-    if (!root) throw std::runtime_error(f.path + ": no <routes> element");
+    if (!root) throw std::runtime_error(f.top() + "no <routes> element");
     int anon = 0;
     std::map<std::string, int> skipped;
     int depart_lane_notes = 0;
@@ -481,7 +528,7 @@ class Importer {
           out_.scenario.routes.push_back(route_of(f, inner, fl.id + "_route" + std::to_string(anon++)));
           route = out_.scenario.routes.back().id;
         }
-        if (route.empty()) throw std::runtime_error(f.where(n) + ": flow " + fl.id + " has no route");
+        if (route.empty()) throw std::runtime_error(f.where(n) + ": has no route");
         fl.routes.emplace_back(route, 1.0);
         for (const RouteSpec& r : out_.scenario.routes)
           if (r.id == route && !r.links.empty()) fl.from_link = r.links.front();
@@ -549,7 +596,7 @@ class Importer {
       const auto span_ms = static_cast<std::int64_t>(std::llround((fl.end_s - fl.begin_s) * 1000.0));
       fl.period_s = static_cast<double>(span_ms / *fl.number) / 1000.0;
     } else {
-      throw std::runtime_error(f.where(n) + ": flow " + fl.id + " has no rate");
+      throw std::runtime_error(f.where(n) + ": has no rate (probability, period, vehsPerHour or number)");
     }
   }
 
@@ -558,7 +605,7 @@ class Importer {
     XmlFile f(p);
     pugi::xml_node root = f.doc.child("flows");
     if (!root) root = f.doc.child("routes");
-    if (!root) throw std::runtime_error(f.path + ": no <flows> or <routes> element");
+    if (!root) throw std::runtime_error(f.top() + "no <flows> or <routes> element");
     std::map<std::string, int> skipped;
     for (const pugi::xml_node& n : root.children()) {
       if (n.type() != pugi::node_element) continue;
@@ -571,8 +618,8 @@ class Importer {
         fl.where = f.at(n);
         fl.type = ensure_type(n.attribute("type").as_string());
         fl.from_link = n.attribute("from").as_string();
-        if (fl.from_link.empty()) throw std::runtime_error(f.where(n) + ": flow " + fl.id + " has no 'from' edge");
-        if (!link(fl.from_link)) throw std::runtime_error(f.where(n) + ": flow " + fl.id + " starts on unknown edge '" + fl.from_link + "'");
+        if (fl.from_link.empty()) throw std::runtime_error(f.where(n) + ": has no 'from' edge");
+        if (!link(fl.from_link)) throw std::runtime_error(f.where(n) + ": starts on unknown edge '" + fl.from_link + "'");
         if (n.attribute("to") || n.attribute("via")) warn("flow " + fl.id + ": 'to'/'via' ignored (routes come from the turn ratios)");
         flow_rate(f, n, fl);
         for (const char* a : {"departLane", "departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
@@ -590,7 +637,7 @@ class Importer {
   void read_turns(const fs::path& p) {
     XmlFile f(p);
     const pugi::xml_node root = f.doc.child("turns");
-    if (!root) throw std::runtime_error(f.path + ": no <turns> element (jtrrouter's old turn format)");
+    if (!root) throw std::runtime_error(f.top() + "no <turns> element (jtrrouter's old turn format)");
     std::map<std::string, std::vector<std::pair<std::string, double>>> defs;
     std::map<std::string, SourceLocation> def_at;
     int intervals = 0;
@@ -676,7 +723,7 @@ class Importer {
   void read_signal_settings(const fs::path& p) {
     XmlFile f(p);
     const pugi::xml_node root = f.doc.child("configuration");
-    if (!root) throw std::runtime_error(f.path + ": no <configuration> element");
+    if (!root) throw std::runtime_error(f.top() + "no <configuration> element");
     for (const pugi::xml_node& n : root.children("intersection")) {
       CfgIntersection c;
       c.id = n.attribute("id").as_string();
@@ -717,9 +764,18 @@ class Importer {
     return -1;
   }
 
-  /// Every signal becomes a time_gap signal: from its settings, or derived from its program.
-  void actuate_all() {
+  /// Whether signal `id` is to become a time_gap signal when there is no settings file.
+  bool chosen(const std::string& id) const {
+    const auto& v = opt_.time_gap_signals;
+    return std::find(v.begin(), v.end(), id) != v.end() || std::find(v.begin(), v.end(), "all") != v.end();
+  }
+
+  /// Signals become time_gap signals: from their settings, or derived from their program. With a
+  /// settings file every signal does; without, those chosen in the options.
+  void actuate_all(bool every_signal) {
     for (auto& [id, sig] : signals_) {
+      if (!every_signal && !chosen(id)) continue;
+      if (sig.phases.empty() && !settings_.count(id)) throw std::runtime_error(where_of(sig.where) + "has no phases, so it cannot be actuated");
       const std::vector<PhaseSpec> program = sig.phases;
       std::ostringstream how;
       auto cfg = settings_.find(id);
@@ -791,9 +847,10 @@ class Importer {
             << fmt(sig.min_gap_s) << " s";
       }
       if (sig.phases.front().role == PhaseRole::fixed)
-        throw std::runtime_error(id + ": phase 0 is not actuated, so the signal has no predicted axis");
+        throw std::runtime_error(where_of(sig.phases.front().where.line ? sig.phases.front().where : sig.where) +
+                                 "phase 0 is not actuated (its min and max green are equal), so the signal has no predicted axis");
       const int coord = last_green(sig.phases);
-      if (coord <= 0) throw std::runtime_error(id + ": no green phase after phase 0 can absorb the cycle's remainder");
+      if (coord <= 0) throw std::runtime_error(where_of(sig.where) + "no green phase after phase 0 can absorb the cycle's remainder");
       sig.phases[static_cast<std::size_t>(coord)].role = PhaseRole::coordinated;
       how << ". Phase 0 (main-street green, starts each cycle): actuated, predicted, paper detectors. Phase " << coord
           << " (last green): coordinated, absorbs the remainder.";
@@ -872,7 +929,7 @@ class Importer {
       const CfgLoop& l = cfg_loops_.at(lid);
       const auto [edge, lane] = split_lane(l.lane);
       const LinkSpec* lk = link(edge);
-      if (!lk || lane < 0) throw std::runtime_error(l.where.file + ":" + std::to_string(l.where.line) + ": loop " + lid + " on unknown lane " + l.lane);
+      if (!lk || lane < 0) throw std::runtime_error(where_of(l.where) + "loop " + lid + " on unknown lane " + l.lane);
       DetectorSpec d;
       d.id = lid;
       d.link = edge;
@@ -894,7 +951,7 @@ class Importer {
     std::set<std::pair<std::string, int>> lanes;
     for (const ConnectionSpec& c : out_.scenario.connections) {
       if (c.signal != sig.id || c.signal_index < 0) continue;
-      if (sig.phases[static_cast<std::size_t>(p)].state[static_cast<std::size_t>(c.signal_index)] != 'G') continue;
+      if (state_at(sig.phases[static_cast<std::size_t>(p)], c.signal_index) != 'G') continue;
       if (!lanes.insert({c.from_link, c.from_lane}).second) continue;
       const LinkSpec& l = *link(c.from_link);
       const std::string id = "side_" + c.from_link + "_" + std::to_string(c.from_lane);
@@ -908,6 +965,7 @@ class Importer {
         d.role = DetectorRole::actuator;
         d.signal = sig.id;
         d.note = "side-phase loop, " + fmt_m(l.length_m - d.pos_m) + " m before the stop line (signal without settings)";
+        d.where = l.where;
         out_.scenario.detectors.push_back(d);
       }
       ids.push_back(id);
@@ -953,9 +1011,10 @@ class Importer {
         continue;
       }
       if (!cs.signal.empty()) {
-        const SignalSpec* g = sig.at(cs.signal);
+        auto g = sig.find(cs.signal);
+        if (g == sig.end()) continue;  // an unknown tlLogic: validation tells
         bool permissive = false;
-        for (const PhaseSpec& ph : g->phases) permissive = permissive || ph.state[static_cast<std::size_t>(cs.signal_index)] == 'g';
+        for (const PhaseSpec& ph : g->second->phases) permissive = permissive || state_at(ph, cs.signal_index) == 'g';
         if (!permissive) continue;
       }
       const JunctionData& j = junctions_.at(jid);
@@ -1090,6 +1149,7 @@ class Importer {
     d.role = role;
     d.signal = signal;
     d.note = why;
+    d.where = link(link_id)->where;  // problems with a placed loop are found at its edge
     out_.scenario.detectors.push_back(d);
   }
 
@@ -1103,13 +1163,12 @@ class Importer {
       for (const RouteSpec& r : out_.scenario.routes)
         if (r.id == v.route && !r.links.empty()) entry_links.insert(r.links.front());
     for (SignalSpec& sig : out_.scenario.signals) {
-      if (sig.kind != ControllerKind::time_gap) continue;
-      const std::string& state0 = sig.phases.front().state;
+      if (sig.kind != ControllerKind::time_gap || sig.phases.empty()) continue;
       std::vector<std::string> approaches;
       std::map<std::string, std::set<int>> lanes0;
       for (const ConnectionSpec& c : out_.scenario.connections) {
         if (c.signal != sig.id) continue;
-        const char st = state0[static_cast<std::size_t>(c.signal_index)];
+        const char st = state_at(sig.phases.front(), c.signal_index);
         if (st == 'G' && std::find(approaches.begin(), approaches.end(), c.from_link) == approaches.end()) approaches.push_back(c.from_link);
         if (st == 'G' || st == 'g') lanes0[c.from_link].insert(c.from_lane);
       }
@@ -1325,7 +1384,7 @@ class Importer {
 SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
   XmlFile f(cfg);
   const pugi::xml_node root = f.doc.child("configuration");
-  if (!root) throw std::runtime_error(f.path + ": no <configuration> element");
+  if (!root) throw std::runtime_error(f.top() + "no <configuration> element");
   SumoFiles out;
   const fs::path dir = cfg.parent_path();
   auto list = [&](const char* section, const char* key) {
@@ -1339,7 +1398,7 @@ SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
     return v;
   };
   auto nets = list("input", "net-file");
-  if (nets.size() != 1) throw std::runtime_error(f.path + ": expected exactly one net-file");
+  if (nets.size() != 1) throw std::runtime_error(f.top() + "expected exactly one net-file");
   out.net = nets.front();
   out.routes = list("input", "route-files");
   out.additional = list("input", "additional-files");
@@ -1377,8 +1436,11 @@ ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImpo
       for (const auto* p : {&files.flows, &files.turns, &files.signals})
         if (*p) inputs.push_back(**p);
       for (const fs::path& p : inputs) {
-        const std::string full = p.string();
-        for (std::size_t at; !full.empty() && (at = line.find(full)) != std::string::npos;) line.replace(at, full.size(), name(p));
+        // Scan forward past each replacement: the name is part of the path it replaces (and is
+        // the whole of it when the file was given without a folder).
+        const std::string full = p.string(), short_name = name(p);
+        for (std::size_t at = 0; !full.empty() && (at = line.find(full, at)) != std::string::npos; at += short_name.size())
+          line.replace(at, full.size(), short_name);
       }
       h << "- " << line << '\n';
     }

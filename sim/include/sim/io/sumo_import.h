@@ -63,6 +63,11 @@ struct SumoImportOptions {
   /// along the edge). Routes needing lane changes can then be followed; lanes used as in SUMO
   /// otherwise.
   bool junction_lane_changes = false;
+  /// Signals (tlLogic ids, or "all") made time_gap signals without a settings file: min and max
+  /// green derived from the programme (DerivedActuation), the paper's detectors placed on the
+  /// approaches of phase 0 (PaperDetectorPlacement), side phases actuated by stop-line loops.
+  /// Such a signal is served by the speed advisory, so a study can run on the network.
+  std::vector<std::string> time_gap_signals;
   PaperDetectorPlacement placement;
   DerivedActuation derived;
   double jtr_turn_defaults_pct[3] = {30.0, 50.0, 20.0};  ///< jtrrouter's --turn-defaults
