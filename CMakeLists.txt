@@ -14,6 +14,8 @@ option(SASIM_BUILD_TOOLS "Build the sasim command-line tool" ${PROJECT_IS_TOP_LE
 option(SASIM_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(SASIM_BUILD_VALIDATION "Build the SUMO validation host when libsumo is found" ${PROJECT_IS_TOP_LEVEL})
 option(SASIM_WERROR "Treat warnings as errors" OFF)
+option(SASIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SASIM_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
 
 # Floating-point results must not depend on whether the compiler fuses a*b+c:
 # the bit-exact comparison with SUMO and the byte-identical outputs rely on it.
@@ -21,6 +23,15 @@ option(SASIM_WERROR "Treat warnings as errors" OFF)
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 if(SASIM_WERROR)
   add_compile_options(-Werror)
+endif()
+if(SASIM_SANITIZE)
+  # Any report is a failure: UBSan does not recover, so a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SASIM_BUILD_FUZZERS)
+  # Coverage for libFuzzer in every library the harnesses call; the harnesses add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
@@ -35,6 +46,9 @@ endif()
 if(SASIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SASIM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 # The SUMO cross-check library is part of `sasim validate`; validation/ builds the libsumo host
 # only with SASIM_BUILD_VALIDATION.

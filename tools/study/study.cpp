@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 [[noreturn]] void fail(const std::string& file, const toml::node* n, const std::string& field, const std::string& msg) {
   sim::ScenarioIssue i;
   i.where.file = file;
-  i.where.line = n ? static_cast<int>(n->source().begin.line) : 0;
+  i.where.line = n ? static_cast<int>(n->source().begin.line) : 1;  // no node: the file as a whole
   i.field = field;
   i.message = msg;
   throw sim::io::ScenarioError({i});
