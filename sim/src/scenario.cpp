@@ -19,6 +19,11 @@ std::string to_string(const ScenarioIssue& issue) {
 
 namespace {
 
+/// Least deceleration: SUMO's brake gap counts whole braking steps in an int.
+constexpr double kMinDecel_mps2 = 0.01;
+/// Least headway of a period flow (36000 veh/h): a lane takes one vehicle per 1 s step.
+constexpr double kMinPeriod_s = 0.1;
+
 class Checker {
  public:
   explicit Checker(const Scenario& s) : s_(s) {}
@@ -269,6 +274,10 @@ class Checker {
       pos(t.krauss.decel_mps2, "decel_mps2", 1000);
       pos(t.krauss.emergency_decel_mps2, "emergency_decel_mps2", 1000);
       pos(t.krauss.apparent_decel_mps2, "apparent_decel_mps2", 1000);
+      // SUMO's brake gap counts whole braking steps in an int: speed / decel must stay far below 2^31.
+      for (const auto& [x, name] : {std::pair{t.krauss.decel_mps2, "decel_mps2"}, std::pair{t.krauss.emergency_decel_mps2, "emergency_decel_mps2"},
+                                    std::pair{t.krauss.apparent_decel_mps2, "apparent_decel_mps2"}})
+        if (x > 0 && x < kMinDecel_mps2) add(t.where, f + "." + name, "must be at least " + num(kMinDecel_mps2) + " m/s²; got " + num(x));
       pos(t.krauss.tau_s, "tau_s", 1000);
       pos(t.krauss.max_speed_mps, "max_speed_mps", kMaxSpeed_mps);
       pos(t.length_m, "length_m", 1000);
@@ -336,6 +345,10 @@ class Checker {
         add(fl.where, f + ".probability_per_s", "must lie in [0, 1]; got " + num(fl.probability_per_s));
       if (fl.mode == FlowMode::period && (!(fl.period_s > 0) || fl.period_s > kMaxTime_s))
         add(fl.where, f + ".period_s", "must be positive and finite; got " + num(fl.period_s));
+      else if (fl.mode == FlowMode::period && fl.period_s < kMinPeriod_s)
+        add(fl.where, f + ".period_s",
+            "must be at least " + num(kMinPeriod_s) + " s; got " + num(fl.period_s) +
+                " (a lane takes at most one vehicle per 1 s step: shorter headways only grow the queue of vehicles waiting to enter)");
       if (fl.begin_s < 0) add(fl.where, f + ".begin_s", "is negative");
       else time(fl.where, f + ".begin_s", fl.begin_s);
       if (!(fl.end_s >= fl.begin_s)) add(fl.where, f + ".end_s", "is before begin_s (or not a number)");

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/io/scenario_file.h"
+#include "sim/io/scenario_writer.h"
 #include "sim/io/sumo_import.h"
 #include "sim/world.h"
 #include "study.h"
@@ -276,6 +277,34 @@ TEST_F(StudyWithoutServedSignal, IsRefusedBeforeSimulating) {
   const Result ok = sasim("study study.toml --out res -q -j 1");
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_TRUE(fs::exists(dir_ / "res" / "report.md"));
+}
+
+// Found by the mutation campaign: 2^63 was written as the digits 9223372036854775808, which
+// TOML reads as an integer too large for 64 bits, so the written scenario did not read back.
+TEST(ScenarioText, HugeWholeNumberReadsBackAsAFloat) {
+  sim::io::SumoFiles f;
+  f.net = kTwoPhase;
+  sim::io::SumoImport imp = sim::io::import_sumo(f);
+  imp.scenario.nodes[0].x_m = 9223372036854775808.0;
+  const std::string text = sim::io::write_scenario_text(imp.scenario);
+  EXPECT_NE(text.find("9223372036854775808.0"), std::string::npos);
+  const sim::Scenario back = sim::io::load_scenario_text(text, "huge.toml");
+  EXPECT_EQ(back.nodes[0].x_m, 9223372036854775808.0);
+}
+
+// Found by the campaign under UBSan: toml++ converts a float to an integer with undefined
+// behaviour when asked for one; a float where an integer belongs is refused instead.
+using StudyNumbers = Scratch;
+
+TEST_F(StudyNumbers, FloatReplicationsAreRefused) {
+  fs::copy_file(fs::path(SASIM_SOURCE_DIR) / "networks" / "simple-intersection.toml", dir_ / "net.toml");
+  put("study.toml", "[study]\nnetwork = \"net.toml\"\nreplications = 1e20\n");
+  try {
+    study::load_study(dir_ / "study.toml");
+    ADD_FAILURE() << "loaded";
+  } catch (const sim::io::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "study.toml").string() + ":3: study.replications: expected a positive integer (at most 1000000)");
+  }
 }
 
 }  // namespace

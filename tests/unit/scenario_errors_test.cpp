@@ -553,5 +553,19 @@ TEST(ScenarioErrors, RunOnAMissingFileExitsWithStatusOne) {
   EXPECT_TRUE(empty_or_missing(tmp.path() / "out"));
 }
 
+// Found by the mutation campaign: a flow headway far below the step queued vehicles without end.
+TEST(ScenarioErrors, SubSecondFlowPeriodIsRefused) {
+  const std::string text = with(kBase, "probability_per_s = 0.1\n[[flows]]", "period_s = 1e-9\n[[flows]]");
+  const int line = line_of(text, "period_s = 1e-9");
+  check_error(text, {"flows[0].period_s", {line, header_before(text, line)}, "must be at least 0.1 s; got 1e-09"});
+}
+
+// Found by the campaign under UBSan: speed / decel beyond an int in SUMO's brake gap.
+TEST(ScenarioErrors, TinyDecelerationIsRefused) {
+  const std::string text = type_with("decel_mps2 = 1e-9");
+  const int line = line_of(text, "decel_mps2 = 1e-9");
+  check_error(text, {"vehicle_types[0].decel_mps2", {line, header_before(text, line)}, "must be at least 0.01"});
+}
+
 }  // namespace
 }  // namespace sasim::sim::io

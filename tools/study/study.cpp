@@ -152,12 +152,14 @@ StudySpec load_study(const fs::path& file) {
          "(detectors of role \"actuator\", signal = its id) have counters (role \"counter\") upstream on their approaches; "
          "`sasim import-sumo --time-gap ID` makes such a signal from a SUMO tlLogic");
   if (const toml::node* n = st->get("replications")) {
-    auto v = n->value<std::int64_t>();
+    // Only integers: toml++ would convert a float such as 1e20 with undefined behaviour.
+    auto v = n->is_integer() ? n->value<std::int64_t>() : std::nullopt;
     if (!v || *v < 1 || *v > 1'000'000) fail(f, n, "study.replications", "expected a positive integer (at most 1000000)");
     s.replications = static_cast<std::size_t>(*v);
   }
   if (const toml::node* n = st->get("seed")) {
-    auto v = n->value<std::int64_t>();
+    // Only integers: toml++ would convert a float such as 1e20 with undefined behaviour.
+    auto v = n->is_integer() ? n->value<std::int64_t>() : std::nullopt;
     if (!v || *v < 0) fail(f, n, "study.seed", "expected a non-negative integer");
     s.seed = static_cast<std::uint64_t>(*v);
   }

@@ -19,7 +19,11 @@ std::string number(double x) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   if (r.ec != std::errc()) throw std::runtime_error("cannot format a number");
-  return std::string(buf, r.ptr);
+  std::string text(buf, r.ptr);
+  // Digits alone read back as a TOML integer, which holds no more than 64 bits: a whole number
+  // that large (2^63 is written 9223372036854775808) must be marked as a float.
+  if (text.find_first_not_of("-0123456789") == std::string::npos && text.size() > 15) text += ".0";
+  return text;
 }
 
 std::string quoted(const std::string& s) {
