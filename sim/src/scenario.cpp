@@ -218,7 +218,8 @@ class Checker {
       }
       if (sg.kind == ControllerKind::fixed_time && (actuated || coordinated))
         add(sg.where, f + ".controller", "a fixed_time signal cannot have actuated or coordinated phases");
-      const double cycle = sg.cycle_s > 0 ? sg.cycle_s : sum_dur;
+      // The cycle the controller runs (phases without a duration count 0 s there).
+      const double cycle = effective_cycle_s(sg);
       if (sg.cycle_s < 0) add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
       else time(sg.where, f + ".cycle_s", sg.cycle_s);
       // At a 1 s step a shorter cycle would run several cycles within one step.

@@ -307,5 +307,22 @@ TEST_F(StudyNumbers, FloatReplicationsAreRefused) {
   }
 }
 
+// Found by fuzz_sumo_inputs under UBSan: an actuated tlLogic whose one phase lacks a duration
+// passed validation (its minimum counted) but gave the controller a 0 s cycle: division by zero.
+TEST(SumoImportErrors2, PhaseWithoutDurationIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("sasim-noduration-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "a.add.xml") << "<additional>\n    <tlLogic id=\"C\" type=\"actuated\" programID=\"a\" offset=\"10\">\n"
+                                      "        <phase minDur=\"10\" maxDur=\"42\" state=\"rrryyyrrryyy\"/>\n    </tlLogic>\n</additional>\n";
+  sim::io::SumoFiles f;
+  f.net = kTwoPhase;
+  f.additional = {dir / "a.add.xml"};
+  const sim::io::SumoImport imp = sim::io::import_sumo(f);
+  fs::remove_all(dir);
+  const std::vector<sim::ScenarioIssue> issues = sim::validate(imp.scenario);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_EQ(sim::to_string(issues[0]), (dir / "a.add.xml").string() + ":2: <tlLogic id=\"C\">: signals[0].cycle_s: the cycle is 0 s: give cycle_s or phase durations");
+}
+
 }  // namespace
 }  // namespace sasim
