@@ -59,7 +59,8 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
   // Counter records live for one cycle only (paper, Sec. II-A).
   stored_.clear();
   queue_tail_s_.assign(spec_.approaches.size(), -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < queued.size() && i < spec_.approaches.size() && options_.queue_model == QueueModel::fifo; ++i) {
+  for (std::size_t i = 0; i < queued.size() && i < spec_.approaches.size() && options_.queue_model == QueueModel::fifo;
+       ++i) {
     // The n-th queued vehicle leaves the stop line about startup + n * headway into the green,
     // T_a-i after passing the actuator. Those still upstream of it then actuate: they enter the
     // chain as vehicles of their own (never labelled, the predictor has no record of them).
@@ -68,7 +69,8 @@ void AlgorithmA::on_green_start(double time_s, std::int64_t cycle, const std::ve
     const double headway_s = options_.discharge_headway_s / ap.lanes;
     for (int j = 1; j <= queued[i]; ++j) {
       Stored q;
-      q.vehicle = std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(i * 100000 + static_cast<std::size_t>(j));
+      q.vehicle = std::numeric_limits<std::uint64_t>::max() -
+                  static_cast<std::uint64_t>(i * 100000 + static_cast<std::size_t>(j));
       q.approach = ap.approach;
       q.t_est_s = q.t_free_s = options_.startup_lost_s + j * headway_s - tai;
       q.counter_s = -std::numeric_limits<double>::infinity();
@@ -126,16 +128,19 @@ void AlgorithmA::on_actuator(std::uint64_t vehicle, int approach, double time_s)
 
 void AlgorithmA::on_counter(const CounterEvent& event) {
   const ApproachSpec& a = approach_spec(event.approach);
-  const double raw_travel_s =
-      travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps, event.max_accel_mps2, options_.overspeed);
+  const double raw_travel_s = travel_time_s(a.counter_to_actuator_m, event.speed_mps, a.speed_limit_mps,
+                                            event.max_accel_mps2, options_.overspeed);
   if (options_.calibrate_travel && raw_travel_s > 0) {
     // Every vehicle calibrates, whether or not it is predicted (it may be counted at red).
-    std::erase_if(pending_, [&](const Pending& p) { return p.vehicle == event.vehicle || event.time_s - p.counter_time_s > 300.0; });
+    std::erase_if(pending_, [&](const Pending& p) {
+      return p.vehicle == event.vehicle || event.time_s - p.counter_time_s > 300.0;
+    });
     pending_.push_back({event.vehicle, event.approach, event.time_s, raw_travel_s});
   }
   if (!in_green_) return;  // outside the green the residual to the next green is known exactly
   const double t_count_s = event.time_s - green_start_s_;
-  const double t_travel_s = raw_travel_s * (options_.calibrate_travel ? scale_[approach_index(spec_, event.approach)] : 1.0);
+  const double t_travel_s =
+      raw_travel_s * (options_.calibrate_travel ? scale_[approach_index(spec_, event.approach)] : 1.0);
   Stored s;
   s.vehicle = event.vehicle;
   s.approach = a.approach;

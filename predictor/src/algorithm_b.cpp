@@ -6,14 +6,15 @@
 namespace sasim::predictor {
 
 AlgorithmB::AlgorithmB(double min_dur_s, const std::vector<double>& prior_green_s, AlgorithmBOptions options)
-    : AlgorithmB(min_dur_s,
-                 [&] {
-                   std::vector<WeightedGreen> atoms;
-                   atoms.reserve(prior_green_s.size());
-                   for (double g : prior_green_s) atoms.push_back({g, 1.0});
-                   return atoms;
-                 }(),
-                 options) {}
+    : AlgorithmB(
+          min_dur_s,
+          [&] {
+            std::vector<WeightedGreen> atoms;
+            atoms.reserve(prior_green_s.size());
+            for (double g : prior_green_s) atoms.push_back({g, 1.0});
+            return atoms;
+          }(),
+          options) {}
 
 AlgorithmB AlgorithmB::from_distribution(double min_dur_s, const std::vector<WeightedGreen>& prior,
                                          AlgorithmBOptions options) {

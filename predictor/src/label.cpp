@@ -4,8 +4,10 @@ namespace sasim::predictor {
 
 const char* to_string(Label label) {
   switch (label) {
-    case Label::pass: return "PASS";
-    case Label::wait: return "WAIT";
+    case Label::pass:
+      return "PASS";
+    case Label::wait:
+      return "WAIT";
   }
   return "?";
 }

@@ -17,9 +17,12 @@ double target_of(const GreenWindow& w, const SasParams& p) {
 
 const char* to_string(Advice a) {
   switch (a) {
-    case Advice::pass: return "pass";
-    case Advice::wait: return "wait";
-    case Advice::none: return "none";
+    case Advice::pass:
+      return "pass";
+    case Advice::wait:
+      return "wait";
+    case Advice::none:
+      return "none";
   }
   return "?";
 }

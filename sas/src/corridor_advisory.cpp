@@ -96,7 +96,9 @@ std::optional<GreenEndPredictions> CorridorAdvisory::green_end(std::size_t s, do
   } else if (lasted >= 1.0) {
     out.b = {now_s, now_s, now_s, std::numeric_limits<double>::quiet_NaN()};  // longer than every green F holds
   } else {
-    auto at = [&](double p) { return std::max(now_s, st.green_start_s + b.predict_green_s(lasted + p * (1.0 - lasted))); };
+    auto at = [&](double p) {
+      return std::max(now_s, st.green_start_s + b.predict_green_s(lasted + p * (1.0 - lasted)));
+    };
     out.b.min_end_s = at(0.1);
     out.b.likely_end_s = at(0.5);
     out.b.max_end_s = at(0.9);
@@ -110,10 +112,13 @@ std::optional<GreenEndPredictions> CorridorAdvisory::green_end(std::size_t s, do
 
 double CorridorAdvisory::predicted_green_s(const SignalState& st) const {
   switch (choice_.kind) {
-    case PredictorKind::algorithm_a: return st.a->green_estimate_s();
-    case PredictorKind::algorithm_b: return st.b_prediction_s;
+    case PredictorKind::algorithm_a:
+      return st.a->green_estimate_s();
+    case PredictorKind::algorithm_b:
+      return st.b_prediction_s;
     case PredictorKind::oracle:
-      if (st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count()) return st.oracle->green_s(st.cycle);
+      if (st.cycle >= 0 && static_cast<std::size_t>(st.cycle) < st.oracle->cycle_count())
+        return st.oracle->green_s(st.cycle);
       return st.a->green_estimate_s();
   }
   return st.setup.phase.gap.min_dur_s;
@@ -130,10 +135,12 @@ std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, bool i
   return w;
 }
 
-predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,
-                                             double limit_mps, double max_accel_mps2, double now_s) const {
+predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_t key, double distance_m,
+                                             double speed_mps, double limit_mps, double max_accel_mps2,
+                                             double now_s) const {
   switch (choice_.kind) {
-    case PredictorKind::algorithm_a: return st.a->label(key).value_or(predictor::Label::wait);
+    case PredictorKind::algorithm_a:
+      return st.a->label(key).value_or(predictor::Label::wait);
     case PredictorKind::algorithm_b:
       return st.b->label(distance_m, speed_mps, limit_mps, max_accel_mps2, st.green_start_s, now_s, choice_.eta);
     case PredictorKind::oracle: {

@@ -185,11 +185,16 @@ std::vector<std::string> SasParams::validate() const {
 
 const char* to_string(Shape s) {
   switch (s) {
-    case Shape::free_flow: return "free_flow";
-    case Shape::accelerate_cruise: return "accelerate_cruise";
-    case Shape::glide_cruise: return "glide_cruise";
-    case Shape::brake_cruise: return "brake_cruise";
-    case Shape::brake_to_stop: return "brake_to_stop";
+    case Shape::free_flow:
+      return "free_flow";
+    case Shape::accelerate_cruise:
+      return "accelerate_cruise";
+    case Shape::glide_cruise:
+      return "glide_cruise";
+    case Shape::brake_cruise:
+      return "brake_cruise";
+    case Shape::brake_to_stop:
+      return "brake_to_stop";
   }
   return "?";
 }

@@ -197,14 +197,16 @@ class TimeGapController final : public SignalController {
       acts_.push_back({since, tai});
       if (since >= actuation_threshold_s(params(), tai)) note_actuation(since);
     }
-    std::stable_sort(acts_.begin(), acts_.end(), [](const Actuation& a, const Actuation& b) { return a.time_s < b.time_s; });
+    std::stable_sort(acts_.begin(), acts_.end(),
+                     [](const Actuation& a, const Actuation& b) { return a.time_s < b.time_s; });
   }
 
   TimeGapParams params() const {
     const PhaseInfo& info = phases_[static_cast<std::size_t>(phase_)];
     TimeGapParams p{info.min_dur_s, planned_s_, min_gap_s_, rule_};
     for (int d : wiring_.phase_detectors[static_cast<std::size_t>(phase_)])
-      p.min_actuator_to_stopline_s = std::min(p.min_actuator_to_stopline_s, wiring_.detector_tai_s[static_cast<std::size_t>(d)]);
+      p.min_actuator_to_stopline_s =
+          std::min(p.min_actuator_to_stopline_s, wiring_.detector_tai_s[static_cast<std::size_t>(d)]);
     return p;
   }
 
@@ -277,7 +279,8 @@ class SumoActuatedController final : public SignalController {
     last_cycle_start_ms_ = 0;
     // A non-actuated starting phase runs its full duration; an actuated one is still
     // evaluated first at its minimum (both seen in SUMO 1.15).
-    const bool starts_actuated = min_ms_[static_cast<std::size_t>(p)] != max_ms_[static_cast<std::size_t>(p)] && is_green_phase(p);
+    const bool starts_actuated =
+        min_ms_[static_cast<std::size_t>(p)] != max_ms_[static_cast<std::size_t>(p)] && is_green_phase(p);
     next_eval_ms_ = starts_actuated ? min_ms_[static_cast<std::size_t>(p)] : durations_ms_[static_cast<std::size_t>(p)];
     ended_in_cycle_.assign(phases_.size(), -1);
     open_green_record();
@@ -378,9 +381,12 @@ std::unique_ptr<SignalController> make_controller(const SignalSpec& spec, const 
   if (dt_s != 1.0) throw std::invalid_argument("signal controllers run at a 1 s step");
   const double cycle = effective_cycle_s(spec);
   switch (spec.kind) {
-    case ControllerKind::fixed_time: return std::make_unique<FixedTimeController>(spec, cycle);
-    case ControllerKind::time_gap: return std::make_unique<TimeGapController>(spec, wiring, cycle);
-    case ControllerKind::sumo_actuated: return std::make_unique<SumoActuatedController>(spec, wiring, cycle);
+    case ControllerKind::fixed_time:
+      return std::make_unique<FixedTimeController>(spec, cycle);
+    case ControllerKind::time_gap:
+      return std::make_unique<TimeGapController>(spec, wiring, cycle);
+    case ControllerKind::sumo_actuated:
+      return std::make_unique<SumoActuatedController>(spec, wiring, cycle);
   }
   throw std::invalid_argument("unknown controller kind");
 }

@@ -4,8 +4,10 @@ namespace sasim::sim {
 
 const char* to_string(FuelCutoff c) {
   switch (c) {
-    case FuelCutoff::coasting: return "coasting";
-    case FuelCutoff::any_deceleration: return "any_deceleration";
+    case FuelCutoff::coasting:
+      return "coasting";
+    case FuelCutoff::any_deceleration:
+      return "any_deceleration";
   }
   return "?";
 }

@@ -21,7 +21,8 @@ double max_safe_stop_speed_mps(double gap_m, double decel_mps2, double headway_s
   const double s = dt_s;
   // n whole braking steps cover h = n(n-1)/2 * b * s + n * b * t; solve h <= g for the largest n,
   // then spread the remainder (g - h) over the n steps plus the headway.
-  const double n = std::floor(.5 - ((t + (std::sqrt(((s * s) + (4.0 * ((s * (2.0 * g / b - t)) + (t * t))))) * -0.5)) / s));
+  const double n =
+      std::floor(.5 - ((t + (std::sqrt(((s * s) + (4.0 * ((s * (2.0 * g / b - t)) + (t * t))))) * -0.5)) / s));
   const double h = 0.5 * n * (n - 1) * b * s + n * b * t;
   const double r = (g - h) / (n * s + t);
   return n * b + r;
@@ -91,7 +92,8 @@ double dawdle_mps(const KraussParams& p, double speed_mps, double uniform01, dou
   return std::max(0.0, speed_mps);
 }
 
-SpeedBounds speed_bounds(const KraussParams& p, double old_speed_mps, double safe_mps, double lane_max_mps, double dt_s) {
+SpeedBounds speed_bounds(const KraussParams& p, double old_speed_mps, double safe_mps, double lane_max_mps,
+                         double dt_s) {
   const double v_min_emergency = min_next_speed_emergency_mps(p, old_speed_mps, dt_s);
   // Braking beyond decel is allowed only as far as the safe speed demands it.
   const double v_min = std::min(min_next_speed_mps(p, old_speed_mps, dt_s), std::max(safe_mps, v_min_emergency));

@@ -94,21 +94,20 @@ double inform_leader(const LaneChangeParams& p, LaneChangeState& s, const LcVehi
     const bool cannot_overtake =
         dv < dv_threshold
         // overtaking on the right of an uncongested road is forbidden
-        || (dir == lca::kMLeft && !congested(ego))
-        || s.left_space_m - s.leading_blocker_length_m - own_brake_gap_m(ego.cf, ego.speed_mps, dt_s) < overtake_dist
-        || remaining_s < overtake_time;
+        || (dir == lca::kMLeft && !congested(ego)) ||
+        s.left_space_m - s.leading_blocker_length_m - own_brake_gap_m(ego.cf, ego.speed_mps, dt_s) < overtake_dist ||
+        remaining_s < overtake_time;
     if (cannot_overtake && !nv.stopped) {
       out.push_back({nv.id, std::numeric_limits<double>::max(), dir | lca::kAmBlockingLeader});
       // fall in behind, allowing for a little braking by the leader (dawdling)
-      const double target = std::max(min_next_speed_mps(ego.cf, ego.speed_mps, dt_s),
-                                     lc_follow_speed_mps(ego.cf, ego.speed_mps, neigh_next_gap, neigh_next_speed,
-                                                         nv.cf.decel_mps2, dt_s));
+      const double target = std::max(
+          min_next_speed_mps(ego.cf, ego.speed_mps, dt_s),
+          lc_follow_speed_mps(ego.cf, ego.speed_mps, neigh_next_gap, neigh_next_speed, nv.cf.decel_mps2, dt_s));
       if (target < ego.speed_mps) {
         const double decel =
-            remaining_s == 0.
-                ? ego.cf.decel_mps2
-                : std::min(ego.cf.decel_mps2,
-                           std::max(lc2013::kMinFallBehind_mps, (ego.speed_mps - target) / remaining_s));
+            remaining_s == 0. ? ego.cf.decel_mps2
+                              : std::min(ego.cf.decel_mps2,
+                                         std::max(lc2013::kMinFallBehind_mps, (ego.speed_mps - target) / remaining_s));
         const double next = std::min(planned, std::max(0.0, ego.speed_mps - decel * dt_s));
         add_speed_advice(s, ego.speed_mps, next, dt_s);
         return next;
@@ -121,9 +120,9 @@ double inform_leader(const LaneChangeParams& p, LaneChangeState& s, const LcVehi
     return -1;
   }
   // not blocked by the leader: keep far enough from it
-  const double target = std::max(min_next_speed_mps(ego.cf, ego.speed_mps, dt_s),
-                                 lc_follow_speed_mps(ego.cf, ego.speed_mps, neigh_next_gap, neigh_next_speed,
-                                                     nv.cf.decel_mps2, dt_s));
+  const double target =
+      std::max(min_next_speed_mps(ego.cf, ego.speed_mps, dt_s),
+               lc_follow_speed_mps(ego.cf, ego.speed_mps, neigh_next_gap, neigh_next_speed, nv.cf.decel_mps2, dt_s));
   add_speed_advice(s, ego.speed_mps, target, dt_s);
   return std::min(target, planned);
 }
@@ -150,17 +149,16 @@ void inform_follower(LaneChangeState& s, const LcVehicle& ego, int blocked, int 
     const double neigh_new_speed_1s = std::max(0., nv.speed_mps - help_decel);
     const double dv = planned - neigh_new_speed_1s;
     const double decel_gap = gap + dv;
-    const double secure = secure_gap_m(nv.cf, std::max(neigh_new_speed_1s, 0.), std::max(planned, 0.),
-                                       ego.cf.decel_mps2, dt_s);
+    const double secure =
+        secure_gap_m(nv.cf, std::max(neigh_new_speed_1s, 0.), std::max(planned, 0.), ego.cf.decel_mps2, dt_s);
     // (the on-ramp exception needs lcExperimental1 > 0; with its default 0 it never applies)
     if (decel_gap > 0 && decel_gap >= secure) {
       // the follower's braking could open the gap: the speed it needs, computed twice as an upper bound
-      const double vsafe1 =
-          std::max(neigh_new_speed, lc_follow_speed_mps(nv.cf, nv.speed_mps, gap + planned * dt_s, planned,
-                                                        ego.cf.decel_mps2, dt_s));
-      const double vsafe =
-          std::max(neigh_new_speed, lc_follow_speed_mps(nv.cf, nv.speed_mps, gap + (planned - vsafe1) * dt_s, planned,
-                                                        ego.cf.decel_mps2, dt_s));
+      const double vsafe1 = std::max(neigh_new_speed, lc_follow_speed_mps(nv.cf, nv.speed_mps, gap + planned * dt_s,
+                                                                          planned, ego.cf.decel_mps2, dt_s));
+      const double vsafe = std::max(
+          neigh_new_speed,
+          lc_follow_speed_mps(nv.cf, nv.speed_mps, gap + (planned - vsafe1) * dt_s, planned, ego.cf.decel_mps2, dt_s));
       out.push_back({nv.id, vsafe, dir | lca::kAmBlockingFollower});
     } else if (dv > 0 && dv * remaining_s > (secure - decel_gap + kPositionEps_m)) {
       // braking once is enough to open the gap in time
@@ -212,8 +210,8 @@ bool save_blocker_length(const LcVehicle& ego, const LcNeighbour& blocker, int l
   }
   // MSLCHelper::canSaveBlockerLength on the blocker's side (its action step = the step as headway)
   const double requested = ego.length_m + ego.min_gap_m;
-  const bool room = blocker.lc_left_space_m - brake_gap_m(blocker.v.speed_mps, blocker.v.cf.decel_mps2, dt_s, dt_s) >=
-                    requested;
+  const bool room =
+      blocker.lc_left_space_m - brake_gap_m(blocker.v.speed_mps, blocker.v.cf.decel_mps2, dt_s, dt_s) >= requested;
   const bool can_reserve = room || blocker.lc_left_space_m > left_space_m;
   if (can_reserve) out.push_back({blocker.v.id, 0.0, 0, requested});
   // reserve anyway and try to avoid a deadlock with emergency braking
@@ -308,7 +306,8 @@ std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max
     const RouteEdge& e = route[static_cast<std::size_t>(edge)];
     const RouteLane& l = e.lanes[static_cast<std::size_t>(index)];
     const int n = index + (offset < 0 ? -1 : 1);
-    const bool neighbour_allowed = n >= 0 && n < static_cast<int>(e.lanes.size()) && e.lanes[static_cast<std::size_t>(n)].allowed;
+    const bool neighbour_allowed =
+        n >= 0 && n < static_cast<int>(e.lanes.size()) && e.lanes[static_cast<std::size_t>(n)].allowed;
     return (offset < 0 ? l.may_change_right : l.may_change_left) && neighbour_allowed;
   };
   // The last edge: lanes of maximal length are best; the others point to the nearest best lane.
@@ -368,7 +367,8 @@ std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max
             if (!route[static_cast<std::size_t>(ei) + 1].lanes[m].allowed) continue;
             const Q& c = next[m];
             if (bcn == nullptr || bcn->q.length_m < c.q.length_m ||
-                (bcn->q.length_m == c.q.length_m && std::abs(bcn->q.best_lane_offset) > std::abs(c.q.best_lane_offset))) {
+                (bcn->q.length_m == c.q.length_m &&
+                 std::abs(bcn->q.best_lane_offset) > std::abs(c.q.best_lane_offset))) {
               bcn = &c;
               bcn_priority = k < jl.next_priority.size() ? jl.next_priority[k] : true;
             }
@@ -483,8 +483,8 @@ int change_blocked(int lane_offset, const LcVehicle& ego, const LaneChangeParams
   if (neigh_leader.present && neigh_leader.gap_m < 0) blocked |= by_leader | lca::kOverlapping;
   // The action step is the step, so the tau remainder that would extrapolate speeds is 0.
   if ((blocked & by_follower) == 0 && neigh_follower.present) {
-    const double secure_back = secure_gap_m(neigh_follower.v.cf, neigh_follower.v.speed_mps, ego.speed_mps,
-                                            ego.cf.decel_mps2, dt_s);
+    const double secure_back =
+        secure_gap_m(neigh_follower.v.cf, neigh_follower.v.speed_mps, ego.speed_mps, ego.cf.decel_mps2, dt_s);
     if (neigh_follower.gap_m < secure_back * safety_factor) blocked |= by_follower;
   }
   if ((blocked & by_leader) == 0 && neigh_leader.present) {
@@ -584,7 +584,8 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
   const int lca_dir = right ? lca::kRight : lca::kLeft;
   const int my_lca = right ? lca::kMRight : lca::kMLeft;
   const bool change_to_best = (right && best_lane_offset < 0) || (!right && best_lane_offset > 0);
-  const double thr_right = p.speed_gain <= 0 ? std::numeric_limits<double>::max() : (0.2 / p.speed_gain_right) / p.speed_gain;
+  const double thr_right =
+      p.speed_gain <= 0 ? std::numeric_limits<double>::max() : (0.2 / p.speed_gain_right) / p.speed_gain;
   const double thr_left = p.speed_gain <= 0 ? std::numeric_limits<double>::max() : 0.2 / p.speed_gain;
 
   // keep what others told us (blocking leader / follower bits)
@@ -604,7 +605,8 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
   la_dist += (ego.length_m + ego.min_gap_m) * 2.;
   if (best_lane_offset == 0 && sit.leader.present && sit.leader.v.stopped && sit.leader.gap_m < current_dist - pos) {
     // a stopped leader on this lane: halved because the check below doubles it (there and back)
-    la_dist = 0.5 * ((ego.length_m + ego.min_gap_m) + (sit.leader.v.length_m + sit.leader.v.min_gap_m) + sit.leader.gap_m);
+    la_dist =
+        0.5 * ((ego.length_m + ego.min_gap_m) + (sit.leader.v.length_m + sit.leader.v.min_gap_m) + sit.leader.gap_m);
   } else if (best_lane_offset == lane_offset && sit.neigh_leader.present && sit.neigh_leader.v.stopped &&
              sit.neigh_leader.gap_m < current_dist - pos) {
     la_dist = (ego.length_m + ego.min_gap_m) + (sit.neigh_leader.v.length_m + sit.neigh_leader.v.min_gap_m) +
@@ -642,8 +644,8 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
         add_speed_advice(s, ego.speed_mps, v_safe, dt_s);
         // push towards overtaking on the left only shortly before braking would be needed
         const double delta_gap_future = delta_v * 8;
-        const double v_safe_future = lc_follow_speed_mps(ego.cf, ego.speed_mps, sit.neigh_leader.gap_m - delta_gap_future,
-                                                         nv.speed_mps, nv.cf.decel_mps2, dt_s);
+        const double v_safe_future = lc_follow_speed_mps(
+            ego.cf, ego.speed_mps, sit.neigh_leader.gap_m - delta_gap_future, nv.speed_mps, nv.cf.decel_mps2, dt_s);
         if (v_safe_future < v_safe) {
           const double rel_gain = delta_v / std::max(v_max, lc2013::kRelGainNormalizationMinSpeed_mps);
           s.speed_gain_probability += dt_s * rel_gain;
@@ -653,8 +655,7 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
     }
     const bool curr_free_until_neigh_end = !sit.leader.present || neigh_dist - pos <= sit.leader.gap_m;
     const double overtake_dist =
-        !sit.leader.present ? -1
-                            : sit.leader.gap_m + ego.length_m + (sit.leader.v.length_m + sit.leader.v.min_gap_m);
+        !sit.leader.present ? -1 : sit.leader.gap_m + ego.length_m + (sit.leader.v.length_m + sit.leader.v.min_gap_m);
     if (sit.leader.present && sit.leader.v.stopped && sit.leader.gap_m < lc2013::kReactToStoppedDistance_m &&
         std::min(neigh_dist, current_dist) - pos > overtake_dist && (!check_overtake_right || !right) &&
         p.strategic >= 0 &&
@@ -701,11 +702,12 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
     if (!can_reserve) s.dont_brake = can_continue;
     const int remaining_lanes = std::max(1, std::abs(best_lane_offset));
     // SUMO's lower bound STEPS2TIME(TS) evaluates to 0.001 s (a seconds value read as milliseconds)
-    const double remaining_s =
-        std::max(0.001 * dt_s, s.left_space_m / std::max(s.look_ahead_speed_mps, kNumericalEps) / remaining_lanes /
-                                   lc2013::kUrgency);
-    const double planned = inform_leader(p, s, ego, sit.blocked, my_lca, sit.neigh_leader, remaining_s, d.messages, dt_s);
-    if (planned >= 0) inform_follower(s, ego, sit.blocked, my_lca, sit.neigh_follower, remaining_s, planned, d.messages, dt_s);
+    const double remaining_s = std::max(0.001 * dt_s, s.left_space_m / std::max(s.look_ahead_speed_mps, kNumericalEps) /
+                                                          remaining_lanes / lc2013::kUrgency);
+    const double planned =
+        inform_leader(p, s, ego, sit.blocked, my_lca, sit.neigh_leader, remaining_s, d.messages, dt_s);
+    if (planned >= 0)
+      inform_follower(s, ego, sit.blocked, my_lca, sit.neigh_follower, remaining_s, planned, d.messages, dt_s);
     d.state = ret;
     return d;
   }
@@ -713,16 +715,17 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
   // anticipated speeds on both lanes; with accelerating leaders compare the next second only
   const bool accelerating_leader = (sit.neigh_leader.present && sit.neigh_leader.v.accel_mps2 > 0) ||
                                    (sit.leader.present && sit.leader.v.accel_mps2 > 0);
-  const double neigh_lane_v_safe = std::min(
-      neigh_v_max, anticipate_follow_speed_mps(ego, sit.neigh_leader, neigh_dist, neigh_v_max, accelerating_leader, dt_s));
-  this_lane_v_safe = std::min(this_lane_v_safe,
-                              anticipate_follow_speed_mps(ego, sit.leader, current_dist, v_max, accelerating_leader, dt_s));
+  const double neigh_lane_v_safe =
+      std::min(neigh_v_max,
+               anticipate_follow_speed_mps(ego, sit.neigh_leader, neigh_dist, neigh_v_max, accelerating_leader, dt_s));
+  this_lane_v_safe = std::min(
+      this_lane_v_safe, anticipate_follow_speed_mps(ego, sit.leader, current_dist, v_max, accelerating_leader, dt_s));
 
   // a high inconvenience prevents cooperative changes
   double inconvenience = lane_offset < 0 ? s.speed_gain_probability / thr_right : -s.speed_gain_probability / thr_left;
-  const double rel_speed_diff = this_lane_v_safe == 0 ? 0
-                                                      : (this_lane_v_safe - neigh_lane_v_safe) /
-                                                            std::max(this_lane_v_safe, neigh_lane_v_safe);
+  const double rel_speed_diff =
+      this_lane_v_safe == 0 ? 0
+                            : (this_lane_v_safe - neigh_lane_v_safe) / std::max(this_lane_v_safe, neigh_lane_v_safe);
   inconvenience = std::max(rel_speed_diff, inconvenience);
   inconvenience = std::min(1.0, inconvenience);
   const bool speed_gain_inconvenient = inconvenience > p.cooperative;
@@ -771,9 +774,10 @@ LcDecision wants_change(const LaneChangeParams& p, LaneChangeState& s, const LcS
       double full_speed_gap = std::max(0., neigh_dist - own_brake_gap_m(ego.cf, v_max, dt_s));
       double full_speed_driving_s = std::min(acceptance_time, full_speed_gap / v_max);
       if (sit.neigh_leader.present && sit.neigh_leader.v.speed_mps < v_max) {
-        full_speed_gap = std::max(0., std::min(full_speed_gap, sit.neigh_leader.gap_m -
-                                                                   secure_gap_m(ego.cf, v_max, sit.neigh_leader.v.speed_mps,
-                                                                                sit.neigh_leader.v.cf.decel_mps2, dt_s)));
+        full_speed_gap = std::max(
+            0.,
+            std::min(full_speed_gap, sit.neigh_leader.gap_m - secure_gap_m(ego.cf, v_max, sit.neigh_leader.v.speed_mps,
+                                                                           sit.neigh_leader.v.cf.decel_mps2, dt_s)));
         full_speed_driving_s = std::min(full_speed_driving_s, full_speed_gap / (v_max - sit.neigh_leader.v.speed_mps));
       }
       // stay if a slow leader on this lane could not be overtaken on the right

@@ -48,7 +48,8 @@ void place_sumo_detectors(Network& net, const SignalSpec& sig, int s) {
     }
     if (min_dur == kInf) continue;
     const LaneInfo& ln = net.lanes[static_cast<std::size_t>(lane)];
-    const double dist = std::min(sig.sumo.detector_gap_s * ln.speed_mps, (min_dur / sig.sumo.passing_time_s + 0.5) * 7.5);
+    const double dist =
+        std::min(sig.sumo.detector_gap_s * ln.speed_mps, (min_dur / sig.sumo.passing_time_s + 0.5) * 7.5);
     DetectorInfo info;
     info.id = sig.id + "_auto_" + ln.id;
     info.lane = lane;
@@ -89,14 +90,16 @@ void build_lanes_and_connections(const Scenario& sc, Network& net) {
     const std::string& idb = sc.links[static_cast<std::size_t>(lb.link)].id;
     return ida != idb ? ida < idb : la.index < lb.index;
   });
-  for (std::size_t n = 0; n < order.size(); ++n) net.lanes[static_cast<std::size_t>(order[n])].sumo_index = static_cast<int>(n);
+  for (std::size_t n = 0; n < order.size(); ++n)
+    net.lanes[static_cast<std::size_t>(order[n])].sumo_index = static_cast<int>(n);
 
   for (std::size_t i = 0; i < sc.signals.size(); ++i) net.signal_index[sc.signals[i].id] = static_cast<int>(i);
   for (const ConnectionSpec& c : sc.connections) {
     ConnectionInfo rc;
     const LinkInfo& from = net.links[static_cast<std::size_t>(net.link_index.at(c.from_link))];
     rc.from_lane = from.lanes[static_cast<std::size_t>(c.from_lane)];
-    rc.to_lane = net.links[static_cast<std::size_t>(net.link_index.at(c.to_link))].lanes[static_cast<std::size_t>(c.to_lane)];
+    rc.to_lane =
+        net.links[static_cast<std::size_t>(net.link_index.at(c.to_link))].lanes[static_cast<std::size_t>(c.to_lane)];
     rc.signal = c.signal.empty() ? -1 : net.signal_index.at(c.signal);
     rc.signal_index = c.signal_index;
     rc.yields_to = c.yields_to;

@@ -55,13 +55,16 @@ class Checker {
   SourceLocation file_level() const { return s_.run.where.line ? s_.run.where : SourceLocation{s_.source_file, 1}; }
   /// A time in [0, kMaxTime_s] s; NaN and infinity are refused.
   void time(const SourceLocation& w, const std::string& field, double x) {
-    if (!within(x, 0.0, kMaxTime_s)) add(w, field, "must be a number of seconds in [0, " + num(kMaxTime_s) + "]; got " + num(x));
+    if (!within(x, 0.0, kMaxTime_s))
+      add(w, field, "must be a number of seconds in [0, " + num(kMaxTime_s) + "]; got " + num(x));
   }
 
   void check_run() {
     const SourceLocation w = file_level();
-    if (!(s_.run.duration_s > 0) || !finite(s_.run.duration_s)) add(w, "run.duration_s", "must be a positive number of seconds");
-    else if (s_.run.duration_s > kMaxTime_s) add(w, "run.duration_s", "must be at most " + num(kMaxTime_s) + " s; got " + num(s_.run.duration_s));
+    if (!(s_.run.duration_s > 0) || !finite(s_.run.duration_s))
+      add(w, "run.duration_s", "must be a positive number of seconds");
+    else if (s_.run.duration_s > kMaxTime_s)
+      add(w, "run.duration_s", "must be at most " + num(kMaxTime_s) + " s; got " + num(s_.run.duration_s));
     if (s_.run.step_s != 1.0) add(w, "run.step_s", "the simulator runs at a 1 s step; got " + num(s_.run.step_s));
   }
 
@@ -88,14 +91,17 @@ class Checker {
       links_[l.id] = &l;
       if (!node_ids_.count(l.from_node)) add(l.where, f + ".from", "unknown node '" + l.from_node + "'");
       if (!node_ids_.count(l.to_node)) add(l.where, f + ".to", "unknown node '" + l.to_node + "'");
-      if (!(l.length_m > 0) || !finite(l.length_m)) add(l.where, f + ".length_m", "must be positive; got " + num(l.length_m));
-      else if (l.length_m > kMaxLength_m) add(l.where, f + ".length_m", "must be at most " + num(kMaxLength_m) + " m; got " + num(l.length_m));
+      if (!(l.length_m > 0) || !finite(l.length_m))
+        add(l.where, f + ".length_m", "must be positive; got " + num(l.length_m));
+      else if (l.length_m > kMaxLength_m)
+        add(l.where, f + ".length_m", "must be at most " + num(kMaxLength_m) + " m; got " + num(l.length_m));
       if (!(l.speed_limit_mps > 0) || !finite(l.speed_limit_mps))
         add(l.where, f + ".speed_mps", "must be positive; got " + num(l.speed_limit_mps));
       else if (l.speed_limit_mps > kMaxSpeed_mps)
         add(l.where, f + ".speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(l.speed_limit_mps));
       if (l.lanes < 1 || l.lanes > kMaxLanes)
-        add(l.where, f + ".lanes", "must be between 1 and " + std::to_string(kMaxLanes) + "; got " + std::to_string(l.lanes));
+        add(l.where, f + ".lanes",
+            "must be between 1 and " + std::to_string(kMaxLanes) + "; got " + std::to_string(l.lanes));
     }
   }
 
@@ -114,15 +120,20 @@ class Checker {
       if (!a) add(c.where, f + ".from", "unknown link '" + c.from_link + "'");
       if (!b) add(c.where, f + ".to", "unknown link '" + c.to_link + "'");
       if (a && (c.from_lane < 0 || c.from_lane >= a->lanes))
-        add(c.where, f + ".from_lane", "lane " + std::to_string(c.from_lane) + " does not exist on link '" + a->id + "'");
+        add(c.where, f + ".from_lane",
+            "lane " + std::to_string(c.from_lane) + " does not exist on link '" + a->id + "'");
       if (b && (c.to_lane < 0 || c.to_lane >= b->lanes))
         add(c.where, f + ".to_lane", "lane " + std::to_string(c.to_lane) + " does not exist on link '" + b->id + "'");
       if (a && b && a->to_node != b->from_node)
-        add(c.where, f, "link '" + a->id + "' ends at node '" + a->to_node + "' but '" + b->id + "' starts at '" + b->from_node + "'");
-      if (!seen.insert({c.from_link, c.from_lane, c.to_link, c.to_lane}).second) add(c.where, f, "duplicate connection");
+        add(c.where, f,
+            "link '" + a->id + "' ends at node '" + a->to_node + "' but '" + b->id + "' starts at '" + b->from_node +
+                "'");
+      if (!seen.insert({c.from_link, c.from_lane, c.to_link, c.to_lane}).second)
+        add(c.where, f, "duplicate connection");
       if (c.signal.empty() && c.signal_index >= 0) add(c.where, f + ".link_index", "given without a signal");
       if (!c.signal.empty()) {
-        if (c.signal_index < 0) add(c.where, f + ".link_index", "a signalised connection needs its index in the state string");
+        if (c.signal_index < 0)
+          add(c.where, f + ".link_index", "a signalised connection needs its index in the state string");
         signal_refs_.push_back(i);
       }
       if (a && b) successors_[a->id].insert(b->id);
@@ -137,9 +148,11 @@ class Checker {
           add(c.where, f, "index " + std::to_string(j) + " is not a connection");
         } else if (static_cast<std::size_t>(j) == i) {
           add(c.where, f, "a movement cannot yield to itself");
-        } else if (const LinkSpec* b = link(s_.connections[static_cast<std::size_t>(j)].from_link); a && b && a->to_node != b->to_node) {
-          add(c.where, f, "connection " + std::to_string(j) + " does not meet it: it enters node '" + b->to_node + "', this one '" +
-                              a->to_node + "'");
+        } else if (const LinkSpec* b = link(s_.connections[static_cast<std::size_t>(j)].from_link);
+                   a && b && a->to_node != b->to_node) {
+          add(c.where, f,
+              "connection " + std::to_string(j) + " does not meet it: it enters node '" + b->to_node + "', this one '" +
+                  a->to_node + "'");
         }
       }
     }
@@ -157,9 +170,11 @@ class Checker {
         add(d.where, f + ".link", "unknown link '" + d.link + "'");
         continue;
       }
-      if (d.lane < 0 || d.lane >= l->lanes) add(d.where, f + ".lane", "lane " + std::to_string(d.lane) + " does not exist on '" + l->id + "'");
+      if (d.lane < 0 || d.lane >= l->lanes)
+        add(d.where, f + ".lane", "lane " + std::to_string(d.lane) + " does not exist on '" + l->id + "'");
       if (!(d.pos_m >= 0) || d.pos_m > l->length_m)
-        add(d.where, f + ".pos_m", "position " + num(d.pos_m) + " m is outside link '" + l->id + "' (length " + num(l->length_m) + " m)");
+        add(d.where, f + ".pos_m",
+            "position " + num(d.pos_m) + " m is outside link '" + l->id + "' (length " + num(l->length_m) + " m)");
     }
   }
 
@@ -181,15 +196,23 @@ class Checker {
         const PhaseSpec& ph = sg.phases[p];
         const std::string pf = f + ".phases[" + std::to_string(p) + "]";
         const SourceLocation& w = ph.where.line ? ph.where : sg.where;
-        if (ph.state.size() != n) add(w, pf + ".state", "has " + std::to_string(ph.state.size()) + " movements, phase 0 has " + std::to_string(n));
+        if (ph.state.size() != n)
+          add(w, pf + ".state",
+              "has " + std::to_string(ph.state.size()) + " movements, phase 0 has " + std::to_string(n));
         if (ph.state.find_first_not_of("rygGsuoO") != std::string::npos)
           add(w, pf + ".state", "unknown state character in '" + ph.state + "' (SUMO's r y g G s u o O)");
-        if (ph.duration_s < 0) add(w, pf + ".duration_s", "is negative: " + num(ph.duration_s));
-        else time(w, pf + ".duration_s", ph.duration_s);
-        if (ph.min_dur_s < 0) add(w, pf + ".min_s", "is negative: " + num(ph.min_dur_s));
-        else time(w, pf + ".min_s", ph.min_dur_s);
-        if (ph.max_dur_s < 0) add(w, pf + ".max_s", "is negative: " + num(ph.max_dur_s));
-        else time(w, pf + ".max_s", ph.max_dur_s);
+        if (ph.duration_s < 0)
+          add(w, pf + ".duration_s", "is negative: " + num(ph.duration_s));
+        else
+          time(w, pf + ".duration_s", ph.duration_s);
+        if (ph.min_dur_s < 0)
+          add(w, pf + ".min_s", "is negative: " + num(ph.min_dur_s));
+        else
+          time(w, pf + ".min_s", ph.min_dur_s);
+        if (ph.max_dur_s < 0)
+          add(w, pf + ".max_s", "is negative: " + num(ph.max_dur_s));
+        else
+          time(w, pf + ".max_s", ph.max_dur_s);
         if (ph.earliest_end_s != -1.0) time(w, pf + ".earliest_end_s", ph.earliest_end_s);
         if (ph.latest_end_s != -1.0) time(w, pf + ".latest_end_s", ph.latest_end_s);
         if (ph.role == PhaseRole::fixed) {
@@ -220,28 +243,40 @@ class Checker {
         add(sg.where, f + ".controller", "a fixed_time signal cannot have actuated or coordinated phases");
       // The cycle the controller runs (phases without a duration count 0 s there).
       const double cycle = effective_cycle_s(sg);
-      if (sg.cycle_s < 0) add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
-      else time(sg.where, f + ".cycle_s", sg.cycle_s);
+      if (sg.cycle_s < 0)
+        add(sg.where, f + ".cycle_s", "is negative: " + num(sg.cycle_s));
+      else
+        time(sg.where, f + ".cycle_s", sg.cycle_s);
       // At a 1 s step a shorter cycle would run several cycles within one step.
-      if (cycle > 0 && cycle < 1.0) add(sg.where, f + ".cycle_s", "the cycle must last at least the 1 s step; it lasts " + num(cycle) + " s");
+      if (cycle > 0 && cycle < 1.0)
+        add(sg.where, f + ".cycle_s", "the cycle must last at least the 1 s step; it lasts " + num(cycle) + " s");
       if (sg.kind == ControllerKind::fixed_time && sg.cycle_s > 0 && std::abs(sum_dur - sg.cycle_s) > 1e-9)
         add(sg.where, f + ".cycle_s", "phases last " + num(sum_dur) + " s but the cycle is " + num(sg.cycle_s) + " s");
       if (sg.kind == ControllerKind::time_gap && !(sg.cycle_s > 0))
         add(sg.where, f + ".cycle_s", "a time_gap signal needs its fixed cycle length");
-      if (!(cycle > 0) && finite(cycle)) add(sg.where, f + ".cycle_s", "the cycle is 0 s: give cycle_s or phase durations");
+      if (!(cycle > 0) && finite(cycle))
+        add(sg.where, f + ".cycle_s", "the cycle is 0 s: give cycle_s or phase durations");
       if (sg.kind == ControllerKind::sumo_actuated) {
-        if (!(sg.sumo.max_gap_s > 0) || sg.sumo.max_gap_s > kMaxTime_s) add(sg.where, f + ".max_gap_s", "must be positive and finite; got " + num(sg.sumo.max_gap_s));
-        if (!within(sg.sumo.detector_gap_s, 0.0, kMaxTime_s)) add(sg.where, f + ".detector_gap_s", "must not be negative, and be finite; got " + num(sg.sumo.detector_gap_s));
-        if (!(sg.sumo.passing_time_s > 0) || sg.sumo.passing_time_s > kMaxTime_s) add(sg.where, f + ".passing_time_s", "must be positive and finite; got " + num(sg.sumo.passing_time_s));
+        if (!(sg.sumo.max_gap_s > 0) || sg.sumo.max_gap_s > kMaxTime_s)
+          add(sg.where, f + ".max_gap_s", "must be positive and finite; got " + num(sg.sumo.max_gap_s));
+        if (!within(sg.sumo.detector_gap_s, 0.0, kMaxTime_s))
+          add(sg.where, f + ".detector_gap_s",
+              "must not be negative, and be finite; got " + num(sg.sumo.detector_gap_s));
+        if (!(sg.sumo.passing_time_s > 0) || sg.sumo.passing_time_s > kMaxTime_s)
+          add(sg.where, f + ".passing_time_s", "must be positive and finite; got " + num(sg.sumo.passing_time_s));
       }
       if (sg.kind == ControllerKind::time_gap) {
         if (sum_min > cycle + 1e-9 || sum_max < cycle - 1e-9)
-          add(sg.where, f + ".phases", "phases do not fill the cycle: their durations span [" + num(sum_min) + ", " + num(sum_max) +
-                                           "] s, the cycle is " + num(cycle) + " s");
+          add(sg.where, f + ".phases",
+              "phases do not fill the cycle: their durations span [" + num(sum_min) + ", " + num(sum_max) +
+                  "] s, the cycle is " + num(cycle) + " s");
         if (coordinated != 1) add(sg.where, f + ".phases", "a time_gap signal needs exactly one coordinated phase");
-        if (!(sg.min_gap_s > 0) || sg.min_gap_s > kMaxTime_s) add(sg.where, f + ".min_gap_s", "must be positive and finite; got " + num(sg.min_gap_s));
+        if (!(sg.min_gap_s > 0) || sg.min_gap_s > kMaxTime_s)
+          add(sg.where, f + ".min_gap_s", "must be positive and finite; got " + num(sg.min_gap_s));
       }
-      if (!within(sg.offset_s, -kMaxTime_s, kMaxTime_s)) add(sg.where, f + ".offset_s", "must be a finite number of seconds within " + num(kMaxTime_s) + "; got " + num(sg.offset_s));
+      if (!within(sg.offset_s, -kMaxTime_s, kMaxTime_s))
+        add(sg.where, f + ".offset_s",
+            "must be a finite number of seconds within " + num(kMaxTime_s) + "; got " + num(sg.offset_s));
       signal_width_[sg.id] = n;
     }
     for (std::size_t i : signal_refs_) {
@@ -251,7 +286,8 @@ class Checker {
         add(c.where, idx("connections", i) + ".signal", "unknown signal '" + c.signal + "'");
       } else if (c.signal_index >= static_cast<int>(it->second)) {
         add(c.where, idx("connections", i) + ".link_index",
-            "index " + std::to_string(c.signal_index) + " is beyond the signal's " + std::to_string(it->second) + " movements");
+            "index " + std::to_string(c.signal_index) + " is beyond the signal's " + std::to_string(it->second) +
+                " movements");
       }
     }
     for (std::size_t i = 0; i < s_.detectors.size(); ++i) {
@@ -269,16 +305,20 @@ class Checker {
       if (!types_.insert(t.id).second) add(t.where, f + ".id", "duplicate vehicle type id '" + t.id + "'");
       // Upper bounds far beyond any vehicle: they keep the physics finite.
       auto pos = [&](double x, const char* name, double max) {
-        if (!(x > 0) || !finite(x)) add(t.where, f + "." + name, "must be positive; got " + num(x));
-        else if (x > max) add(t.where, f + "." + name, "must be at most " + num(max) + "; got " + num(x));
+        if (!(x > 0) || !finite(x))
+          add(t.where, f + "." + name, "must be positive; got " + num(x));
+        else if (x > max)
+          add(t.where, f + "." + name, "must be at most " + num(max) + "; got " + num(x));
       };
       pos(t.krauss.decel_mps2, "decel_mps2", 1000);
       pos(t.krauss.emergency_decel_mps2, "emergency_decel_mps2", 1000);
       pos(t.krauss.apparent_decel_mps2, "apparent_decel_mps2", 1000);
       // SUMO's brake gap counts whole braking steps in an int: speed / decel must stay far below 2^31.
-      for (const auto& [x, name] : {std::pair{t.krauss.decel_mps2, "decel_mps2"}, std::pair{t.krauss.emergency_decel_mps2, "emergency_decel_mps2"},
+      for (const auto& [x, name] : {std::pair{t.krauss.decel_mps2, "decel_mps2"},
+                                    std::pair{t.krauss.emergency_decel_mps2, "emergency_decel_mps2"},
                                     std::pair{t.krauss.apparent_decel_mps2, "apparent_decel_mps2"}})
-        if (x > 0 && x < kMinDecel_mps2) add(t.where, f + "." + name, "must be at least " + num(kMinDecel_mps2) + " m/s²; got " + num(x));
+        if (x > 0 && x < kMinDecel_mps2)
+          add(t.where, f + "." + name, "must be at least " + num(kMinDecel_mps2) + " m/s²; got " + num(x));
       pos(t.krauss.tau_s, "tau_s", 1000);
       pos(t.krauss.max_speed_mps, "max_speed_mps", kMaxSpeed_mps);
       pos(t.length_m, "length_m", 1000);
@@ -286,18 +326,26 @@ class Checker {
       pos(t.body.mass_kg, "mass_kg", 1e6);
       pos(t.body.width_m, "width_m", 100);
       pos(t.body.height_m, "height_m", 100);
-      if (!(t.accel.max_mps2 >= t.accel.min_mps2) || t.accel.max_mps2 > 1000) add(t.where, f + ".accel_mps2", "range must be ordered and at most 1000; got max " + num(t.accel.max_mps2));
-      if (!within(t.min_gap_m, 0, 1000)) add(t.where, f + ".min_gap_m", "must lie in [0, 1000] m; got " + num(t.min_gap_m));
+      if (!(t.accel.max_mps2 >= t.accel.min_mps2) || t.accel.max_mps2 > 1000)
+        add(t.where, f + ".accel_mps2", "range must be ordered and at most 1000; got max " + num(t.accel.max_mps2));
+      if (!within(t.min_gap_m, 0, 1000))
+        add(t.where, f + ".min_gap_m", "must lie in [0, 1000] m; got " + num(t.min_gap_m));
       if (!within(t.krauss.sigma, 0, 1)) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
-      if (!within(t.speed_factor_dev, 0, 100)) add(t.where, f + ".speed_factor_dev", "must lie in [0, 100]; got " + num(t.speed_factor_dev));
-      if (!(t.speed_factor_mean > 0) || t.speed_factor_mean > 100) add(t.where, f + ".speed_factor_mean", "must be positive and at most 100; got " + num(t.speed_factor_mean));
-      if (!within(t.speed_factor_min, -100, 100)) add(t.where, f + ".speed_factor_min", "must be a finite number; got " + num(t.speed_factor_min));
-      if (!within(t.speed_factor_max, -100, 100)) add(t.where, f + ".speed_factor_max", "must be a finite number; got " + num(t.speed_factor_max));
-      if (t.speed_factor_min > t.speed_factor_max) add(t.where, f + ".speed_factor_min", "exceeds speed_factor_max");
+      if (!within(t.speed_factor_dev, 0, 100))
+        add(t.where, f + ".speed_factor_dev", "must lie in [0, 100]; got " + num(t.speed_factor_dev));
+      if (!(t.speed_factor_mean > 0) || t.speed_factor_mean > 100)
+        add(t.where, f + ".speed_factor_mean", "must be positive and at most 100; got " + num(t.speed_factor_mean));
+      if (!within(t.speed_factor_min, -100, 100))
+        add(t.where, f + ".speed_factor_min", "must be a finite number; got " + num(t.speed_factor_min));
+      if (!within(t.speed_factor_max, -100, 100))
+        add(t.where, f + ".speed_factor_max", "must be a finite number; got " + num(t.speed_factor_max));
+      if (t.speed_factor_min > t.speed_factor_max)
+        add(t.where, f + ".speed_factor_min", "exceeds speed_factor_max");
       else if (!speed_factor_reachable(t.speed_factor_mean, t.speed_factor_dev, t.speed_factor_min, t.speed_factor_max))
         add(t.where, f + ".speed_factor_min",
-            "the window [" + num(t.speed_factor_min) + ", " + num(t.speed_factor_max) + "] holds less than 1e-4 of the normal(" +
-                num(t.speed_factor_mean) + ", " + num(t.speed_factor_dev) + ") draws, so drawing a speed factor would not end");
+            "the window [" + num(t.speed_factor_min) + ", " + num(t.speed_factor_max) +
+                "] holds less than 1e-4 of the normal(" + num(t.speed_factor_mean) + ", " + num(t.speed_factor_dev) +
+                ") draws, so drawing a speed factor would not end");
     }
   }
 
@@ -328,9 +376,11 @@ class Checker {
       for (const auto& [to, frac] : t.to) {
         if (!within(frac, 0, 1)) add(t.where, f + ".to." + to, "fraction must lie in [0, 1]; got " + num(frac));
         sum += frac;
-        if (!successors_[t.at_link].count(to)) add(t.where, f + ".to." + to, "no connection from '" + t.at_link + "' to '" + to + "'");
+        if (!successors_[t.at_link].count(to))
+          add(t.where, f + ".to." + to, "no connection from '" + t.at_link + "' to '" + to + "'");
       }
-      if (t.to.empty() || !(std::abs(sum - 1.0) <= 1e-6)) add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
+      if (t.to.empty() || !(std::abs(sum - 1.0) <= 1e-6))
+        add(t.where, f + ".to", "fractions must sum to 1; they sum to " + num(sum));
       turns_[t.at_link] = &t;
     }
     std::set<std::string> flow_ids;
@@ -349,9 +399,12 @@ class Checker {
       else if (fl.mode == FlowMode::period && fl.period_s < kMinPeriod_s)
         add(fl.where, f + ".period_s",
             "must be at least " + num(kMinPeriod_s) + " s; got " + num(fl.period_s) +
-                " (a lane takes at most one vehicle per 1 s step: shorter headways only grow the queue of vehicles waiting to enter)");
-      if (fl.begin_s < 0) add(fl.where, f + ".begin_s", "is negative");
-      else time(fl.where, f + ".begin_s", fl.begin_s);
+                " (a lane takes at most one vehicle per 1 s step: shorter headways only grow the queue of vehicles "
+                "waiting to enter)");
+      if (fl.begin_s < 0)
+        add(fl.where, f + ".begin_s", "is negative");
+      else
+        time(fl.where, f + ".begin_s", fl.begin_s);
       if (!(fl.end_s >= fl.begin_s)) add(fl.where, f + ".end_s", "is before begin_s (or not a number)");
       if (fl.number && *fl.number < 0) add(fl.where, f + ".number", "is negative");
       for (const auto& [rid, w] : fl.routes) {
@@ -361,11 +414,13 @@ class Checker {
         } else if (!it->second->links.empty() && it->second->links.front() != fl.from_link) {
           add(fl.where, f + ".routes", "route '" + rid + "' does not start at '" + fl.from_link + "'");
         }
-        if (!(w >= 0) || !finite(w)) add(fl.where, f + ".routes", "weight of '" + rid + "' must be a finite non-negative number; got " + num(w));
+        if (!(w >= 0) || !finite(w))
+          add(fl.where, f + ".routes", "weight of '" + rid + "' must be a finite non-negative number; got " + num(w));
       }
       double weights = 0;
       for (const auto& [rid, w] : fl.routes) weights += w;
-      if (!fl.routes.empty() && !(weights > 0)) add(fl.where, f + ".routes", "the route weights sum to 0: no route can be drawn");
+      if (!fl.routes.empty() && !(weights > 0))
+        add(fl.where, f + ".routes", "the route weights sum to 0: no route can be drawn");
       if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
     }
     double last_depart = -1;
@@ -378,16 +433,22 @@ class Checker {
       if (!types_.count(v.type)) add(v.where, f + ".type", "unknown vehicle type '" + v.type + "'");
       auto it = routes.find(v.route);
       if (it == routes.end()) add(v.where, f + ".route", "unknown route '" + v.route + "'");
-      if (v.depart_s < 0) add(v.where, f + ".depart_s", "is negative");
-      else time(v.where, f + ".depart_s", v.depart_s);
+      if (v.depart_s < 0)
+        add(v.where, f + ".depart_s", "is negative");
+      else
+        time(v.where, f + ".depart_s", v.depart_s);
       if (v.depart_s < last_depart) add(v.where, f + ".depart_s", "vehicles must be listed in departure order");
       last_depart = v.depart_s;
-      if (v.depart_speed_mps < 0) add(v.where, f + ".depart_speed_mps", "is negative");
-      else if (!within(v.depart_speed_mps, 0, kMaxSpeed_mps)) add(v.where, f + ".depart_speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(v.depart_speed_mps));
+      if (v.depart_speed_mps < 0)
+        add(v.where, f + ".depart_speed_mps", "is negative");
+      else if (!within(v.depart_speed_mps, 0, kMaxSpeed_mps))
+        add(v.where, f + ".depart_speed_mps",
+            "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(v.depart_speed_mps));
       if (!finite(v.depart_pos_m)) add(v.where, f + ".depart_pos_m", "is not a finite number");
       if (it != routes.end() && !it->second->links.empty()) {
         const LinkSpec* l = link(it->second->links.front());
-        if (l && v.depart_pos_m > l->length_m) add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
+        if (l && v.depart_pos_m > l->length_m)
+          add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
       }
     }
   }
@@ -442,7 +503,8 @@ class Checker {
       if (it == entered.end()) continue;
       for (int k = 0; k < l.lanes; ++k)
         if (!it->second.count(k))
-          add(l.where, idx("links", i) + ".lanes", "lane " + std::to_string(k) + " of '" + l.id + "' is unreachable: no connection enters it");
+          add(l.where, idx("links", i) + ".lanes",
+              "lane " + std::to_string(k) + " of '" + l.id + "' is unreachable: no connection enters it");
     }
   }
 
@@ -471,7 +533,8 @@ bool speed_factor_reachable(double mean, double dev, double min, double max) {
 std::vector<ScenarioIssue> scenario_warnings(const Scenario& s) {
   std::vector<ScenarioIssue> out;
   const SourceLocation at = s.run.where.line ? s.run.where : SourceLocation{s.source_file, 1};
-  if (s.flows.empty() && s.vehicles.empty()) out.push_back({at, "flows", "the scenario has no demand (no flows, no vehicles): no vehicle will drive"});
+  if (s.flows.empty() && s.vehicles.empty())
+    out.push_back({at, "flows", "the scenario has no demand (no flows, no vehicles): no vehicle will drive"});
   if (s.signals.empty()) out.push_back({at, "signals", "the scenario has no signal"});
   return out;
 }

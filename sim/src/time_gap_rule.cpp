@@ -8,9 +8,12 @@ namespace sasim::sim {
 
 const char* to_string(Termination t) {
   switch (t) {
-    case Termination::omit: return "omit";
-    case Termination::gap_out: return "gap-out";
-    case Termination::max_out: return "max-out";
+    case Termination::omit:
+      return "omit";
+    case Termination::gap_out:
+      return "gap-out";
+    case Termination::max_out:
+      return "max-out";
   }
   return "?";
 }

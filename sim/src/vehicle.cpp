@@ -6,7 +6,8 @@ namespace sasim::sim {
 
 std::string vehicle_id(const Scenario& s, std::uint64_t key) {
   const std::uint64_t flow = VehicleKey::flow(key), index = VehicleKey::index(key);
-  if (VehicleKey::is_listed(key)) return index < s.vehicles.size() ? s.vehicles[index].id : "vehicle" + std::to_string(index);
+  if (VehicleKey::is_listed(key))
+    return index < s.vehicles.size() ? s.vehicles[index].id : "vehicle" + std::to_string(index);
   const std::string prefix = flow < s.flows.size() ? s.flows[flow].id : "flow" + std::to_string(flow);
   return prefix + "." + std::to_string(index);
 }
@@ -29,8 +30,8 @@ std::optional<std::uint64_t> vehicle_key(const Scenario& s, const std::string& s
 }
 
 const VehicleTypeSpec& vehicle_type(const Scenario& s, std::uint64_t key) {
-  const std::string& type = VehicleKey::is_listed(key) ? s.vehicles.at(VehicleKey::index(key)).type
-                                                       : s.flows.at(VehicleKey::flow(key)).type;
+  const std::string& type =
+      VehicleKey::is_listed(key) ? s.vehicles.at(VehicleKey::index(key)).type : s.flows.at(VehicleKey::flow(key)).type;
   for (const VehicleTypeSpec& t : s.vehicle_types)
     if (t.id == type) return t;
   return s.vehicle_types.at(0);  // unreachable for a validated scenario
@@ -45,7 +46,8 @@ VehicleTraits draw_vehicle_traits(const RunOptions& ro, const VehicleTypeSpec& t
     const double u = keyed_uniform({ro.seed, ro.replication, key, Purpose::accel}, 0);
     t.max_accel_mps2 = acc.min_mps2 + u * (acc.max_mps2 - acc.min_mps2);
   }
-  t.equipped = ro.equipped_share > 0.0 && keyed_uniform({ro.seed, ro.replication, key, Purpose::equipped}, 0) < ro.equipped_share;
+  t.equipped = ro.equipped_share > 0.0 &&
+               keyed_uniform({ro.seed, ro.replication, key, Purpose::equipped}, 0) < ro.equipped_share;
   return t;
 }
 

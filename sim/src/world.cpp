@@ -20,9 +20,9 @@ namespace {
 constexpr double kDt = 1.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNumericalEpsSpeed = 0.1 * kNumericalEps / kDt;
-constexpr double kStopLineGap_m = 1.0;       // DIST_TO_STOPLINE_EXPECT_PRIORITY
-constexpr double kLookAheadLengths = 5.0;    // CRLL_LOOK_AHEAD
-constexpr int kSumoLaneRngs = 64;            // --thread-rngs
+constexpr double kStopLineGap_m = 1.0;     // DIST_TO_STOPLINE_EXPECT_PRIORITY
+constexpr double kLookAheadLengths = 5.0;  // CRLL_LOOK_AHEAD
+constexpr int kSumoLaneRngs = 64;          // --thread-rngs
 // Critical gap of a permissive movement: a priority vehicle closer (in time) to its stop line
 // than this blocks it. 4 s is within the usual 4-5 s range for permitted left turns.
 constexpr double kGapAcceptance_s = 4.0;
@@ -41,11 +41,11 @@ struct RtLane {
   int index = 0;
   double length_m = 0.0;
   double speed_mps = 0.0;
-  std::vector<int> out;       // connection indices
-  std::vector<int> vehicles;  // slots, front first
-  int partial = -1;           // vehicle whose back still covers this lane's end
-  std::vector<int> detectors; // sorted by position
-  int claims = 0;             // vehicles that chose this lane ahead of reaching it
+  std::vector<int> out;        // connection indices
+  std::vector<int> vehicles;   // slots, front first
+  int partial = -1;            // vehicle whose back still covers this lane's end
+  std::vector<int> detectors;  // sorted by position
+  int claims = 0;              // vehicles that chose this lane ahead of reaching it
   int sumo_rng = 0;
   int sumo_index = 0;  // position in netconvert's lane order
 };
@@ -62,8 +62,8 @@ struct RtVeh {
   int type = 0;
   int flow = 0;
   std::int64_t index_in_flow = 0;
-  std::vector<int> route;      // links
-  std::vector<int> lanes;      // chosen lane per route index, -1 undecided
+  std::vector<int> route;  // links
+  std::vector<int> lanes;  // chosen lane per route index, -1 undecided
   // Per route index: lanes (by index within the link, as bits) from which some sequence of
   // connections follows the rest of the route; 0 when none does (then any connected lane).
   std::vector<std::uint64_t> usable;
@@ -90,7 +90,7 @@ struct RtVeh {
   double time_loss_s = 0.0;
   FuelSoFar fuel_mg{};
   std::vector<FuelSoFar> fuel_at_link_entry;
-  double first_stop_s = -1.0;  // first halt since the last signal crossing (or departure); < 0 none
+  double first_stop_s = -1.0;      // first halt since the last signal crossing (or departure); < 0 none
   bool crossing_fuel_due = false;  // the last crossing waits for the fuel of its step
   std::vector<SignalCrossing> crossings;
   // per-step scratch
@@ -101,7 +101,7 @@ struct RtVeh {
   double v_plan = 0.0;
   double v_next = 0.0;
   bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
-  int start_lane = -1;  // lane at the start of the step (SUMO's active-lane bookkeeping)
+  int start_lane = -1;              // lane at the start of the step (SUMO's active-lane bookkeeping)
   // Committed to a yellow it can no longer brake for: the least speed that carries the front
   // POSITION_EPS past that line this step (capped at the speed planned up to it); 0 otherwise.
   double pass_min_mps = 0.0;
@@ -199,13 +199,16 @@ struct Simulation::Impl {
   }
 
   void build_detectors_and_signals() {
-    for (std::size_t d = 0; d < det_info.size(); ++d) lanes[static_cast<std::size_t>(det_info[d].lane)].detectors.push_back(static_cast<int>(d));
+    for (std::size_t d = 0; d < det_info.size(); ++d)
+      lanes[static_cast<std::size_t>(det_info[d].lane)].detectors.push_back(static_cast<int>(d));
     for (RtLane& ln : lanes)
-      std::stable_sort(ln.detectors.begin(), ln.detectors.end(),
-                       [&](int a, int b) { return det_info[static_cast<std::size_t>(a)].pos_m < det_info[static_cast<std::size_t>(b)].pos_m; });
+      std::stable_sort(ln.detectors.begin(), ln.detectors.end(), [&](int a, int b) {
+        return det_info[static_cast<std::size_t>(a)].pos_m < det_info[static_cast<std::size_t>(b)].pos_m;
+      });
     loop_state.assign(det_info.size(), LoopState{});
     on_det.assign(det_info.size(), {});
-    for (std::size_t s = 0; s < sc.signals.size(); ++s) signals.push_back(make_controller(sc.signals[s], net.wiring[s], kDt));
+    for (std::size_t s = 0; s < sc.signals.size(); ++s)
+      signals.push_back(make_controller(sc.signals[s], net.wiring[s], kDt));
   }
 
   // ---------------------------------------------------------------- helpers
@@ -268,12 +271,14 @@ struct Simulation::Impl {
     const std::size_t n = v.route.size();
     v.usable.assign(n, 0);
     if (n == 0) return;
-    for (int l : links[static_cast<std::size_t>(v.route[n - 1])].lanes) v.usable[n - 1] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+    for (int l : links[static_cast<std::size_t>(v.route[n - 1])].lanes)
+      v.usable[n - 1] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
     for (std::size_t r = n - 1; r-- > 0;) {
       for (int l : links[static_cast<std::size_t>(v.route[r])].lanes) {
         for (int c : lanes[static_cast<std::size_t>(l)].out) {
           const RtLane& to = lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)];
-          if (to.link == v.route[r + 1] && (v.usable[r + 1] >> to.index & 1)) v.usable[r] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+          if (to.link == v.route[r + 1] && (v.usable[r + 1] >> to.index & 1))
+            v.usable[r] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
         }
       }
     }
@@ -327,7 +332,8 @@ struct Simulation::Impl {
                                  : pred_back + seen - lanes[static_cast<std::size_t>(lane)].length_m - e.min_gap_m;
         // A leader this far away cannot bind (the safe speed at that gap exceeds v by far):
         // skipping the exact formula changes nothing and saves most of the work in free flow.
-        if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0) v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+        if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0)
+          v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
       }
       if (ri + 1 == static_cast<int>(e.route.size())) {
         // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
@@ -354,8 +360,9 @@ struct Simulation::Impl {
       // dawdling may not leave it short of the line (seen in SUMO: speed seen + 0.1 exactly).
       if (is_yellow(state) && e.pass_min_mps == 0.0) e.pass_min_mps = std::min(seen + kPositionEps_m, v);
       // A permissive movement waits at its line for a gap in the streams it yields to.
-      if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() && (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) &&
-          can_brake_before_stop_line && !gap_available(conn)) {
+      if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
+          (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
+          !gap_available(conn)) {
         // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
         const double stop_dist = std::max(0.0, seen - kPositionEps_m);
         e.closed_at_lane_end = false;
@@ -372,7 +379,8 @@ struct Simulation::Impl {
       ++ri;
       lane_max_v = lane_max(e, lane);
       // freeSpeed never returns less than its target, so a lane at least as fast cannot bind.
-      if (lane_max_v < v) v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
+      if (lane_max_v < v)
+        v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
       const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
       seen_non_internal += nl.length_m;
       leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
@@ -477,7 +485,8 @@ struct Simulation::Impl {
     if (opt.record_trajectories) record_trajectories(k);
     // Events come mostly in time order already; stable_sort would allocate its buffer anyway.
     const auto by_time = [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; };
-    if (!std::is_sorted(events_step.begin(), events_step.end(), by_time)) std::stable_sort(events_step.begin(), events_step.end(), by_time);
+    if (!std::is_sorted(events_step.begin(), events_step.end(), by_time))
+      std::stable_sort(events_step.begin(), events_step.end(), by_time);
     events_all.insert(events_all.end(), events_step.begin(), events_step.end());
     ++step;
     if (hook) hook->after_step(*outer);
@@ -530,7 +539,8 @@ struct Simulation::Impl {
     std::size_t kept = 0;
     for (int l : active_lanes) {
       bool own = false;
-      for (int s : lanes[static_cast<std::size_t>(l)].vehicles) own = own || veh[static_cast<std::size_t>(s)].start_lane == l;
+      for (int s : lanes[static_cast<std::size_t>(l)].vehicles)
+        own = own || veh[static_cast<std::size_t>(s)].start_lane == l;
       if (own) {
         active_lanes[kept++] = l;
         continue;
@@ -565,7 +575,8 @@ struct Simulation::Impl {
           v.speed_mps = 0.0;
         }
         entries_between(s, v.lane, old_local, v.pos_m, v.ri, k);
-        while (v.pos_m > lanes[static_cast<std::size_t>(v.lane)].length_m && v.ri + 1 < static_cast<int>(v.route.size())) {
+        while (v.pos_m > lanes[static_cast<std::size_t>(v.lane)].length_m &&
+               v.ri + 1 < static_cast<int>(v.route.size())) {
           const int from_lane = v.lane;
           const double from_len = lanes[static_cast<std::size_t>(from_lane)].length_m;
           const int next = lane_at(v, v.ri + 1);
@@ -602,8 +613,10 @@ struct Simulation::Impl {
   /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
   double local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const {
     double p = ref_pos;
-    for (int r = ref_ri; r < ri; ++r) p -= lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
-    for (int r = ri; r < ref_ri; ++r) p += lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
+    for (int r = ref_ri; r < ri; ++r)
+      p -= lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
+    for (int r = ri; r < ref_ri; ++r)
+      p += lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
     return p;
   }
 
@@ -722,7 +735,8 @@ struct Simulation::Impl {
         release_claims(v, v.ri + 1);
         v.lanes = std::move(kept);  // the trip record is written; only the claims go
         for (auto& list : on_det)
-          list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }), list.end());
+          list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }),
+                     list.end());
         v.alive = false;
         ++count.arrived;
         free_slots.push_back(s);
@@ -817,7 +831,8 @@ struct Simulation::Impl {
     if (flow >= 0) {
       draw_route(v, sc.flows[static_cast<std::size_t>(flow)]);
     } else {
-      for (const std::string& l : sc.routes[static_cast<std::size_t>(route_idx.at(sc.vehicles[explicit_index].route))].links)
+      for (const std::string& l :
+           sc.routes[static_cast<std::size_t>(route_idx.at(sc.vehicles[explicit_index].route))].links)
         v.route.push_back(link_index.at(l));
       v.lanes.assign(v.route.size(), -1);
     }
@@ -880,9 +895,9 @@ struct Simulation::Impl {
       const FlowSpec& f = sc.flows[i];
       if (f.mode == FlowMode::probability) {
         if (t < f.begin_s || t >= f.end_s) continue;
-        const double r = opt.rng == RngMode::sumo
-                             ? sumo_uniform(flow_rng)
-                             : keyed_uniform({opt.seed, opt.replication, i, Purpose::arrival}, static_cast<std::uint64_t>(k));
+        const double r = opt.rng == RngMode::sumo ? sumo_uniform(flow_rng)
+                                                  : keyed_uniform({opt.seed, opt.replication, i, Purpose::arrival},
+                                                                  static_cast<std::uint64_t>(k));
         if (r < f.probability_per_s * kDt) create_vehicle(static_cast<int>(i), t);
       } else {
         // Departures begin + n * period in integer ms, as SUMO stores them.
@@ -945,13 +960,15 @@ struct Simulation::Impl {
       const int next = lane_at(v, 1);
       const RtLane& nl = lanes[static_cast<std::size_t>(next)];
       leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
-      if (leader >= 0) lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+      if (leader >= 0)
+        lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
     }
     if (leader >= 0 && lead_gap < 0) return false;
     if (leader >= 0 && depart_speed > 0) {
       // A moving insertion must be safe behind the leader; "max" lowers the speed instead.
       const RtVeh& w = veh[static_cast<std::size_t>(leader)];
-      const double safe = max_safe_follow_speed_mps(v.kp, lead_gap, depart_speed, w.speed_mps, w.kp.apparent_decel_mps2, kDt);
+      const double safe =
+          max_safe_follow_speed_mps(v.kp, lead_gap, depart_speed, w.speed_mps, w.kp.apparent_decel_mps2, kDt);
       if (safe < depart_speed) {
         if (!v.depart_speed_max) return false;
         depart_speed = safe;
@@ -963,7 +980,8 @@ struct Simulation::Impl {
       const RtLane& pl = lanes[static_cast<std::size_t>(c.from_lane)];
       if (pl.vehicles.empty()) continue;
       const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
-      if (f.ri + 1 >= static_cast<int>(f.route.size()) || f.route[static_cast<std::size_t>(f.ri + 1)] != ln.link) continue;
+      if (f.ri + 1 >= static_cast<int>(f.route.size()) || f.route[static_cast<std::size_t>(f.ri + 1)] != ln.link)
+        continue;
       const double gap_back = (pl.length_m - f.pos_m) + new_back - f.min_gap_m;
       if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) return false;
     }
@@ -976,7 +994,8 @@ struct Simulation::Impl {
         const RtVeh& v = veh[static_cast<std::size_t>(s)];
         const bool moved = v.depart_s < static_cast<double>(k);
         const double a = moved ? (v.speed_mps - v.prev_speed_mps) / kDt : 0.0;
-        const double fuel = fuel_rate_mgps(v.speed_mps, a, 0.0, sc.vehicle_types[static_cast<std::size_t>(v.type)].body);
+        const double fuel =
+            fuel_rate_mgps(v.speed_mps, a, 0.0, sc.vehicle_types[static_cast<std::size_t>(v.type)].body);
         traj.push_back({k, v.key, static_cast<int>(l), v.pos_m, v.speed_mps, a, fuel});
       }
     }
@@ -1053,7 +1072,8 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
     const int decided = v.lanes[static_cast<std::size_t>(ri + 1)];
     for (int x : m.lanes[static_cast<std::size_t>(lane)].out) {
       const int to = m.conns[static_cast<std::size_t>(x)].to_lane;
-      if (decided >= 0 ? to == decided : m.lanes[static_cast<std::size_t>(to)].link == v.route[static_cast<std::size_t>(ri + 1)]) {
+      if (decided >= 0 ? to == decided
+                       : m.lanes[static_cast<std::size_t>(to)].link == v.route[static_cast<std::size_t>(ri + 1)]) {
         c = x;
         break;
       }
@@ -1070,7 +1090,9 @@ const Network& Simulation::network() const { return impl_->net; }
 const std::vector<LaneInfo>& Simulation::lanes() const { return impl_->net.lanes; }
 const std::vector<DetectorInfo>& Simulation::detectors() const { return impl_->net.detectors; }
 int Simulation::signal_count() const { return static_cast<int>(impl_->signals.size()); }
-const SignalController& Simulation::signal(int index) const { return *impl_->signals.at(static_cast<std::size_t>(index)); }
+const SignalController& Simulation::signal(int index) const {
+  return *impl_->signals.at(static_cast<std::size_t>(index));
+}
 int Simulation::signal_index(const std::string& id) const {
   auto it = impl_->net.signal_index.find(id);
   return it == impl_->net.signal_index.end() ? -1 : it->second;
@@ -1081,7 +1103,8 @@ const std::vector<TripRecord>& Simulation::trips() const { return impl_->trips; 
 std::vector<TripRecord> Simulation::unfinished_trips() const {
   std::vector<TripRecord> out;
   for (std::size_t l = 0; l < impl_->lanes.size(); ++l)
-    for (int s : impl_->lanes[l].vehicles) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
+    for (int s : impl_->lanes[l].vehicles)
+      out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
   for (const auto& queue : impl_->pending_by_link)
     for (int s : queue) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
   std::stable_sort(out.begin(), out.end(), [](const TripRecord& a, const TripRecord& b) { return a.key < b.key; });

@@ -22,7 +22,8 @@ namespace sasim::fuzz {
 /// A private folder for this process's input files.
 inline const std::filesystem::path& work_dir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("sasim-fuzz-" + std::to_string(::getpid()));
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("sasim-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
@@ -32,7 +33,8 @@ inline const std::filesystem::path& work_dir() {
 /// Writes `size` bytes to `name` in the work folder and returns its path.
 inline std::filesystem::path put_file(const std::string& name, const std::uint8_t* data, std::size_t size) {
   const std::filesystem::path p = work_dir() / name;
-  std::ofstream(p, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(p, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return p;
 }
 

@@ -6,7 +6,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sasim;
   static const bool network_ready = [] {
-    std::filesystem::copy_file(SASIM_FUZZ_NETWORK, fuzz::work_dir() / "net.toml", std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(SASIM_FUZZ_NETWORK, fuzz::work_dir() / "net.toml",
+                               std::filesystem::copy_options::overwrite_existing);
     return true;
   }();
   (void)network_ready;

@@ -234,7 +234,7 @@ TEST(AlgorithmATravelTime, AccelerateThenCruise) {
 }
 
 TEST(AlgorithmATravelTime, PureAccelerationWhenTheDistanceIsShort) {
-  EXPECT_NEAR(travel_time_s(10.0, 0.0, 12.5, 2.5), std::sqrt(8.0), 1e-12);         // 10 = 1.25 t^2
+  EXPECT_NEAR(travel_time_s(10.0, 0.0, 12.5, 2.5), std::sqrt(8.0), 1e-12);                 // 10 = 1.25 t^2
   EXPECT_NEAR(travel_time_s(10.0, 5.0, 12.5, 2.5), (std::sqrt(75.0) - 5.0) / 2.5, 1e-12);  // 10 = 5t + 1.25 t^2
   // The paper's formula alone would give (7.5 / 2.5) + (10 - 26.25) / 12.5 = 1.7 s, too early.
   EXPECT_GT(travel_time_s(10.0, 5.0, 12.5, 2.5), 1.4);

@@ -69,7 +69,8 @@ TEST_P(AtspmRoundTrip, LogRebuildsGreensAndLoopEvents) {
         EXPECT_EQ(b.record.termination, g.termination) << b.signal << " green at " << g.start_s;
       }
       ASSERT_EQ(b.record.actuations_s.size(), g.actuations_s.size());
-      for (std::size_t a = 0; a < g.actuations_s.size(); ++a) EXPECT_NEAR(b.record.actuations_s[a], g.actuations_s[a], 0.05 + 1e-9);
+      for (std::size_t a = 0; a < g.actuations_s.size(); ++a)
+        EXPECT_NEAR(b.record.actuations_s[a], g.actuations_s[a], 0.05 + 1e-9);
     }
   }
   EXPECT_EQ(k, r.greens.size());
@@ -92,14 +93,15 @@ TEST_P(AtspmRoundTrip, LogRebuildsGreensAndLoopEvents) {
   EXPECT_EQ(a, b);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedNetworks, AtspmRoundTrip, ::testing::Values("simple-intersection.toml", "montgomery.toml"));
+INSTANTIATE_TEST_SUITE_P(ShippedNetworks, AtspmRoundTrip,
+                         ::testing::Values("simple-intersection.toml", "montgomery.toml"));
 
 TEST(Atspm, LogUsesTheIndianaCodes) {
   const LoggedRun run("simple-intersection.toml", 900);
   std::map<int, int> count;
   for (const AtspmEvent& e : atspm_events(run.sc, *run.sim, run.hook.log)) ++count[e.code];
-  for (int code : {kBeginGreen, kGapOut, kGreenTermination, kBeginYellow, kEndYellow, kPhaseCall, kDetectorOff, kDetectorOn,
-                   kCoordPatternChange, kCycleLengthChange, kOffsetLengthChange})
+  for (int code : {kBeginGreen, kGapOut, kGreenTermination, kBeginYellow, kEndYellow, kPhaseCall, kDetectorOff,
+                   kDetectorOn, kCoordPatternChange, kCycleLengthChange, kOffsetLengthChange})
     EXPECT_GT(count[code], 0) << "code " << code;
   // Every green that ended was terminated once and cleared by a yellow.
   EXPECT_EQ(count[kGreenTermination], count[kBeginYellow]);
@@ -109,11 +111,13 @@ TEST(Atspm, LogUsesTheIndianaCodes) {
 TEST(Atspm, TimestampsCarryTenthsAndDays) {
   std::stringstream csv;
   write_atspm_csv(csv, {{"C", 0, 1, 1}, {"C", 864000 + 36000 + 1234, 82, 3}});
-  EXPECT_EQ(csv.str(), "SignalID,Timestamp,EventCode,EventParam\nC,2000-01-01 00:00:00.0,1,1\nC,2000-01-02 01:02:03.4,82,3\n");
+  EXPECT_EQ(csv.str(),
+            "SignalID,Timestamp,EventCode,EventParam\nC,2000-01-01 00:00:00.0,1,1\nC,2000-01-02 01:02:03.4,82,3\n");
 }
 
 TEST(Atspm, BadRowNamesFileLineAndField) {
-  std::stringstream csv("SignalID,Timestamp,EventCode,EventParam\nC,2000-01-01 00:00:00.0,1,1\nC,2000-01-01 00:00:xx,1,1\n");
+  std::stringstream csv(
+      "SignalID,Timestamp,EventCode,EventParam\nC,2000-01-01 00:00:00.0,1,1\nC,2000-01-01 00:00:xx,1,1\n");
   try {
     read_atspm_csv(csv, "log.csv");
     FAIL() << "accepted a bad timestamp";

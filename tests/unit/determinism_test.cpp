@@ -88,8 +88,8 @@ TEST(Determinism, SameSeedGivesByteIdenticalFiles) {
     run_to(sc, ro, b.path() / sub);
     const auto fa = files_in(a.path() / sub), fb = files_in(b.path() / sub);
     // The full set, and nothing left over from the temporary names.
-    for (const char* name : {"trips.csv", "crossings.csv", "greens.csv", "detector_events.csv", "summary.json", "fcd.csv",
-                             "tripinfo.xml"})
+    for (const char* name :
+         {"trips.csv", "crossings.csv", "greens.csv", "detector_events.csv", "summary.json", "fcd.csv", "tripinfo.xml"})
       EXPECT_TRUE(fa.count(name)) << sub << ": " << name << " missing";
     EXPECT_EQ(fa.size(), 7u) << sub;
     ASSERT_EQ(fa.size(), fb.size()) << sub;
@@ -177,8 +177,10 @@ TEST(Determinism, KeyedStreamsAreCommonRandomNumbersAcrossFlows) {
     ++compared;
   }
   for (const auto& [id, t] : busy) {
-    if (from_flow(id, "N")) ++north_busy;
-    else EXPECT_TRUE(base.count(id)) << id << " appeared only in the busier run";
+    if (from_flow(id, "N"))
+      ++north_busy;
+    else
+      EXPECT_TRUE(base.count(id)) << id << " appeared only in the busier run";
   }
   // The change took effect and the comparison covered the other three approaches.
   EXPECT_GT(north_busy, north_base + 100);

@@ -16,7 +16,8 @@ TEST(Fuel, CoastingDecelCoefficient) {
   // at 10 km/h and above a_coast(v) = I*v + 1.066e-5*m - 0.38347107 - 20*I.
   const double inertia = -0.0129772;
   const double v = 13.89;
-  EXPECT_NEAR(coasting_decel_mps2(v), inertia * v + 1.066e-5 * 1500 - 0.38347107 - 20 * inertia, 1e-5);  // I quoted to 7 digits
+  EXPECT_NEAR(coasting_decel_mps2(v), inertia * v + 1.066e-5 * 1500 - 0.38347107 - 20 * inertia,
+              1e-5);  // I quoted to 7 digits
   // Below 10 km/h it scales linearly to zero.
   EXPECT_NEAR(coasting_decel_mps2(10.0 / 3.6 / 2), coasting_decel_mps2(10.0 / 3.6) / 2, 1e-12);
 }

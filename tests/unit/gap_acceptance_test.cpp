@@ -84,8 +84,8 @@ depart_s = 2
 }
 
 struct SideTrace {
-  double waited_s = 0;       // steps the side vehicle stood still at its line
-  double crossed_s = -1;     // when it entered CE
+  double waited_s = 0;    // steps the side vehicle stood still at its line
+  double crossed_s = -1;  // when it entered CE
   double max_stop_pos_m = 0;
 };
 

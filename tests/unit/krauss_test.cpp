@@ -71,7 +71,8 @@ TEST(Krauss, StopSpeedUsesTheStepNotTauAsHeadway) {
   // tau does not enter stopSpeed: same value as with tau = 1.
   EXPECT_NEAR(stop_speed_mps(p, 13.89, 10.42, kDt), 7.4595, 1e-6);
   // ... but it does enter the follow speed.
-  EXPECT_LT(follow_speed_mps(p, 13.89, 10.42, 0.0, 4.5, kDt), follow_speed_mps(sumo_default(), 13.89, 10.42, 0.0, 4.5, kDt));
+  EXPECT_LT(follow_speed_mps(p, 13.89, 10.42, 0.0, 4.5, kDt),
+            follow_speed_mps(sumo_default(), 13.89, 10.42, 0.0, 4.5, kDt));
 }
 
 TEST(Krauss, StopSpeedIsCappedByAcceleration) {
@@ -89,7 +90,8 @@ TEST(Krauss, FollowingAStandingLeaderEqualsStoppingWithTau) {
 TEST(Krauss, EmergencyDecelerationCases) {
   const KraussParams p = sumo_default();
   // b1 = v^2 / 2 / (gap + v_pred^2 / 2 / predDecel) when it does not exceed predDecel.
-  EXPECT_NEAR(emergency_decel_needed_mps2(p, 20.0, 10.0, 5.0, 4.5, kDt), 0.5 * 100.0 / (20.0 + 0.5 * 25.0 / 4.5), 1e-12);
+  EXPECT_NEAR(emergency_decel_needed_mps2(p, 20.0, 10.0, 5.0, 4.5, kDt), 0.5 * 100.0 / (20.0 + 0.5 * 25.0 / 4.5),
+              1e-12);
   // Otherwise b2 = (v^2 - v_pred^2) / 2 / gap.
   EXPECT_NEAR(emergency_decel_needed_mps2(p, 2.0, 13.0, 1.0, 4.5, kDt), 0.5 * (169.0 - 1.0) / 2.0, 1e-12);
   // No gap left: the full emergency step (SUMO's negative sentinel).

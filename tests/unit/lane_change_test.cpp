@@ -637,7 +637,8 @@ struct NetEdge {
 /// Lane links of `lanes` lanes, each lane i to lane targets[i] of edge `to` (-1 = none).
 std::vector<std::vector<std::pair<int, int>>> links_to(int to, std::vector<int> targets) {
   std::vector<std::vector<std::pair<int, int>>> out;
-  for (int t : targets) out.push_back(t < 0 ? std::vector<std::pair<int, int>>{} : std::vector<std::pair<int, int>>{{to, t}});
+  for (int t : targets)
+    out.push_back(t < 0 ? std::vector<std::pair<int, int>>{} : std::vector<std::pair<int, int>>{{to, t}});
   return out;
 }
 
@@ -691,13 +692,17 @@ class Replay {
   /// `routes`: edge indices by vehicle-id prefix ("" = everyone else).
   Replay(std::vector<NetEdge> net, std::vector<int> edge_order, std::map<std::string, VType> types,
          std::map<std::string, std::vector<int>> routes, std::map<std::string, double> speed_factors = {})
-      : net_(std::move(net)), order_(std::move(edge_order)), types_(std::move(types)), routes_(std::move(routes)),
+      : net_(std::move(net)),
+        order_(std::move(edge_order)),
+        types_(std::move(types)),
+        routes_(std::move(routes)),
         speed_factors_(std::move(speed_factors)) {}
 
   /// The changes the model makes on SUMO's trajectories.
   std::vector<Change> run(const std::map<long, std::map<std::string, Row>>& fcd) {
     std::vector<Change> out;
-    for (auto it = std::next(fcd.begin()); it != fcd.end(); ++it) step(it->first, std::prev(it)->second, it->second, out);
+    for (auto it = std::next(fcd.begin()); it != fcd.end(); ++it)
+      step(it->first, std::prev(it)->second, it->second, out);
     return out;
   }
 
@@ -782,7 +787,9 @@ class Replay {
     std::vector<int> r;
     for (int i = 0; i < static_cast<int>(vs_.size()); ++i)
       if (vs_[static_cast<std::size_t>(i)].edge == e && vs_[static_cast<std::size_t>(i)].lane == l) r.push_back(i);
-    std::sort(r.begin(), r.end(), [&](int a, int b) { return vs_[static_cast<std::size_t>(a)].pos < vs_[static_cast<std::size_t>(b)].pos; });
+    std::sort(r.begin(), r.end(), [&](int a, int b) {
+      return vs_[static_cast<std::size_t>(a)].pos < vs_[static_cast<std::size_t>(b)].pos;
+    });
     return r;
   }
   /// MSLane::getLeaderOnConsecutive, first lane of the continuation only (enough for these networks).
@@ -830,7 +837,9 @@ class Replay {
         rl.next_lanes = lanes_to(r, l, next_edge(i, r));
         rl.next_priority.assign(rl.next_lanes.size(), true);
         rl.has_links = !n.links[static_cast<std::size_t>(l)].empty();
-        for (int i : on_lane(r, l)) rl.brutto_occupancy_m += vs_[static_cast<std::size_t>(i)].type->length_m + vs_[static_cast<std::size_t>(i)].type->min_gap_m;
+        for (int i : on_lane(r, l))
+          rl.brutto_occupancy_m +=
+              vs_[static_cast<std::size_t>(i)].type->length_m + vs_[static_cast<std::size_t>(i)].type->min_gap_m;
       }
       route.push_back(re);
     }
@@ -843,14 +852,15 @@ class Replay {
     const auto targets = lanes_to(e, l, to);
     if (targets.empty()) return -1;
     const auto& v = vs_[static_cast<std::size_t>(i)];
-    const auto next = best_lanes(route_from(i, to), best_lanes_max_brake_dist_m(
-                                                        net_[static_cast<std::size_t>(to)].length_m, v.type->cf,
-                                                        v.type->min_gap_m, kDt));
+    const auto next = best_lanes(
+        route_from(i, to),
+        best_lanes_max_brake_dist_m(net_[static_cast<std::size_t>(to)].length_m, v.type->cf, v.type->min_gap_m, kDt));
     int best = targets.front();
     for (int t : targets) {
       const BestLane& q = next[static_cast<std::size_t>(t)];
       const BestLane& b = next[static_cast<std::size_t>(best)];
-      if (b.length_m < q.length_m || (b.length_m == q.length_m && std::abs(b.best_lane_offset) > std::abs(q.best_lane_offset)))
+      if (b.length_m < q.length_m ||
+          (b.length_m == q.length_m && std::abs(b.best_lane_offset) > std::abs(q.best_lane_offset)))
         best = t;
     }
     return best;
@@ -963,8 +973,8 @@ class Replay {
       const LcDecision d = wants_change(params_, st, s, kDt);
       int state = s.blocked | d.state;
       for (const LcMessage& m : d.messages)
-        receive_message(states_[vs_[static_cast<std::size_t>(m.to_id)].id], vs_[static_cast<std::size_t>(m.to_id)].speed,
-                        m, kDt);
+        receive_message(states_[vs_[static_cast<std::size_t>(m.to_id)].id],
+                        vs_[static_cast<std::size_t>(m.to_id)].speed, m, kDt);
       if (s.blocked == 0 && (state & lca::kWantsLaneChange) != 0 && s.neigh_leader.present &&
           needs_critical_leader_check(ev, kDt)) {
         const LcNeighbour critical = consecutive_leader(ego, tl);
@@ -1228,8 +1238,8 @@ TEST(SumoSecureGaps, EveryRecordedChangeHasSumosSecureGapsAndRespectsThem) {
   KraussParams cf;  // all vehicles: decel 4.5, tau 1
   int leaders = 0, followers = 0;
   double min_margin = std::numeric_limits<double>::max();
-  for (const char* f : {"lc_overtake/overtake.lanechange.xml", "lc_lane_drop/drop.lanechange.xml",
-                        "lc_dawdle/dawdle.lanechange.xml"}) {
+  for (const char* f :
+       {"lc_overtake/overtake.lanechange.xml", "lc_lane_drop/drop.lanechange.xml", "lc_dawdle/dawdle.lanechange.xml"}) {
     pugi::xml_document doc;
     ASSERT_TRUE(doc.load_file((data / f).c_str()));
     for (const auto& c : doc.child("lanechanges").children("change")) {

@@ -16,7 +16,9 @@ namespace {
 
 using sasim::testing::simple_network;
 
-double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+double mean(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 
 TEST(Arrivals, FirstStopOrStopLine) {
   const sim::Scenario sc = simple_network(0.1);
@@ -131,12 +133,14 @@ TEST(Spat, BroadcastsAreOrderedAndJoinedToTheActualEnd) {
 }
 
 TEST(Study, DetailReplicationMustBeOneOfTheReplications) {
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / ("sasim_detail_" + std::to_string(::getpid()));
+  const std::filesystem::path tmp =
+      std::filesystem::temp_directory_path() / ("sasim_detail_" + std::to_string(::getpid()));
   std::filesystem::create_directories(tmp);
   const std::filesystem::path file = tmp / "bad.toml";
   {
     std::ofstream s(file);
-    s << "[study]\nnetwork = \"" << (std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string()
+    s << "[study]\nnetwork = \""
+      << (std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string()
       << "\"\nreplications = 3\ndetail_replication = 3\n";
   }
   try {

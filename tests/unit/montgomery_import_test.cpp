@@ -55,7 +55,8 @@ class Montgomery : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kData / "moco.sumo115.net.xml"))
-      GTEST_SKIP() << "the shared Montgomery County data is not at " << kData.string() << "; skipping the re-import checks";
+      GTEST_SKIP() << "the shared Montgomery County data is not at " << kData.string()
+                   << "; skipping the re-import checks";
   }
 };
 
@@ -83,8 +84,8 @@ TEST_F(Montgomery, CommittedScenarioIsWhatTheImporterProducesToday) {
     std::string la, lb;
     int line = 1;
     while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-    FAIL() << "networks/montgomery.toml differs from the import at line " << line << ":\n  import:    " << la << "\n  committed: " << lb
-           << "\nregenerate it with validation/montgomery/import.sh";
+    FAIL() << "networks/montgomery.toml differs from the import at line " << line << ":\n  import:    " << la
+           << "\n  committed: " << lb << "\nregenerate it with validation/montgomery/import.sh";
   }
   // And it is a valid scenario.
   EXPECT_NO_THROW(load_scenario_text(committed, "montgomery.toml"));
@@ -169,7 +170,8 @@ TEST_F(Montgomery, PermissiveLeftYieldsToTheOpposingThrough) {
   std::set<std::string> foes;
   for (int j : left->yields_to) foes.insert(movement_name(s.connections[static_cast<std::size_t>(j)]));
   for (int lane = 1; lane <= 3; ++lane)
-    EXPECT_TRUE(foes.count("116069186#1.128_" + std::to_string(lane) + ">5982169#0_" + std::to_string(lane - 1))) << lane;
+    EXPECT_TRUE(foes.count("116069186#1.128_" + std::to_string(lane) + ">5982169#0_" + std::to_string(lane - 1)))
+        << lane;
   // The through movements themselves are never permissive, so they get no yields_to.
   for (const ConnectionSpec& c : s.connections) {
     if (c.from_link == "116069075#1.338" && c.to_link == "26467810") {
@@ -212,7 +214,8 @@ TEST_F(Montgomery, PublishedRoutesAreFollowableLaneByLane) {
   // Without the junction lane changes many SUMO routes need a lane change sasim cannot make.
   const SumoImport without = import_sumo(f);
   int unfollowable = 0;
-  for (const ScenarioIssue& i : validate(without.scenario)) unfollowable += i.message.find("no sequence of connected lanes") != std::string::npos;
+  for (const ScenarioIssue& i : validate(without.scenario))
+    unfollowable += i.message.find("no sequence of connected lanes") != std::string::npos;
   EXPECT_GT(unfollowable, 1000);
 }
 
@@ -234,7 +237,8 @@ TEST_F(Montgomery, RunsAnHourWithoutGridlock) {
 }
 
 TEST(SumoImport, LanesClosedToCarsAreDroppedAndRenumbered) {
-  const fs::path dir = fs::temp_directory_path() / ("sasim_import_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("sasim_import_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir);
   std::ofstream(dir / "n.net.xml") << R"(<net version="1.9">
   <location netOffset="0,0"/>
@@ -260,7 +264,8 @@ TEST(SumoImport, LanesClosedToCarsAreDroppedAndRenumbered) {
   EXPECT_EQ(movement_name(imp.scenario.connections[0]), "a_0>b_0");
   EXPECT_EQ(movement_name(imp.scenario.connections[1]), "a_0>b_1");
   auto warned = [&](const std::string& what) {
-    return std::any_of(imp.warnings.begin(), imp.warnings.end(), [&](const std::string& w) { return w.find(what) != std::string::npos; });
+    return std::any_of(imp.warnings.begin(), imp.warnings.end(),
+                       [&](const std::string& w) { return w.find(what) != std::string::npos; });
   };
   EXPECT_TRUE(warned("lanes closed to passenger cars dropped"));
   EXPECT_TRUE(warned("connections from or to dropped lanes dropped"));

@@ -21,7 +21,8 @@ using namespace sasim;
 namespace {
 
 const sim::Scenario& montgomery() {
-  static const sim::Scenario sc = sim::io::load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks" / "montgomery.toml");
+  static const sim::Scenario sc =
+      sim::io::load_scenario_file(fs::path(SASIM_SOURCE_DIR) / "networks" / "montgomery.toml");
   return sc;
 }
 
@@ -84,7 +85,8 @@ TEST(Network, WiresEveryActuatedPhaseWithItsActuators) {
     for (std::size_t p = 0; p < sig.phases.size(); ++p) {
       ASSERT_EQ(net.wiring[s].phase_detectors[p].size(), sig.phases[p].actuators.size()) << sig.id << " phase " << p;
       for (std::size_t a = 0; a < sig.phases[p].actuators.size(); ++a)
-        EXPECT_EQ(sc.detectors[static_cast<std::size_t>(net.wiring[s].phase_detectors[p][a])].id, sig.phases[p].actuators[a]);
+        EXPECT_EQ(sc.detectors[static_cast<std::size_t>(net.wiring[s].phase_detectors[p][a])].id,
+                  sig.phases[p].actuators[a]);
     }
   }
   // The native simulator steps over this very description.

@@ -48,8 +48,8 @@ TEST(Oracle, AlgorithmAWithExactEstimatesAgreesWithTheOracle) {
     double actuator_s;  // true actuator time since green start
   };
   const std::vector<std::vector<Arrival>> cycles = {
-      {{1, 0, 12.0}, {2, 1, 30.0}, {3, 0, 32.5}},                             // below thresholds
-      {{4, 0, 33.5}, {5, 1, 35.5}, {6, 0, 37.0}, {7, 1, 41.0}, {8, 0, 45.0}},  // gap-out
+      {{1, 0, 12.0}, {2, 1, 30.0}, {3, 0, 32.5}},                                  // below thresholds
+      {{4, 0, 33.5}, {5, 1, 35.5}, {6, 0, 37.0}, {7, 1, 41.0}, {8, 0, 45.0}},      // gap-out
       {{9, 0, 34.0}, {10, 0, 36.5}, {11, 1, 39.0}, {12, 0, 41.5}, {13, 1, 44.5}},  // max-out
       {{14, 0, 36.5}, {15, 1, 37.0}},  // 14 misses its window [33, 36]; 15 is inside [35, 38]
   };

@@ -45,8 +45,9 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 class Scratch : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sasim-reliability-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-                                        std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("sasim-reliability-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -68,7 +69,8 @@ class Scratch : public ::testing::Test {
     std::error_code ec;
     const fs::path cli = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "tools" / "sasim";
     if (ec || !fs::exists(cli)) return {};
-    const std::string cmd = "cd '" + dir_.string() + "' && timeout 60 '" + cli.string() + "' " + args + " >stdout.txt 2>stderr.txt";
+    const std::string cmd =
+        "cd '" + dir_.string() + "' && timeout 60 '" + cli.string() + "' " + args + " >stdout.txt 2>stderr.txt";
     const int st = std::system(cmd.c_str());
     Result r;
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -105,8 +107,10 @@ TEST_F(SumoImportErrors, NegativeRequestIndexIsRefusedAtItsElement) {
 
 // C1: a huge one once asked for a vector of 2e9 strings.
 TEST_F(SumoImportErrors, HugeRequestIndexIsRefusedAtItsElement) {
-  const fs::path net = put("huge.net.xml", replaced(read(kChain), "<request index=\"0\"", "<request index=\"2000000000\""));
-  EXPECT_NE(import_error(net).find(net.string() + ":31: <request index=\"2000000000\">: index must lie in [0, 256)"), std::string::npos)
+  const fs::path net =
+      put("huge.net.xml", replaced(read(kChain), "<request index=\"0\"", "<request index=\"2000000000\""));
+  EXPECT_NE(import_error(net).find(net.string() + ":31: <request index=\"2000000000\">: index must lie in [0, 256)"),
+            std::string::npos)
       << import_error(net);
 }
 
@@ -115,12 +119,15 @@ TEST_F(SumoImportErrors, HugeRequestIndexIsRefusedAtItsElement) {
 TEST_F(SumoImportErrors, AbsurdPhaseDurationIsToldAtTheSumoElement) {
   if (!have_cli()) GTEST_SKIP() << "sasim CLI not built";
   std::string text = replaced(read(kChain), "<tlLogic id=\"B\" type=\"static\"", "<tlLogic id=\"B\" type=\"actuated\"");
-  text = replaced(text, "<phase duration=\"82\" state=\"G\"/>", "<phase duration=\"82\" minDur=\"5\" maxDur=\"1e20\" state=\"G\"/>");
+  text = replaced(text, "<phase duration=\"82\" state=\"G\"/>",
+                  "<phase duration=\"82\" minDur=\"5\" maxDur=\"1e20\" state=\"G\"/>");
   put("act.net.xml", text);
   const Result r = sasim("import-sumo act.net.xml -o out.toml");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("act.net.xml:19: <phase>: signals[0].phases[0].max_s: must be a number of seconds in [0, 1e+07]; got 1e+20"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(
+          "act.net.xml:19: <phase>: signals[0].phases[0].max_s: must be a number of seconds in [0, 1e+07]; got 1e+20"),
+      std::string::npos)
       << r.err;
   EXPECT_EQ(r.err.find("out.toml:"), std::string::npos) << "names the scenario that was never written:\n" << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out.toml"));
@@ -132,7 +139,8 @@ TEST_F(SumoImportErrors, InfiniteMinGapIsToldAtTheVType) {
   put("r.rou.xml", replaced(read(kTwoPhaseRoutes), "minGap=\"2.5\"", "minGap=\"inf\""));
   const Result r = sasim("import-sumo '" + kTwoPhase.string() + "' --routes r.rou.xml -o out.toml");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("r.rou.xml:2: <vType id=\"car\">: vehicle_types[0].min_gap_m: must lie in [0, 1000] m; got inf"), std::string::npos)
+  EXPECT_NE(r.err.find("r.rou.xml:2: <vType id=\"car\">: vehicle_types[0].min_gap_m: must lie in [0, 1000] m; got inf"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out.toml"));
 }
@@ -146,7 +154,9 @@ TEST_F(SumoImportErrors, MalformedSpeedFactorIsToldAtTheVType) {
     sim::io::import_sumo(f);
     ADD_FAILURE() << "imported";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), routes.string() + ":2: <vType id=\"car\">: speedFactor 'normc(1,x)' is neither a number nor normc(mean,dev[,min,max])");
+    EXPECT_EQ(std::string(e.what()),
+              routes.string() +
+                  ":2: <vType id=\"car\">: speedFactor 'normc(1,x)' is neither a number nor normc(mean,dev[,min,max])");
   }
 }
 
@@ -163,7 +173,9 @@ TEST(SumoImportHeader, BareFileNameInAWarningIsKept) {
   sim::io::SumoImport imp;
   imp.warnings = {"corridor.net.xml: not represented: <location> x1, corridor.net.xml again"};
   const sim::io::ScenarioWriteOptions o = sim::io::import_write_options(files, imp, "");
-  EXPECT_NE(o.header.find("- corridor.net.xml: not represented: <location> x1, corridor.net.xml again\n"), std::string::npos) << o.header;
+  EXPECT_NE(o.header.find("- corridor.net.xml: not represented: <location> x1, corridor.net.xml again\n"),
+            std::string::npos)
+      << o.header;
 }
 
 TEST_F(SumoImportErrors, ImportOfABareRelativeNameEnds) {
@@ -180,7 +192,9 @@ TEST_F(SumoImportErrors, ImportOfABareRelativeNameEnds) {
 TEST(OnePhaseSignal, RunsOneGreenPerCycle) {
   const fs::path dir = fs::temp_directory_path() / ("sasim-one-phase-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::string text = replaced(read(kChain), "<phase duration=\"82\" state=\"G\"/>\n        <phase duration=\"3\"  state=\"y\"/>\n        <phase duration=\"5\"  state=\"r\"/>",
+  std::string text = replaced(read(kChain),
+                              "<phase duration=\"82\" state=\"G\"/>\n        <phase duration=\"3\"  state=\"y\"/>\n    "
+                              "    <phase duration=\"5\"  state=\"r\"/>",
                               "<phase duration=\"30\" state=\"G\"/>");
   std::ofstream(dir / "one.net.xml", std::ios::binary) << text;
   sim::io::SumoFiles f;
@@ -241,13 +255,15 @@ TEST(SumoImportTimeGap, ChosenSignalIsServedWithThePapersDetectors) {
 TEST(SumoImportTimeGap, UnknownSignalIsRefused) {
   sim::io::SumoImportOptions o;
   o.time_gap_signals = {"Z"};
-  EXPECT_EQ(import_error(kTwoPhase, o), kTwoPhase.string() + ":0: --time-gap: 'Z' is not a signal (tlLogic id) of the network");
+  EXPECT_EQ(import_error(kTwoPhase, o),
+            kTwoPhase.string() + ":0: --time-gap: 'Z' is not a signal (tlLogic id) of the network");
 }
 
 TEST(SumoImportTimeGap, SignalWithOneGreenIsRefusedAtItsTlLogic) {
   sim::io::SumoImportOptions o;
   o.time_gap_signals = {"B"};
-  EXPECT_EQ(import_error(kChain, o), kChain.string() + ":18: <tlLogic id=\"B\">: no green phase after phase 0 can absorb the cycle's remainder");
+  EXPECT_EQ(import_error(kChain, o),
+            kChain.string() + ":18: <tlLogic id=\"B\">: no green phase after phase 0 can absorb the cycle's remainder");
 }
 
 // C2: a study on a network that serves no signal once crashed in write_report (or left five
@@ -256,7 +272,9 @@ using StudyWithoutServedSignal = Scratch;
 
 TEST_F(StudyWithoutServedSignal, IsRefusedBeforeSimulating) {
   if (!have_cli()) GTEST_SKIP() << "sasim CLI not built";
-  ASSERT_EQ(sasim("import-sumo '" + kTwoPhase.string() + "' --routes '" + kTwoPhaseRoutes.string() + "' -o fixed.toml").status, 0);
+  ASSERT_EQ(sasim("import-sumo '" + kTwoPhase.string() + "' --routes '" + kTwoPhaseRoutes.string() + "' -o fixed.toml")
+                .status,
+            0);
   put("study.toml", "[study]\nname = \"unserved\"\nnetwork = \"fixed.toml\"\nreplications = 1\nduration_s = 300\n");
   try {
     study::load_study(dir_ / "study.toml");
@@ -273,7 +291,10 @@ TEST_F(StudyWithoutServedSignal, IsRefusedBeforeSimulating) {
   EXPECT_NE(r.err.find("serves no signal"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "res"));
   // The same network imported with --time-gap is served, and the study runs.
-  ASSERT_EQ(sasim("import-sumo '" + kTwoPhase.string() + "' --routes '" + kTwoPhaseRoutes.string() + "' --time-gap C -o fixed.toml").status, 0);
+  ASSERT_EQ(sasim("import-sumo '" + kTwoPhase.string() + "' --routes '" + kTwoPhaseRoutes.string() +
+                  "' --time-gap C -o fixed.toml")
+                .status,
+            0);
   const Result ok = sasim("study study.toml --out res -q -j 1");
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_TRUE(fs::exists(dir_ / "res" / "report.md"));
@@ -303,7 +324,8 @@ TEST_F(StudyNumbers, FloatReplicationsAreRefused) {
     study::load_study(dir_ / "study.toml");
     ADD_FAILURE() << "loaded";
   } catch (const sim::io::ScenarioError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir_ / "study.toml").string() + ":3: study.replications: expected a positive integer (at most 1000000)");
+    EXPECT_EQ(std::string(e.what()),
+              (dir_ / "study.toml").string() + ":3: study.replications: expected a positive integer (at most 1000000)");
   }
 }
 
@@ -312,8 +334,9 @@ TEST_F(StudyNumbers, FloatReplicationsAreRefused) {
 TEST(SumoImportErrors2, PhaseWithoutDurationIsRefused) {
   const fs::path dir = fs::temp_directory_path() / ("sasim-noduration-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "a.add.xml") << "<additional>\n    <tlLogic id=\"C\" type=\"actuated\" programID=\"a\" offset=\"10\">\n"
-                                      "        <phase minDur=\"10\" maxDur=\"42\" state=\"rrryyyrrryyy\"/>\n    </tlLogic>\n</additional>\n";
+  std::ofstream(dir / "a.add.xml")
+      << "<additional>\n    <tlLogic id=\"C\" type=\"actuated\" programID=\"a\" offset=\"10\">\n"
+         "        <phase minDur=\"10\" maxDur=\"42\" state=\"rrryyyrrryyy\"/>\n    </tlLogic>\n</additional>\n";
   sim::io::SumoFiles f;
   f.net = kTwoPhase;
   f.additional = {dir / "a.add.xml"};
@@ -321,7 +344,9 @@ TEST(SumoImportErrors2, PhaseWithoutDurationIsRefused) {
   fs::remove_all(dir);
   const std::vector<sim::ScenarioIssue> issues = sim::validate(imp.scenario);
   ASSERT_FALSE(issues.empty());
-  EXPECT_EQ(sim::to_string(issues[0]), (dir / "a.add.xml").string() + ":2: <tlLogic id=\"C\">: signals[0].cycle_s: the cycle is 0 s: give cycle_s or phase durations");
+  EXPECT_EQ(sim::to_string(issues[0]),
+            (dir / "a.add.xml").string() +
+                ":2: <tlLogic id=\"C\">: signals[0].cycle_s: the cycle is 0 s: give cycle_s or phase durations");
 }
 
 }  // namespace

@@ -33,8 +33,10 @@ TEST(FixedFormat, MatchesPrintfDigitForDigit) {
     ASSERT_EQ(fixed(x, digits), printf_fixed(x, digits)) << x << " at " << digits;
   }
   // Exact binary ties (printf rounds them to even), and values whose decimal tie is not exact.
-  for (double x : {0.5, 1.5, 2.5, -2.5, 0.125, 0.375, 1.0625, 2.675, 1.005, 1e-7, 123456789.125, 0.0, -0.0, -1e-9, 1e22, 1e300})
-    for (int digits = 0; digits <= 9; ++digits) EXPECT_EQ(fixed(x, digits), printf_fixed(x, digits)) << x << " at " << digits;
+  for (double x :
+       {0.5, 1.5, 2.5, -2.5, 0.125, 0.375, 1.0625, 2.675, 1.005, 1e-7, 123456789.125, 0.0, -0.0, -1e-9, 1e22, 1e300})
+    for (int digits = 0; digits <= 9; ++digits)
+      EXPECT_EQ(fixed(x, digits), printf_fixed(x, digits)) << x << " at " << digits;
   for (double x : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                    std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::quiet_NaN()})
     EXPECT_EQ(fixed(x, 3), printf_fixed(x, 3));

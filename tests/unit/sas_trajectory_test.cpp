@@ -177,8 +177,8 @@ TEST(SasTrajectory, Hbefa3PricesMildBrakingBelowEngineOffGlide) {
   SasParams p;
   p.shape_choice = ShapeChoice::least_fuel;
   const std::vector<Trajectory> options = feasible_arrivals_at(v, target_s, p);
-  const auto glide = std::find_if(options.begin(), options.end(),
-                                  [](const Trajectory& t) { return t.shape == Shape::glide_cruise; });
+  const auto glide =
+      std::find_if(options.begin(), options.end(), [](const Trajectory& t) { return t.shape == Shape::glide_cruise; });
   ASSERT_NE(glide, options.end());
   const Trajectory cheapest = plan_arrival_at(v, target_s, p);
   EXPECT_EQ(cheapest.shape, Shape::brake_cruise);

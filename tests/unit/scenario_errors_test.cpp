@@ -179,7 +179,8 @@ ScenarioIssue expect_issue(const std::string& text, const std::string& name, con
       if (i.field != e.field) continue;
       EXPECT_EQ(i.where.file, name);
       EXPECT_TRUE(std::find(e.lines.begin(), e.lines.end(), i.where.line) != e.lines.end())
-          << "issue " << to_string(i) << " names line " << i.where.line << ", expected one of " << ::testing::PrintToString(e.lines);
+          << "issue " << to_string(i) << " names line " << i.where.line << ", expected one of "
+          << ::testing::PrintToString(e.lines);
       EXPECT_NE(i.message.find(e.says), std::string::npos) << to_string(i) << " does not say '" << e.says << "'";
       // what() carries every issue in the file:line: field: message form.
       EXPECT_NE(std::string(err.what()).find(to_string(i)), std::string::npos);
@@ -204,7 +205,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("sasim-errors-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    path_ =
+        fs::temp_directory_path() / ("sasim-errors-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -239,8 +241,8 @@ struct CliResult {
 
 CliResult run_cli(const fs::path& scenario, const fs::path& out_dir, const std::string& extra = "") {
   const fs::path dir = scenario.parent_path();
-  const std::string cmd = quoted(cli_path()) + " run " + quoted(scenario) + " --out " + quoted(out_dir) + " " + extra + " >" +
-                          quoted(dir / "stdout.txt") + " 2>" + quoted(dir / "stderr.txt");
+  const std::string cmd = quoted(cli_path()) + " run " + quoted(scenario) + " --out " + quoted(out_dir) + " " + extra +
+                          " >" + quoted(dir / "stdout.txt") + " 2>" + quoted(dir / "stderr.txt");
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -264,9 +266,7 @@ ScenarioIssue check_error(const std::string& text, const Expected& e) {
   }
   TempDir tmp;
   const fs::path file = tmp.path() / "bad.toml";
-  {
-    std::ofstream(file, std::ios::binary) << text;
-  }
+  { std::ofstream(file, std::ios::binary) << text; }
   const fs::path out = tmp.path() / "out";
   const CliResult r = run_cli(file, out, "--duration 60");
   EXPECT_NE(r.exit_code, 0) << r.err;
@@ -327,15 +327,19 @@ TEST(ScenarioErrors, FixedTimePhasesDoNotMatchTheCycle) {
   std::string text = with(kBase, "controller = \"time_gap\"", "controller = \"fixed_time\"");
   text = with(text, "{ state = \"GGr\", min_s = 39, max_s = 48, role = \"actuated\", actuators = [\"act_W\"] }",
               "{ state = \"GGr\", duration_s = 40 }");
-  text = with(text, "{ state = \"rrG\", min_s = 30, max_s = 39, role = \"coordinated\" }", "{ state = \"rrG\", duration_s = 30 }");
+  text = with(text, "{ state = \"rrG\", min_s = 30, max_s = 39, role = \"coordinated\" }",
+              "{ state = \"rrG\", duration_s = 30 }");
   const int line = line_of(text, "cycle_s = 90");
-  check_error(text, {"signals[0].cycle_s", {line, header_before(text, line)}, "phases last 82 s but the cycle is 90 s"});
+  check_error(text,
+              {"signals[0].cycle_s", {line, header_before(text, line)}, "phases last 82 s but the cycle is 90 s"});
 }
 
 TEST(ScenarioErrors, DetectorBeyondTheLinkEnd) {
   const std::string text = with(kBase, "distance_to_stopline_m = 80", "pos_m = 350");
   const int line = line_of(text, "pos_m = 350");
-  check_error(text, {"detectors[0].pos_m", {line, header_before(text, line)}, "position 350 m is outside link 'WC' (length 300 m)"});
+  check_error(
+      text,
+      {"detectors[0].pos_m", {line, header_before(text, line)}, "position 350 m is outside link 'WC' (length 300 m)"});
 }
 
 TEST(ScenarioErrors, DetectorBeforeTheLinkStart) {
@@ -386,7 +390,8 @@ TEST(ScenarioErrors, UnknownTopLevelTable) {
 
 TEST(ScenarioErrors, UnreachableLane) {
   // CE gets a second lane, but the only connection into CE enters lane 0.
-  const std::string text = with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n", "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 2\n");
+  const std::string text =
+      with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n", "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 2\n");
   const int line = line_of(text, "lanes = 2");
   check_error(text, {"links[1].lanes", {line, header_before(text, line)}, "lane 1 of 'CE' is unreachable"});
 }
@@ -396,7 +401,8 @@ TEST(ScenarioErrors, FlowReachesALinkWithoutTurningFractions) {
   const std::string text = with(kBase, "[[turns]]\nat = \"WC\"\nto = { CE = 0.9, CN = 0.1 }\n", "");
   const int from_line = line_of(text, "type = \"car\"") + 1;  // flows[0]: id, type, from
   ASSERT_NE(text.find("from = \"WC\"\nprobability_per_s"), std::string::npos);
-  check_error(text, {"flows[0].from", {from_line, header_before(text, from_line)},
+  check_error(text, {"flows[0].from",
+                     {from_line, header_before(text, from_line)},
                      "vehicles reach link 'WC', which has successors but no turning fractions"});
 }
 
@@ -427,7 +433,9 @@ TEST(ScenarioErrors, MissingFileNamesTheFile) {
 // ------------------------------------------------------------- numbers no run can use
 
 /// The vehicle type of the base with one more field.
-std::string type_with(const std::string& field) { return with(kBase, "accel_mps2 = 2.5", "accel_mps2 = 2.5\n" + field); }
+std::string type_with(const std::string& field) {
+  return with(kBase, "accel_mps2 = 2.5", "accel_mps2 = 2.5\n" + field);
+}
 
 TEST(ScenarioErrors, NanSigmaIsRefused) {
   const std::string text = type_with("sigma = nan");
@@ -438,7 +446,8 @@ TEST(ScenarioErrors, NanSigmaIsRefused) {
 TEST(ScenarioErrors, InfiniteMinGapIsRefused) {
   const std::string text = type_with("min_gap_m = inf");
   const int line = line_of(text, "min_gap_m = inf");
-  check_error(text, {"vehicle_types[0].min_gap_m", {line, header_before(text, line)}, "must lie in [0, 1000] m; got inf"});
+  check_error(text,
+              {"vehicle_types[0].min_gap_m", {line, header_before(text, line)}, "must lie in [0, 1000] m; got inf"});
 }
 
 TEST(ScenarioErrors, NanTurnRatioIsRefused) {
@@ -468,12 +477,14 @@ TEST(ScenarioErrors, NanFlowBeginIsRefused) {
 TEST(ScenarioErrors, NanMinGapOfATimeGapSignalIsRefused) {
   const std::string text = with(kBase, "min_gap_s = 3.0", "min_gap_s = nan");
   const int line = line_of(text, "min_gap_s = nan");
-  check_error(text, {"signals[0].min_gap_s", {line, header_before(text, line)}, "must be positive and finite; got nan"});
+  check_error(text,
+              {"signals[0].min_gap_s", {line, header_before(text, line)}, "must be positive and finite; got nan"});
 }
 
 TEST(ScenarioErrors, HugeLaneCountIsRefused) {
   // 2^32 + 1 lanes once wrapped to 1 lane.
-  const std::string text = with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n", "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 4294967297\n");
+  const std::string text = with(kBase, "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\n",
+                                "id = \"CE\"\nfrom = \"C\"\nto = \"E\"\nlanes = 4294967297\n");
   const int line = line_of(text, "lanes = 4294967297");
   check_error(text, {"links[1].lanes", {line, header_before(text, line)}, "is out of range"});
 }
@@ -481,7 +492,9 @@ TEST(ScenarioErrors, HugeLaneCountIsRefused) {
 // C3: actuated phase durations no controller can run (once: signed overflow, wrong results, exit 0).
 TEST(ScenarioErrors, ActuatedPhaseWithHugeMaximumIsRefused) {
   const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 39, max_s = 1e20");
-  check_error(text, {"signals[0].phases[0].max_s", {line_of(text, "max_s = 1e20")}, "must be a number of seconds in [0, 1e+07]; got 1e+20"});
+  check_error(text, {"signals[0].phases[0].max_s",
+                     {line_of(text, "max_s = 1e20")},
+                     "must be a number of seconds in [0, 1e+07]; got 1e+20"});
 }
 
 TEST(ScenarioErrors, ActuatedPhaseWithNanMaximumIsRefused) {
@@ -498,7 +511,9 @@ TEST(ScenarioErrors, ActuatedPhaseWithInfiniteMinimumIsRefused) {
 TEST(ScenarioErrors, SpeedFactorWindowBelowTheMeanIsRefused) {
   const std::string text = type_with("speed_factor_mean = 3\nspeed_factor_max = 2");
   const int line = line_of(text, "speed_factor_mean = 3");
-  check_error(text, {"vehicle_types[0].speed_factor_min", {line, header_before(text, line)}, "drawing a speed factor would not end"});
+  check_error(
+      text,
+      {"vehicle_types[0].speed_factor_min", {line, header_before(text, line)}, "drawing a speed factor would not end"});
 }
 
 TEST(ScenarioErrors, EmptySpeedFactorWindowIsRefused) {
@@ -509,8 +524,8 @@ TEST(ScenarioErrors, EmptySpeedFactorWindowIsRefused) {
 
 TEST(SpeedFactorWindow, ReachableOnlyWithEnoughMass) {
   EXPECT_TRUE(speed_factor_reachable(1.0, 0.1, 0.2, 2.0));
-  EXPECT_TRUE(speed_factor_reachable(1.0, 0.0, 1.0, 1.0));  // no spread: no re-drawing
-  EXPECT_TRUE(speed_factor_reachable(1.0, 0.1, 1.3, 2.0));  // 3 sigma out: 1.3e-3 of the draws
+  EXPECT_TRUE(speed_factor_reachable(1.0, 0.0, 1.0, 1.0));   // no spread: no re-drawing
+  EXPECT_TRUE(speed_factor_reachable(1.0, 0.1, 1.3, 2.0));   // 3 sigma out: 1.3e-3 of the draws
   EXPECT_FALSE(speed_factor_reachable(1.0, 0.1, 1.4, 2.0));  // 4 sigma out: 3.2e-5
   EXPECT_FALSE(speed_factor_reachable(3.0, 0.1, 0.2, 2.0));
   EXPECT_FALSE(speed_factor_reachable(1.0, 0.1, 1.0, 1.0));
@@ -531,7 +546,8 @@ TEST(ScenarioErrors, ScenarioWithoutDemandRunsWithAWarning) {
   const std::vector<ScenarioIssue> w = scenario_warnings(s);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].field, "flows");
-  EXPECT_EQ(to_string(w[0]), "nodemand.toml:" + std::to_string(line_of(text, "duration_s = 600")) + ": flows: the scenario has no demand (no flows, no vehicles): no vehicle will drive");
+  EXPECT_EQ(to_string(w[0]), "nodemand.toml:" + std::to_string(line_of(text, "duration_s = 600")) +
+                                 ": flows: the scenario has no demand (no flows, no vehicles): no vehicle will drive");
   const fs::path cli = cli_path();
   if (cli.empty() || !fs::exists(cli)) GTEST_SKIP() << "sasim CLI not found at " << cli;
   TempDir tmp;

@@ -157,8 +157,10 @@ Scenario awkward() {
   s.name = "awkward \"quoted\" \\ name";
   s.run.duration_s = 1234.5;
   s.run.seed = 987654321;
-  s.nodes = {{"A", -0.1, 1e-7, {}}, {"B#1.5", 0.1 + 0.2, 123456789.123, {}}, {"C_2", 1.0 / 3.0, -2.5e10, {}}, {"D", 0, 0, {}}};
-  s.links = {{"in#0.376", "A", "B#1.5", 34.8, 27.78, 2, {}}, {"out_1", "B#1.5", "C_2", 1.0 / 7.0 * 700.0, 13.89, 1, {}},
+  s.nodes = {
+      {"A", -0.1, 1e-7, {}}, {"B#1.5", 0.1 + 0.2, 123456789.123, {}}, {"C_2", 1.0 / 3.0, -2.5e10, {}}, {"D", 0, 0, {}}};
+  s.links = {{"in#0.376", "A", "B#1.5", 34.8, 27.78, 2, {}},
+             {"out_1", "B#1.5", "C_2", 1.0 / 7.0 * 700.0, 13.89, 1, {}},
              {"side", "D", "B#1.5", 100.0, 5.56, 1, {}}};
   ConnectionSpec c0{"in#0.376", 0, "out_1", 0, "X", 0, 's', {}, {}};
   ConnectionSpec c1{"in#0.376", 1, "out_1", 0, "X", 1, 'l', {}, {}};
@@ -335,7 +337,8 @@ TEST(ScenarioWriter, CommentsStayComments) {
 }
 
 TEST(ScenarioWriter, FileIsTheTextAndNoTemporaryRemains) {
-  const fs::path dir = fs::temp_directory_path() / ("sasim_writer_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("sasim_writer_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::create_directories(dir);
   const fs::path file = dir / "s.toml";
   const Scenario s = awkward();

@@ -52,14 +52,16 @@ lanes = 3
 )";
   for (int l = 0; l < 3; ++l) {
     s += "[[connections]]\nfrom = \"up\"\nto = \"in\"\nto_lane = " + std::to_string(l) + "\n";
-    s += "[[connections]]\nfrom = \"in\"\nfrom_lane = " + std::to_string(l) + "\nto = \"out\"\nto_lane = " + std::to_string(l) +
-         "\nsignal = \"B\"\nlink_index = " + std::to_string(l) + "\ndir = \"s\"\n";
+    s += "[[connections]]\nfrom = \"in\"\nfrom_lane = " + std::to_string(l) +
+         "\nto = \"out\"\nto_lane = " + std::to_string(l) + "\nsignal = \"B\"\nlink_index = " + std::to_string(l) +
+         "\ndir = \"s\"\n";
   }
   std::string actuators;
   for (int l = 0; l < actuated_lanes; ++l) {
     const std::string n = std::to_string(l);
     actuators += (l ? ", " : "") + std::string("\"act_") + n + "\"";
-    s += "[[detectors]]\nid = \"act_" + n + "\"\nlink = \"in\"\nlane = " + n + "\npos_m = 60\nrole = \"actuator\"\nsignal = \"B\"\n";
+    s += "[[detectors]]\nid = \"act_" + n + "\"\nlink = \"in\"\nlane = " + n +
+         "\npos_m = 60\nrole = \"actuator\"\nsignal = \"B\"\n";
     s += "[[detectors]]\nid = \"bar_" + n + "\"\nlink = \"in\"\nlane = " + n +
          "\ndistance_to_stopline_m = 2\nrole = \"stop_bar\"\nsignal = \"B\"\n";
   }

@@ -56,7 +56,8 @@ class Driver {
       std::vector<LoopEvent> now;
       for (const LoopEvent& e : events)
         if (e.time_s >= static_cast<double>(k - 1) && e.time_s < static_cast<double>(k)) now.push_back(e);
-      std::stable_sort(now.begin(), now.end(), [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
+      std::stable_sort(now.begin(), now.end(),
+                       [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
       if (loop_states) loop_states(k, loops_);
       DetectorInput in{loops_, now};
       c_.begin_step(k, in);

@@ -7,7 +7,8 @@
 namespace sasim::testing {
 
 inline sim::Scenario simple_network(double demand_per_s) {
-  sim::Scenario sc = sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
+  sim::Scenario sc =
+      sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
   for (sim::FlowSpec& f : sc.flows) f.probability_per_s = demand_per_s;
   return sc;
 }

@@ -39,7 +39,9 @@ class ShardedStudy : public ::testing::Test {
     write_shard(r, tmp_ / name);
     return tmp_ / name;
   }
-  fs::path shard(std::size_t k, std::size_t n) { return shard(k, n, std::to_string(k) + "of" + std::to_string(n), spec_); }
+  fs::path shard(std::size_t k, std::size_t n) {
+    return shard(k, n, std::to_string(k) + "of" + std::to_string(n), spec_);
+  }
 
   fs::path tmp_;
   StudySpec spec_;

@@ -70,7 +70,8 @@ TEST(SumoExport, ActuatedProgramDetectorsTypesAndRouteDistributions) {
   const pugi::xml_node tl = tll.child("tlLogics").child("tlLogic");
   EXPECT_STREQ(tl.attribute("type").as_string(), "actuated");
   std::map<std::string, std::string> params;
-  for (const pugi::xml_node p : tl.children("param")) params[p.attribute("key").as_string()] = p.attribute("value").as_string();
+  for (const pugi::xml_node p : tl.children("param"))
+    params[p.attribute("key").as_string()] = p.attribute("value").as_string();
   EXPECT_EQ(params["max-gap"], "3");
   EXPECT_EQ(params["detector-gap"], "2");
   EXPECT_EQ(params["passing-time"], "1.9");
@@ -129,9 +130,11 @@ TEST(SumoExport, ActuatedProgramDetectorsTypesAndRouteDistributions) {
   EXPECT_EQ(distributions, 4);
 
   const pugi::xml_document edg = parse(file(e, b + ".edg.xml"));
-  for (const pugi::xml_node ed : edg.child("edges").children("edge")) EXPECT_EQ(ed.attribute("length").as_double(), 600.0);
+  for (const pugi::xml_node ed : edg.child("edges").children("edge"))
+    EXPECT_EQ(ed.attribute("length").as_double(), 600.0);
   const pugi::xml_document nod = parse(file(e, b + ".nod.xml"));
-  EXPECT_STREQ(nod.child("nodes").find_child_by_attribute("node", "id", "C").attribute("type").as_string(), "traffic_light");
+  EXPECT_STREQ(nod.child("nodes").find_child_by_attribute("node", "id", "C").attribute("type").as_string(),
+               "traffic_light");
 }
 
 TEST(SumoExport, FlowPerRouteSplitsTheRate) {
@@ -291,7 +294,8 @@ TEST_P(SumoExportNetwork, ReadsBackAsTheSameCorridorModel) {
   const SumoImport back = import_sumo(files);
   ASSERT_EQ(back.scenario.links.size(), s.links.size());
   for (const LinkSpec& l : s.links) {
-    const auto it = std::find_if(back.scenario.links.begin(), back.scenario.links.end(), [&](const LinkSpec& b) { return b.id == l.id; });
+    const auto it = std::find_if(back.scenario.links.begin(), back.scenario.links.end(),
+                                 [&](const LinkSpec& b) { return b.id == l.id; });
     ASSERT_NE(it, back.scenario.links.end()) << l.id;
     EXPECT_EQ(it->length_m, l.length_m) << l.id;
     EXPECT_EQ(it->speed_limit_mps, l.speed_limit_mps) << l.id;
@@ -300,9 +304,11 @@ TEST_P(SumoExportNetwork, ReadsBackAsTheSameCorridorModel) {
   // Every movement with its signal index, and nothing more (no turnarounds, no internal lanes).
   ASSERT_EQ(back.scenario.connections.size(), s.connections.size());
   for (const ConnectionSpec& c : s.connections) {
-    const auto it = std::find_if(back.scenario.connections.begin(), back.scenario.connections.end(), [&](const ConnectionSpec& b) {
-      return b.from_link == c.from_link && b.to_link == c.to_link && b.from_lane == c.from_lane && b.to_lane == c.to_lane;
-    });
+    const auto it =
+        std::find_if(back.scenario.connections.begin(), back.scenario.connections.end(), [&](const ConnectionSpec& b) {
+          return b.from_link == c.from_link && b.to_link == c.to_link && b.from_lane == c.from_lane &&
+                 b.to_lane == c.to_lane;
+        });
     ASSERT_NE(it, back.scenario.connections.end()) << c.from_link << "->" << c.to_link;
     EXPECT_EQ(it->signal, c.signal);
     EXPECT_EQ(it->signal_index, c.signal_index);

@@ -62,8 +62,8 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   const Trace ref = read_fcd(dir / (std::string(c.run) + ".fcd.xml"));
   Trace ours;
   for (const TrajectoryRow& r : sim.trajectories())
-    ours[{static_cast<long>(r.step), sim::vehicle_id(imp.scenario, r.key)}] = {r.pos_m, r.speed_mps,
-                                                                               sim.lanes()[static_cast<std::size_t>(r.lane)].id};
+    ours[{static_cast<long>(r.step), sim::vehicle_id(imp.scenario, r.key)}] = {
+        r.pos_m, r.speed_mps, sim.lanes()[static_cast<std::size_t>(r.lane)].id};
   // fcd prints 6 decimals: anything beyond half a unit in the last place is a real difference.
   constexpr double kTol = 6e-7;
   int compared = 0, mismatched = 0;
@@ -75,9 +75,11 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
       continue;
     }
     ++compared;
-    if (std::abs(it->second.pos - s.pos) > kTol || std::abs(it->second.speed - s.speed) > kTol || it->second.lane != s.lane) {
-      ADD_FAILURE() << "t=" << key.first << " " << key.second << ": sumo pos " << s.pos << " speed " << s.speed << " " << s.lane
-                    << " / sasim pos " << it->second.pos << " speed " << it->second.speed << " " << it->second.lane;
+    if (std::abs(it->second.pos - s.pos) > kTol || std::abs(it->second.speed - s.speed) > kTol ||
+        it->second.lane != s.lane) {
+      ADD_FAILURE() << "t=" << key.first << " " << key.second << ": sumo pos " << s.pos << " speed " << s.speed << " "
+                    << s.lane << " / sasim pos " << it->second.pos << " speed " << it->second.speed << " "
+                    << it->second.lane;
       if (++mismatched > 5) break;
     }
   }
@@ -111,15 +113,15 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   EXPECT_EQ(finished, static_cast<int>(sim.trips().size()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, SumoReference,
-                         ::testing::Values(Case{"free_flow_period", "period1"}, Case{"free_flow_period", "period2"},
-                                           Case{"free_flow_period", "period3"}, Case{"flow_probability", "p010_seed23423"},
-                                           Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
-                                           Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
-                                           Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"},
-                                           Case{"actuated_single", "run"}, Case{"yellow_commit", "onset"},
-                                           Case{"yellow_commit", "staggered"}),
-                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SumoReference,
+    ::testing::Values(Case{"free_flow_period", "period1"}, Case{"free_flow_period", "period2"},
+                      Case{"free_flow_period", "period3"}, Case{"flow_probability", "p010_seed23423"},
+                      Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
+                      Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
+                      Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
+                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"}),
+    [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace
 }  // namespace sasim::sim

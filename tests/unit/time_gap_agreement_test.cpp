@@ -44,7 +44,8 @@ double controller_green(const std::vector<std::pair<int, double>>& crossings, do
     std::vector<LoopEvent> now;
     for (const auto& [det, t] : crossings)
       if (t >= static_cast<double>(k - 1) && t < static_cast<double>(k)) now.push_back({det, 1, t, 10.0, true});
-    std::stable_sort(now.begin(), now.end(), [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
+    std::stable_sort(now.begin(), now.end(),
+                     [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; });
     c->begin_step(k, {loops, now});
     if (c->phase() != 0) return static_cast<double>(k);
   }

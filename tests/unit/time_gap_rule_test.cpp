@@ -73,9 +73,13 @@ TEST(TimeGapRule, GapTimerReading) {
 
 // With one T_a-i for every approach the per-crossing verdict is exactly the prefix pass_count.
 TEST(TimeGapRule, CrossingPassesMatchesPassCountForOneTai) {
-  const std::vector<std::vector<Actuation>> cases = {
-      at({10.0, 20.0, 32.9}), at({33.5, 35.0, 37.2, 41.0}), at({34.0, 36.0, 38.0, 40.0, 42.0, 44.0}),
-      at({33.0}), at({36.0}), at({36.01, 37.0}), at({20.0, 34.0, 36.9, 40.0, 45.0})};
+  const std::vector<std::vector<Actuation>> cases = {at({10.0, 20.0, 32.9}),
+                                                     at({33.5, 35.0, 37.2, 41.0}),
+                                                     at({34.0, 36.0, 38.0, 40.0, 42.0, 44.0}),
+                                                     at({33.0}),
+                                                     at({36.0}),
+                                                     at({36.01, 37.0}),
+                                                     at({20.0, 34.0, 36.9, 40.0, 45.0})};
   for (const auto& xs : cases) {
     const auto out = replay_time_gap_chain(xs, kTable1);
     for (std::size_t k = 0; k < xs.size(); ++k) {

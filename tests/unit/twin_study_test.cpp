@@ -103,8 +103,10 @@ TEST(Study, FilesDoNotDependOnTheNumberOfThreads) {
   const fs::path file = tmp / "study.toml";
   {
     std::ofstream s(file);
-    s << "[study]\nname = \"tiny\"\nnetwork = \"" << (fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string()
-      << "\"\nreplications = 3\nseed = 9\nduration_s = 900\n[grid]\ndemand_per_s = [0.1, 0.25]\npenetration = [0.0, 0.5]\n"
+    s << "[study]\nname = \"tiny\"\nnetwork = \""
+      << (fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string()
+      << "\"\nreplications = 3\nseed = 9\nduration_s = 900\n[grid]\ndemand_per_s = [0.1, 0.25]\npenetration = [0.0, "
+         "0.5]\n"
          "predictor = [\"A\", \"B0.8\", \"oracle\"]\n";
   }
   StudySpec spec = load_study(file);
@@ -134,7 +136,9 @@ TEST(Study, RejectsAStudyWithAnUnknownPredictor) {
     load_study(file);
     ADD_FAILURE() << "accepted predictor C";
   } catch (const sim::io::ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, Ac, Aqc, B<eta> or oracle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, Ac, Aqc, B<eta> or oracle"),
+              std::string::npos)
+        << e.what();
   }
   fs::remove_all(tmp);
 }

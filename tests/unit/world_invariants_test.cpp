@@ -49,11 +49,11 @@ struct RunStats {
   std::int64_t runs = 0;
   std::int64_t steps = 0;
   std::int64_t max_running = 0;
-  std::int64_t followers_checked = 0;   ///< probe rows with a same-lane leader
-  std::int64_t stopped_at_red = 0;      ///< probe rows standing with red ahead
-  std::int64_t signal_crossings = 0;    ///< lane changes over a signalised connection
+  std::int64_t followers_checked = 0;  ///< probe rows with a same-lane leader
+  std::int64_t stopped_at_red = 0;     ///< probe rows standing with red ahead
+  std::int64_t signal_crossings = 0;   ///< lane changes over a signalised connection
   std::int64_t arrived = 0;
-  std::int64_t waiting_to_enter = 0;    ///< at the end of the last run
+  std::int64_t waiting_to_enter = 0;  ///< at the end of the last run
   Violations overlap, speed_low, speed_high, conservation, red_by_probe, red_recorded, crossings_agree, green_cycle;
 
   void merge(const RunStats& o, const std::string& where) {
@@ -102,13 +102,15 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
     }
     for (const ConnectionSpec& c : sc.connections)
       if (!c.signal.empty())
-        signalised[{lane_of.at({c.from_link, c.from_lane}), lane_of.at({c.to_link, c.to_lane})}] = {c.signal, c.signal_index};
+        signalised[{lane_of.at({c.from_link, c.from_lane}), lane_of.at({c.to_link, c.to_lane})}] = {c.signal,
+                                                                                                    c.signal_index};
   }
 
   RunStats st;
   st.runs = 1;
-  Violations &overlap = st.overlap, &speed_low = st.speed_low, &speed_high = st.speed_high, &conservation = st.conservation,
-             &red_by_probe = st.red_by_probe, &red_recorded = st.red_recorded, &green_cycle = st.green_cycle;
+  Violations &overlap = st.overlap, &speed_low = st.speed_low, &speed_high = st.speed_high,
+             &conservation = st.conservation, &red_by_probe = st.red_by_probe, &red_recorded = st.red_recorded,
+             &green_cycle = st.green_cycle;
   std::unordered_map<std::uint64_t, int> lane_before;  // vehicle -> lane after the previous step
   while (!sim.done()) {
     const std::int64_t k = sim.next_step();
@@ -126,15 +128,17 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
         ++st.followers_checked;
         if (r.leader_back_m - r.pos_m < 0.0) {
           std::ostringstream os;
-          os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.pos_m << " m overlaps its leader's back at "
-             << r.leader_back_m << " m on lane " << lane_id;
+          os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.pos_m
+             << " m overlaps its leader's back at " << r.leader_back_m << " m on lane " << lane_id;
           overlap.add(os.str());
         }
       }
-      if (r.speed_mps < 0.0) speed_low.add("step " + std::to_string(k) + ": vehicle " + vehicle_id(sc, r.key) + " negative speed");
+      if (r.speed_mps < 0.0)
+        speed_low.add("step " + std::to_string(k) + ": vehicle " + vehicle_id(sc, r.key) + " negative speed");
       if (r.speed_mps > r.lane_max_mps + 1e-9) {
         std::ostringstream os;
-        os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.speed_mps << " m/s above its lane maximum " << r.lane_max_mps;
+        os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " at " << r.speed_mps
+           << " m/s above its lane maximum " << r.lane_max_mps;
         speed_high.add(os.str());
       }
       if (r.signal_state_ahead == 'r' && r.speed_mps < kHaltingSpeed_mps) ++st.stopped_at_red;
@@ -149,7 +153,8 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
           if (is_red(state)) {
             std::ostringstream os;
             os << "step " << k << ": vehicle " << vehicle_id(sc, r.key) << " crossed from lane "
-               << sim.lanes()[static_cast<std::size_t>(before->second)].id << " to " << lane_id << " on state '" << state << "'";
+               << sim.lanes()[static_cast<std::size_t>(before->second)].id << " to " << lane_id << " on state '"
+               << state << "'";
             red_by_probe.add(os.str());
           }
         }
@@ -158,11 +163,12 @@ RunStats run_and_check(double demand, const RunOptions& opt) {
     lane_before.swap(lane_now);
     const Simulation::Counters c = sim.counters();
     if (c.generated != c.inserted + c.waiting_to_enter || c.inserted != c.arrived + c.running ||
-        c.arrived != static_cast<std::int64_t>(sim.trips().size()) || c.running != static_cast<std::int64_t>(probe.rows.size())) {
+        c.arrived != static_cast<std::int64_t>(sim.trips().size()) ||
+        c.running != static_cast<std::int64_t>(probe.rows.size())) {
       std::ostringstream os;
-      os << "step " << k << ": generated " << c.generated << ", inserted " << c.inserted << ", waiting " << c.waiting_to_enter
-         << ", arrived " << c.arrived << ", running " << c.running << ", trips " << sim.trips().size() << ", probe rows "
-         << probe.rows.size();
+      os << "step " << k << ": generated " << c.generated << ", inserted " << c.inserted << ", waiting "
+         << c.waiting_to_enter << ", arrived " << c.arrived << ", running " << c.running << ", trips "
+         << sim.trips().size() << ", probe rows " << probe.rows.size();
       conservation.add(os.str());
     }
     st.max_running = std::max(st.max_running, c.running);
@@ -290,8 +296,9 @@ TEST(WorldInvariantsMerge, StreamsCollideWithoutTheZipper) {
 
 INSTANTIATE_TEST_SUITE_P(PaperDemands, WorldInvariants, ::testing::Values(kLow, kMedium, kHigh),
                          [](const ::testing::TestParamInfo<double>& info) {
-                           return info.param == kLow ? std::string("Low") : info.param == kMedium ? std::string("Medium")
-                                                                                                   : std::string("High");
+                           return info.param == kLow      ? std::string("Low")
+                                  : info.param == kMedium ? std::string("Medium")
+                                                          : std::string("High");
                          });
 
 // At the high demand the approaches saturate: the queue reaches the entry and vehicles wait to

@@ -11,7 +11,8 @@
 namespace {
 
 sasim::sim::Scenario high_demand() {
-  auto sc = sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
+  auto sc =
+      sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml");
   for (auto& f : sc.flows) f.probability_per_s = 1.0 / 3.0;
   return sc;
 }
@@ -29,14 +30,16 @@ void run_hours(benchmark::State& state, const sasim::sim::Scenario& sc) {
     vehicle_steps += sim.counters().vehicle_steps;
     benchmark::DoNotOptimize(sim.trips().size());
   }
-  state.counters["vehicle_steps_per_s"] = benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
+  state.counters["vehicle_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(vehicle_steps), benchmark::Counter::kIsRate);
 }
 
 void BM_SimpleNetworkHighDemandHour(benchmark::State& state) { run_hours(state, high_demand()); }
 BENCHMARK(BM_SimpleNetworkHighDemandHour)->Unit(benchmark::kMillisecond);
 
 void BM_MontgomeryHour(benchmark::State& state) {
-  run_hours(state, sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/montgomery.toml"));
+  run_hours(state,
+            sasim::sim::io::load_scenario_file(std::filesystem::path(SASIM_SOURCE_DIR) / "networks/montgomery.toml"));
 }
 BENCHMARK(BM_MontgomeryHour)->Unit(benchmark::kMillisecond);
 

@@ -22,14 +22,17 @@ Runner add_export_command(CLI::App& app) {
     bool internal_links = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("export-sumo", "Write a scenario as SUMO 1.15 input (plain XML, .sumocfg, netconvert call)");
+  CLI::App* cmd =
+      app.add_subcommand("export-sumo", "Write a scenario as SUMO 1.15 input (plain XML, .sumocfg, netconvert call)");
   cmd->add_option("scenario", opt->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt->out, "Output folder")->required();
   cmd->add_option("--base", opt->base, "File name prefix (default: the scenario name)");
   cmd->add_option("--seed", opt->seed, "SUMO's --seed (default: the scenario's)");
-  cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
-  cmd->add_option("--routes", opt->routes,
-                  "Flows drawing routes: distribution (one flow, a routeDistribution) or per-route (one flow per route)")
+  cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option(
+         "--routes", opt->routes,
+         "Flows drawing routes: distribution (one flow, a routeDistribution) or per-route (one flow per route)")
       ->check(CLI::IsMember({"distribution", "per-route"}))
       ->capture_default_str();
   cmd->add_option("--loops", opt->loops, "Detectors as aggregated (inductionLoop) or instant (instantInductionLoop)")
@@ -37,7 +40,8 @@ Runner add_export_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--fcd", opt->fcd, "Also ask SUMO for fcd-output");
   cmd->add_flag("--no-net", opt->no_net, "Do not run netconvert, only write its input and configuration");
-  cmd->add_flag("--internal-links", opt->internal_links, "Build the network with internal junction lanes (not the corridor model)");
+  cmd->add_flag("--internal-links", opt->internal_links,
+                "Build the network with internal junction lanes (not the corridor model)");
   return [opt]() -> int {
     sim::Scenario sc;
     try {
@@ -50,7 +54,8 @@ Runner add_export_command(CLI::App& app) {
     eo.base = opt->base;
     eo.seed = opt->seed;
     eo.duration_s = opt->duration_s;
-    eo.route_choice = opt->routes == "per-route" ? sim::io::SumoRouteChoice::flow_per_route : sim::io::SumoRouteChoice::route_distribution;
+    eo.route_choice = opt->routes == "per-route" ? sim::io::SumoRouteChoice::flow_per_route
+                                                 : sim::io::SumoRouteChoice::route_distribution;
     eo.loops = opt->loops == "instant" ? sim::io::SumoLoopKind::instant : sim::io::SumoLoopKind::aggregated;
     eo.fcd = opt->fcd;
     eo.internal_links = opt->internal_links;

@@ -22,24 +22,33 @@ Runner add_import_command(CLI::App& app) {
     std::vector<std::string> time_gap;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("import-sumo", "Convert a SUMO network (and routes, or jtrrouter flows and turns) into a scenario file");
+  CLI::App* cmd = app.add_subcommand(
+      "import-sumo", "Convert a SUMO network (and routes, or jtrrouter flows and turns) into a scenario file");
   cmd->add_option("net", opt->net, "SUMO network (.net.xml)")->required()->check(CLI::ExistingFile);
-  auto* routes = cmd->add_option("--routes", opt->routes, "Route files: vehicles, flows with routes, vTypes")->check(CLI::ExistingFile);
-  auto* flows = cmd->add_option("--flows", opt->flows, "jtrrouter flow definitions (routed by --turns)")->check(CLI::ExistingFile);
-  auto* turns = cmd->add_option("--turns", opt->turns, "jtrrouter turn ratios (old fromEdge/toEdge format)")->check(CLI::ExistingFile);
+  auto* routes = cmd->add_option("--routes", opt->routes, "Route files: vehicles, flows with routes, vTypes")
+                     ->check(CLI::ExistingFile);
+  auto* flows = cmd->add_option("--flows", opt->flows, "jtrrouter flow definitions (routed by --turns)")
+                    ->check(CLI::ExistingFile);
+  auto* turns = cmd->add_option("--turns", opt->turns, "jtrrouter turn ratios (old fromEdge/toEdge format)")
+                    ->check(CLI::ExistingFile);
   flows->needs(turns);
   turns->needs(flows);
   routes->excludes(flows);
-  cmd->add_option("--signals", opt->signals, "Actuation settings per intersection; every signal becomes time-gap actuated")
+  cmd->add_option("--signals", opt->signals,
+                  "Actuation settings per intersection; every signal becomes time-gap actuated")
       ->check(CLI::ExistingFile);
   cmd->add_option("--time-gap", opt->time_gap,
-                  "Make this signal (tlLogic id; repeatable; 'all' for every one) time-gap actuated, min/max green derived from its "
-                  "programme, with the paper's actuator, counter and stop-bar loops on its phase-0 approaches, so a study can serve it")
+                  "Make this signal (tlLogic id; repeatable; 'all' for every one) time-gap actuated, min/max green "
+                  "derived from its "
+                  "programme, with the paper's actuator, counter and stop-bar loops on its phase-0 approaches, so a "
+                  "study can serve it")
       ->excludes("--signals");
-  cmd->add_option("--additional", opt->additional, "Additional files: induction loops, tlLogics")->check(CLI::ExistingFile);
+  cmd->add_option("--additional", opt->additional, "Additional files: induction loops, tlLogics")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--junction-lane-changes", opt->junction_lane_changes,
-               "Connect lanes so that every turn of the next junction is reachable, as if vehicles changed lanes right after a junction "
-               "(sasim has no lane changes within a link)");
+                "Connect lanes so that every turn of the next junction is reachable, as if vehicles changed lanes "
+                "right after a junction "
+                "(sasim has no lane changes within a link)");
   cmd->add_option("--header", opt->header, "Text file written first in the scenario as a comment (provenance, licence)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--name", opt->name, "Scenario name (default: the network file's stem)");
@@ -72,7 +81,8 @@ Runner add_import_command(CLI::App& app) {
     // file, line and element they came from, so the problems are told there.
     if (const std::vector<sim::ScenarioIssue> issues = sim::validate(imp.scenario); !issues.empty()) {
       for (const sim::ScenarioIssue& i : issues) std::cerr << sim::to_string(i) << '\n';
-      std::cerr << "sasim: nothing written: the SUMO input gives a scenario that cannot be run (" << issues.size() << " problems above)\n";
+      std::cerr << "sasim: nothing written: the SUMO input gives a scenario that cannot be run (" << issues.size()
+                << " problems above)\n";
       return 1;
     }
     const sim::io::ScenarioWriteOptions wo = sim::io::import_write_options(files, imp, header);
@@ -81,16 +91,17 @@ Runner add_import_command(CLI::App& app) {
     try {
       sim::io::load_scenario_text(text, opt->out);
     } catch (const sim::io::ScenarioError& e) {
-      std::cerr << "sasim: nothing written: the scenario text does not read back (a fault of the writer):\n" << e.what() << '\n';
+      std::cerr << "sasim: nothing written: the scenario text does not read back (a fault of the writer):\n"
+                << e.what() << '\n';
       return 1;
     }
     sim::io::write_scenario_file(imp.scenario, opt->out, wo);
     for (const std::string& w : imp.warnings) std::cerr << "warning: " << w << '\n';
     const sim::Scenario& s = imp.scenario;
-    std::cout << opt->out << ": " << s.nodes.size() << " nodes, " << s.links.size() << " links, " << s.connections.size()
-              << " connections, " << s.signals.size() << " signals, " << s.detectors.size() << " detectors, " << s.flows.size()
-              << " flows, " << s.turns.size() << " turn tables, " << s.vehicles.size() << " vehicles; " << imp.warnings.size()
-              << " warnings\n";
+    std::cout << opt->out << ": " << s.nodes.size() << " nodes, " << s.links.size() << " links, "
+              << s.connections.size() << " connections, " << s.signals.size() << " signals, " << s.detectors.size()
+              << " detectors, " << s.flows.size() << " flows, " << s.turns.size() << " turn tables, "
+              << s.vehicles.size() << " vehicles; " << imp.warnings.size() << " warnings\n";
     return 0;
   };
 }

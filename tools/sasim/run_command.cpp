@@ -35,14 +35,18 @@ Runner add_run_command(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Output folder")->capture_default_str();
   cmd->add_flag("--fcd", opt->fcd, "Also write per-step trajectories (fcd.csv)");
   cmd->add_flag("--tripinfo", opt->tripinfo, "Also write SUMO-style tripinfo.xml");
-  cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
-  cmd->add_option("--merge", opt->merge, "Merging streams: zipper (yield to whoever is nearer) or none (as SUMO without internal links)")
+  cmd->add_option("--duration", opt->duration_s, "Simulated seconds (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--merge", opt->merge,
+                  "Merging streams: zipper (yield to whoever is nearer) or none (as SUMO without internal links)")
       ->check(CLI::IsMember({"zipper", "none"}));
   cmd->add_flag("--events", opt->events, "Also write every signal's ATSPM high-resolution controller log (events.csv)");
   cmd->add_option("--advise", opt->advise,
-                  "Run the speed advisory with this share of equipped vehicles (0..1) and write its SPaT predictions (predictions.csv)")
+                  "Run the speed advisory with this share of equipped vehicles (0..1) and write its SPaT predictions "
+                  "(predictions.csv)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--predictor", opt->predictor, "Predictor feeding the advisory: A or B<eta> (e.g. B0.8)")->capture_default_str();
+  cmd->add_option("--predictor", opt->predictor, "Predictor feeding the advisory: A or B<eta> (e.g. B0.8)")
+      ->capture_default_str();
   cmd->add_option("--fuel-cutoff", opt->fuel_cutoff,
                   "HBEFA3 fuel cut-off behind trips.csv: coasting (SUMO >= 1.14) or any_deceleration (SUMO <= 1.13)")
       ->check(CLI::IsMember({"coasting", "any_deceleration"}))
@@ -55,14 +59,16 @@ Runner add_run_command(CLI::App& app) {
       std::cerr << e.what() << '\n';
       return 1;
     }
-    for (const sim::ScenarioIssue& w : sim::scenario_warnings(sc)) std::cerr << "warning: " << sim::to_string(w) << '\n';
+    for (const sim::ScenarioIssue& w : sim::scenario_warnings(sc))
+      std::cerr << "warning: " << sim::to_string(w) << '\n';
     sim::RunOptions ro;
     ro.seed = opt->seed.value_or(sc.run.seed);
     ro.rng = opt->rng == "sumo" ? sim::RngMode::sumo : sim::RngMode::keyed;
     ro.merge = opt->merge == "none" ? sim::MergeModel::none : sim::MergeModel::zipper;
     ro.record_trajectories = opt->fcd;
     if (opt->duration_s) ro.duration_s = *opt->duration_s;
-    ro.fuel_cutoff = opt->fuel_cutoff == "any_deceleration" ? sim::FuelCutoff::any_deceleration : sim::FuelCutoff::coasting;
+    ro.fuel_cutoff =
+        opt->fuel_cutoff == "any_deceleration" ? sim::FuelCutoff::any_deceleration : sim::FuelCutoff::coasting;
     study::TwinConfig cfg;
     if (opt->advise) {
       if (opt->predictor == "A") {
@@ -103,17 +109,19 @@ Runner add_run_command(CLI::App& app) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sim::io::AtomicFileSet files(opt->out);
     sim::io::add_run_outputs(files, sc, simulation, {opt->fcd, opt->tripinfo});
-    if (opt->events) sim::io::write_atspm_csv(files.open("events.csv"), sim::io::atspm_events(sc, simulation, phases.log));
-    if (opt->advise) study::write_predictions(files.open("predictions.csv"), advisory.spat, study::served_signals(sc), "", "", true);
+    if (opt->events)
+      sim::io::write_atspm_csv(files.open("events.csv"), sim::io::atspm_events(sc, simulation, phases.log));
+    if (opt->advise)
+      study::write_predictions(files.open("predictions.csv"), advisory.spat, study::served_signals(sc), "", "", true);
     files.commit();
     const sim::io::RunSummary r = sim::io::summarize(simulation);
-    std::cout << sc.name << ": " << simulation.next_step() << " s simulated in " << sim::io::fixed(wall, 3) << " s wall ("
-              << r.vehicle_steps << " vehicle-steps)\n"
-              << "  vehicles: " << r.inserted << " inserted, " << r.arrived << " arrived, " << r.running << " still driving, "
-              << r.waiting_to_enter << " waiting to enter\n"
+    std::cout << sc.name << ": " << simulation.next_step() << " s simulated in " << sim::io::fixed(wall, 3)
+              << " s wall (" << r.vehicle_steps << " vehicle-steps)\n"
+              << "  vehicles: " << r.inserted << " inserted, " << r.arrived << " arrived, " << r.running
+              << " still driving, " << r.waiting_to_enter << " waiting to enter\n"
               << "  mean travel time " << sim::io::fixed(r.mean_travel_time_s, 1) << " s, waiting "
-              << sim::io::fixed(r.mean_waiting_time_s, 1) << " s, total fuel " << sim::io::fixed(r.total_fuel_g / 1000.0, 2)
-              << " kg\n";
+              << sim::io::fixed(r.mean_waiting_time_s, 1) << " s, total fuel "
+              << sim::io::fixed(r.total_fuel_g / 1000.0, 2) << " kg\n";
     for (const auto& s : r.signals)
       std::cout << "  signal " << s.id << ": " << s.greens << " greens, mean " << sim::io::fixed(s.mean_green_s, 1)
                 << " s; omit/gap-out/max-out " << s.omit << '/' << s.gap_out << '/' << s.max_out << '\n';

@@ -26,28 +26,36 @@ Runner add_study_command(CLI::App& app) {
     std::string merge_study;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("study", "Run a study grid (demand x penetration x acceleration x predictor) as twin runs");
+  CLI::App* cmd =
+      app.add_subcommand("study", "Run a study grid (demand x penetration x acceleration x predictor) as twin runs");
   // The study file is required unless the `merge` subcommand is given (checked when run).
   cmd->add_option("study", opt->study, "Study file (TOML)")->check(CLI::ExistingFile);
-  cmd->add_option("--shard", opt->shard, "Run only slice K of N (K/N, 0 <= K < N) and write it for `sasim study merge`");
+  cmd->add_option("--shard", opt->shard,
+                  "Run only slice K of N (K/N, 0 <= K < N) and write it for `sasim study merge`");
   CLI::App* merge = cmd->add_subcommand("merge", "Combine the shard folders of one study into its outputs");
-  merge->add_option("dirs", opt->merge_dirs, "Shard folders (every slice 0..N-1 once)")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("dirs", opt->merge_dirs, "Shard folders (every slice 0..N-1 once)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   merge->add_option("--out", opt->out, "Output folder (default: results/<study name>)");
-  merge->add_option("--study", opt->merge_study, "The study file, if not where the shards ran it")->check(CLI::ExistingFile);
+  merge->add_option("--study", opt->merge_study, "The study file, if not where the shards ran it")
+      ->check(CLI::ExistingFile);
   merge->add_flag("--quiet,-q", opt->quiet, "Print nothing but errors");
   cmd->add_option("--out", opt->out, "Output folder (default: results/<study name>)");
   cmd->add_option("--jobs,-j", opt->jobs, "Worker threads (default: all cores); results do not depend on it");
-  cmd->add_option("--replications,-r", opt->replications, "Override the study's number of replications")->check(CLI::PositiveNumber);
+  cmd->add_option("--replications,-r", opt->replications, "Override the study's number of replications")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress display");
-  cmd->add_option("--detail-replication", opt->detail,
-                  "Replication whose PCD points, SPaT predictions and ATSPM logs are written (default: the study's, 0)");
+  cmd->add_option(
+      "--detail-replication", opt->detail,
+      "Replication whose PCD points, SPaT predictions and ATSPM logs are written (default: the study's, 0)");
   return [opt, merge]() -> int {
     const std::filesystem::path plot = std::filesystem::path(SASIM_SOURCE_DIR) / "tools/plot/plot_study.py";
     if (merge->parsed()) {
       study::StudyResult r;
       try {
         std::vector<std::filesystem::path> dirs(opt->merge_dirs.begin(), opt->merge_dirs.end());
-        r = study::merge_shards(dirs, opt->merge_study.empty() ? std::nullopt : std::optional<std::filesystem::path>(opt->merge_study));
+        r = study::merge_shards(
+            dirs, opt->merge_study.empty() ? std::nullopt : std::optional<std::filesystem::path>(opt->merge_study));
       } catch (const sim::io::ScenarioError& e) {
         std::cerr << e.what() << '\n';
         return 1;
@@ -55,7 +63,8 @@ Runner add_study_command(CLI::App& app) {
       const std::string out = opt->out.empty() ? "results/" + r.spec.name : opt->out;
       study::write_study(r, out, plot);
       if (!opt->quiet)
-        std::cout << "study " << r.spec.name << ": " << opt->merge_dirs.size() << " shards merged, " << r.cells.size() << " cells\n"
+        std::cout << "study " << r.spec.name << ": " << opt->merge_dirs.size() << " shards merged, " << r.cells.size()
+                  << " cells\n"
                   << "  report: " << (std::filesystem::path(out) / "report.md").string() << '\n';
       return 0;
     }
@@ -89,7 +98,8 @@ Runner add_study_command(CLI::App& app) {
     }
     const unsigned jobs = opt->jobs ? opt->jobs : std::max(1u, std::thread::hardware_concurrency());
     const std::string out = !opt->out.empty() ? opt->out
-                            : sharded ? "results/" + spec.name + "-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count)
+                            : sharded ? "results/" + spec.name + "-shard-" + std::to_string(shard.index) + "-of-" +
+                                            std::to_string(shard.count)
                                       : "results/" + spec.name;
     const bool tty = !opt->quiet && ::isatty(2);
     const auto t0 = std::chrono::steady_clock::now();
@@ -105,15 +115,19 @@ Runner add_study_command(CLI::App& app) {
     if (sharded) std::cout << ", slice " << shard.index << "/" << shard.count;
     std::cout << '\n';
     const study::StudyResult r = study::run_study(spec, jobs, progress, shard);
-    if (sharded) study::write_shard(r, out);
-    else study::write_study(r, out, plot);
+    if (sharded)
+      study::write_shard(r, out);
+    else
+      study::write_study(r, out, plot);
     const double rate = r.wall_s > 0 ? static_cast<double>(r.vehicle_steps) / r.wall_s : 0.0;
     std::cout << "  " << r.cells.size() << " cells";
     if (sharded) std::cout << ", " << r.items.size() << " of " << study::work_items(spec).size() << " work items";
-    std::cout << ", wall time " << sim::io::fixed(r.wall_s, 1) << " s, " << sim::io::fixed(rate / 1e6, 2) << " M vehicle-steps/s ("
-              << r.vehicle_steps << " vehicle-steps)\n";
-    if (sharded) std::cout << "  shard: " << (std::filesystem::path(out) / study::kShardManifest).string() << '\n';
-    else std::cout << "  report: " << (std::filesystem::path(out) / "report.md").string() << '\n';
+    std::cout << ", wall time " << sim::io::fixed(r.wall_s, 1) << " s, " << sim::io::fixed(rate / 1e6, 2)
+              << " M vehicle-steps/s (" << r.vehicle_steps << " vehicle-steps)\n";
+    if (sharded)
+      std::cout << "  shard: " << (std::filesystem::path(out) / study::kShardManifest).string() << '\n';
+    else
+      std::cout << "  report: " << (std::filesystem::path(out) / "report.md").string() << '\n';
     return 0;
   };
 }

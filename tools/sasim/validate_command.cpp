@@ -23,12 +23,18 @@ Runner add_validate_command(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("validate", "Compare sasim with SUMO 1.15 (needs sumo and netconvert on PATH) and write a report");
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Compare sasim with SUMO 1.15 (needs sumo and netconvert on PATH) and write a report");
   cmd->add_option("--report", opt->report, "Report file (default: validation/report.md of the source tree)");
-  cmd->add_option("--work", opt->work, "Keep SUMO's files of failed cases in this folder (default: a temporary folder)");
-  cmd->add_option("--seeds", opt->seeds, "Distribution check: seeds per side and demand")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--work", opt->work,
+                  "Keep SUMO's files of failed cases in this folder (default: a temporary folder)");
+  cmd->add_option("--seeds", opt->seeds, "Distribution check: seeds per side and demand")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--jobs,-j", opt->jobs, "Parallel runs (default: all cores); results do not depend on it");
-  cmd->add_flag("--quick", opt->quick, "Two seeds per exact case, 5 per side in the distribution check with tolerances of at least 3 standard errors (as CI)");
+  cmd->add_flag("--quick", opt->quick,
+                "Two seeds per exact case, 5 per side in the distribution check with tolerances of at least 3 standard "
+                "errors (as CI)");
   cmd->add_flag("--exact-only", opt->exact_only, "Only the exact-mode cases");
   cmd->add_flag("--no-timing", opt->no_timing, "Skip the wall-time comparison");
   cmd->add_flag("--quiet,-q", opt->quiet, "No progress lines");
@@ -46,13 +52,14 @@ Runner add_validate_command(CLI::App& app) {
     vo.timing = !opt->exact_only && !opt->no_timing;
     if (!opt->quiet) vo.progress = [](const std::string& s) { std::cerr << "  " << s << '\n'; };
     const validation::ValidationReport r = validation::run_validation(vo);
-    const std::filesystem::path report = opt->report.empty() ? vo.validation_dir / "report.md" : std::filesystem::path(opt->report);
+    const std::filesystem::path report =
+        opt->report.empty() ? vo.validation_dir / "report.md" : std::filesystem::path(opt->report);
     sim::io::AtomicFileSet files(report.parent_path().empty() ? std::filesystem::path(".") : report.parent_path());
     files.open(report.filename().string()) << validation::report_markdown(r);
     files.commit();
     const validation::ValidationReport::CheckCount n = r.count();
-    std::cout << "validation against " << r.sumo_version << ": " << n.checks - n.failed << " of " << n.checks << " checks pass ("
-              << sim::io::fixed(r.wall_s, 0) << " s)\n  report: " << report.string() << '\n';
+    std::cout << "validation against " << r.sumo_version << ": " << n.checks - n.failed << " of " << n.checks
+              << " checks pass (" << sim::io::fixed(r.wall_s, 0) << " s)\n  report: " << report.string() << '\n';
     return r.passed() ? 0 : 1;
   };
 }

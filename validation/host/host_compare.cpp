@@ -102,7 +102,8 @@ std::vector<Tolerance> default_tolerances() {
   };
 }
 
-std::vector<Comparison> compare_hosts(const fs::path& native_dir, const fs::path& sumo_dir, const std::vector<Tolerance>& tolerances) {
+std::vector<Comparison> compare_hosts(const fs::path& native_dir, const fs::path& sumo_dir,
+                                      const std::vector<Tolerance>& tolerances) {
   const auto native = read_cells(native_dir);
   const auto sumo = read_cells(sumo_dir);
   std::map<std::string, const std::map<std::string, std::string>*> sumo_by_key;
@@ -117,7 +118,8 @@ std::vector<Comparison> compare_hosts(const fs::path& native_dir, const fs::path
       if (t.sas_only && !(pen > 0)) continue;
       if (t.column == "fuel_saving_ordinary_pct" && pen >= 1) continue;
       // The no-SAS twin does not depend on penetration or predictor.
-      if (t.no_sas_twin && !seen_no_sas.insert(n.at("demand_per_s") + "|" + n.at("acceleration") + "|" + n.at("signal")).second)
+      if (t.no_sas_twin &&
+          !seen_no_sas.insert(n.at("demand_per_s") + "|" + n.at("acceleration") + "|" + n.at("signal")).second)
         continue;
       if (!n.count(t.column + "_mean") && !n.count(t.column)) continue;
       Comparison c;
@@ -132,7 +134,8 @@ std::vector<Comparison> compare_hosts(const fs::path& native_dir, const fs::path
       const double d = std::abs(c.sumo - c.native);
       const bool both_missing = !std::isfinite(c.native) && !std::isfinite(c.sumo);
       c.within = both_missing || (std::isfinite(d) && d <= t.max_abs_diff + 1e-9);
-      const double ci_n = std::isfinite(c.native_ci) ? c.native_ci : 0.0, ci_s = std::isfinite(c.sumo_ci) ? c.sumo_ci : 0.0;
+      const double ci_n = std::isfinite(c.native_ci) ? c.native_ci : 0.0,
+                   ci_s = std::isfinite(c.sumo_ci) ? c.sumo_ci : 0.0;
       const bool have_ci = std::isfinite(c.native_ci) || std::isfinite(c.sumo_ci);
       c.resolved = have_ci && std::isfinite(d) && d > std::sqrt(ci_n * ci_n + ci_s * ci_s);
       out.push_back(c);
@@ -150,16 +153,24 @@ void write_host_report(const std::vector<Comparison>& rows, const fs::path& nati
   os << "# The same algorithms on two hosts: sasim and SUMO 1.15\n\n"
      << "Study " << (study.empty() ? std::string("(unnamed)") : study) << ", run once on sasim's own simulator (`"
      << native_dir.filename().string() << "`) and once in SUMO through libsumo (`" << sumo_dir.filename().string()
-     << "`, `validation/host`). Both hosts run the same controller (`sim::make_controller`, the paper's time-gap rule), "
+     << "`, `validation/host`). Both hosts run the same controller (`sim::make_controller`, the paper's time-gap "
+        "rule), "
         "Algorithm A and the speed advisory (`sas::CorridorAdvisory`), and the measures come from the same "
         "`study::compare`; only the traffic differs: SUMO's Krauss model with SUMO's random numbers against sasim's "
         "re-implementation with keyed ones. The hosts therefore agree in distribution, not run by run, and each figure "
         "is a mean over replications with its 95 % half-width.\n\n";
   os << "| | sasim | SUMO |\n|---|---|---|\n"
-     << "| replications per cell | " << (reps_n.empty() ? "–" : reps_n) << " | " << (reps_s.empty() ? "–" : reps_s) << " |\n"
-     << "| wall time of the study | " << (json_value(native_dir / "host.json", "wall_s").empty() ? "–" : json_value(native_dir / "host.json", "wall_s") + " s")
-     << " on " << (json_value(native_dir / "host.json", "workers").empty() ? "?" : json_value(native_dir / "host.json", "workers"))
-     << " thread(s) | " << (json_value(sumo_dir / "host.json", "wall_s").empty() ? "–" : json_value(sumo_dir / "host.json", "wall_s") + " s")
+     << "| replications per cell | " << (reps_n.empty() ? "–" : reps_n) << " | " << (reps_s.empty() ? "–" : reps_s)
+     << " |\n"
+     << "| wall time of the study | "
+     << (json_value(native_dir / "host.json", "wall_s").empty() ? "–"
+                                                                : json_value(native_dir / "host.json", "wall_s") + " s")
+     << " on "
+     << (json_value(native_dir / "host.json", "workers").empty() ? "?"
+                                                                 : json_value(native_dir / "host.json", "workers"))
+     << " thread(s) | "
+     << (json_value(sumo_dir / "host.json", "wall_s").empty() ? "–"
+                                                              : json_value(sumo_dir / "host.json", "wall_s") + " s")
      << " in 1 process (" << json_value(sumo_dir / "host.json", "runs") << " SUMO runs) |\n\n";
   {
     const fs::path hj = sumo_dir / "host.json";
@@ -167,11 +178,12 @@ void write_host_report(const std::vector<Comparison>& rows, const fs::path& nati
       const std::string x = json_value(hj, k);
       return x.empty() ? std::string("–") : x;
     };
-    os << "SUMO diagnostics, summed over all runs: " << v("steps") << " steps, " << v("inserted") << " vehicles inserted, "
-       << v("crossings") << " signalised stop-line crossings of which " << v("red_crossings") << " on red, " << v("state_mismatches")
-       << " steps where SUMO showed another state than the controller set, " << v("commands")
-       << " speed commands to " << v("commanded_vehicles") << " vehicles (" << v("releases") << " releases), " << v("collisions")
-       << " collision reports, " << v("teleports") << " teleports, " << v("emergency_stops") << " emergency stops.\n\n";
+    os << "SUMO diagnostics, summed over all runs: " << v("steps") << " steps, " << v("inserted")
+       << " vehicles inserted, " << v("crossings") << " signalised stop-line crossings of which " << v("red_crossings")
+       << " on red, " << v("state_mismatches") << " steps where SUMO showed another state than the controller set, "
+       << v("commands") << " speed commands to " << v("commanded_vehicles") << " vehicles (" << v("releases")
+       << " releases), " << v("collisions") << " collision reports, " << v("teleports") << " teleports, "
+       << v("emergency_stops") << " emergency stops.\n\n";
   }
   // Tolerances, then one table per figure.
   os << "## Tolerances\n\nA figure agrees when the two hosts' means differ by at most:\n\n";
@@ -182,13 +194,18 @@ void write_host_report(const std::vector<Comparison>& rows, const fs::path& nati
     if (!have) order.push_back(c.tolerance);
   }
   for (const Tolerance& t : order)
-    if (t.max_abs_diff >= 0) os << "- " << t.label << ": " << num(t.max_abs_diff, 1) << (t.unit == "%" ? " percentage points" : " " + t.unit) << "\n";
+    if (t.max_abs_diff >= 0)
+      os << "- " << t.label << ": " << num(t.max_abs_diff, 1) << (t.unit == "%" ? " percentage points" : " " + t.unit)
+         << "\n";
   os << "\n*Resolved* marks a difference larger than the two 95 % half-widths combined (root of the sum of squares), "
         "i.e. one the replications do not explain as noise.\n\n";
   std::int64_t judged = 0, agree = 0;
   std::ostringstream tables;
   for (const Tolerance& t : order) {
-    tables << "### " << t.label << (t.max_abs_diff >= 0 ? " (tolerance " + num(t.max_abs_diff, 1) + " " + (t.unit == "%" ? "points" : t.unit) + ")" : "")
+    tables << "### " << t.label
+           << (t.max_abs_diff >= 0
+                   ? " (tolerance " + num(t.max_abs_diff, 1) + " " + (t.unit == "%" ? "points" : t.unit) + ")"
+                   : "")
            << "\n\n| demand | SAS % | acceleration | predictor | signal | sasim | SUMO | SUMO - sasim | verdict |\n"
               "|---|---|---|---|---|---|---|---|---|\n";
     for (const Comparison& c : rows) {
@@ -199,17 +216,25 @@ void write_host_report(const std::vector<Comparison>& rows, const fs::path& nati
         ++judged;
         agree += c.within;
         const bool have_ci = std::isfinite(c.native_ci) || std::isfinite(c.sumo_ci);
-        verdict = c.within ? "agrees" : !have_ci ? "**differs**" : c.resolved ? "**differs** (resolved)" : "**differs** (within noise)";
+        verdict = c.within     ? "agrees"
+                  : !have_ci   ? "**differs**"
+                  : c.resolved ? "**differs** (resolved)"
+                               : "**differs** (within noise)";
       }
       // Figures kept as one mean per replication set (mean greens) have no interval to show.
-      auto with_ci = [&](double mean, double ci) { return num(mean, digits) + (std::isfinite(ci) ? " ± " + num(ci, digits) : ""); };
-      tables << "| " << demand_name(c.demand_per_s) << " | " << (t.no_sas_twin ? std::string("–") : fixed(100 * c.penetration, 0)) << " | "
-             << c.acceleration << " | " << c.predictor << " | " << c.signal << " | " << with_ci(c.native, c.native_ci) << " | "
+      auto with_ci = [&](double mean, double ci) {
+        return num(mean, digits) + (std::isfinite(ci) ? " ± " + num(ci, digits) : "");
+      };
+      tables << "| " << demand_name(c.demand_per_s) << " | "
+             << (t.no_sas_twin ? std::string("–") : fixed(100 * c.penetration, 0)) << " | " << c.acceleration << " | "
+             << c.predictor << " | " << c.signal << " | " << with_ci(c.native, c.native_ci) << " | "
              << with_ci(c.sumo, c.sumo_ci) << " | " << num(c.sumo - c.native, digits) << " | " << verdict << " |\n";
     }
     tables << "\n";
   }
-  os << "## Verdict\n\n" << agree << " of " << judged << " judged figures agree within tolerance.\n\n## Side by side\n\n" << tables.str();
+  os << "## Verdict\n\n"
+     << agree << " of " << judged << " judged figures agree within tolerance.\n\n## Side by side\n\n"
+     << tables.str();
   if (!notes_md.empty()) os << notes_md << (notes_md.back() == '\n' ? "" : "\n");
   std::ofstream f(out);
   if (!f) throw std::runtime_error("cannot write " + out.string());

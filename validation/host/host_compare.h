@@ -10,12 +10,12 @@ namespace sasim::validation {
 
 /// A figure compared across hosts and how far apart the hosts may be.
 struct Tolerance {
-  std::string column;  ///< cells.csv column without its _mean / _ci suffix
-  std::string label;   ///< as printed
+  std::string column;         ///< cells.csv column without its _mean / _ci suffix
+  std::string label;          ///< as printed
   double max_abs_diff = 0.0;  ///< in the figure's own unit (percentage points, seconds); < 0: shown, not judged
   std::string unit;
-  bool sas_only = true;       ///< a figure of the SAS twin (cells with equipped vehicles only)
-  bool no_sas_twin = false;   ///< a figure of the no-SAS twin: one row per demand and acceleration
+  bool sas_only = true;      ///< a figure of the SAS twin (cells with equipped vehicles only)
+  bool no_sas_twin = false;  ///< a figure of the no-SAS twin: one row per demand and acceleration
 };
 
 /// The default tolerances: accuracies within 3 points, fuel savings and POG within 5 points,
@@ -43,6 +43,7 @@ std::vector<Comparison> compare_hosts(const std::filesystem::path& native_dir, c
 /// Writes the markdown report: settings, wall times, SUMO diagnostics, one table per figure,
 /// a verdict count, and `notes_md` (hand-written findings) verbatim at the end.
 void write_host_report(const std::vector<Comparison>& rows, const std::filesystem::path& native_dir,
-                       const std::filesystem::path& sumo_dir, const std::string& notes_md, const std::filesystem::path& out);
+                       const std::filesystem::path& sumo_dir, const std::string& notes_md,
+                       const std::filesystem::path& out);
 
 }  // namespace sasim::validation

@@ -10,15 +10,16 @@ namespace sasim::validation {
 
 /// A study run on one host, with the host's diagnostics.
 struct HostStudy {
-  std::string host;            ///< "sumo" or "native"
+  std::string host;  ///< "sumo" or "native"
   study::StudyResult result;
-  SumoRunStats totals;         ///< summed over every SUMO run (empty for the native host)
-  std::int64_t runs = 0;       ///< simulation runs made, the prior's included
-  unsigned workers = 1;        ///< processes (SUMO) or threads (native) that ran them
+  SumoRunStats totals;    ///< summed over every SUMO run (empty for the native host)
+  std::int64_t runs = 0;  ///< simulation runs made, the prior's included
+  unsigned workers = 1;   ///< processes (SUMO) or threads (native) that ran them
 };
 
 /// Runs the study grid in SUMO, one simulation after another (libsumo holds one per process).
-HostStudy run_study_sumo(const study::StudySpec& spec, const study::Progress& progress, const SumoHostOptions& options = {});
+HostStudy run_study_sumo(const study::StudySpec& spec, const study::Progress& progress,
+                         const SumoHostOptions& options = {});
 
 /// Runs the same grid on sasim's own simulator on `jobs` threads.
 HostStudy run_study_native(const study::StudySpec& spec, unsigned jobs, const study::Progress& progress);

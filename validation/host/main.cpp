@@ -38,14 +38,15 @@ void print_summary(const validation::HostStudy& h, const fs::path& out) {
   std::cout << "  " << h.host << ": " << h.result.cells.size() << " cells x " << h.result.spec.replications
             << " replications, wall time " << sim::io::fixed(h.result.wall_s, 1) << " s";
   if (h.host == "sumo")
-    std::cout << " (" << h.runs << " SUMO runs; " << h.totals.red_crossings << " red crossings, " << h.totals.state_mismatches
-              << " state mismatches, " << h.totals.collisions << " collision reports)";
+    std::cout << " (" << h.runs << " SUMO runs; " << h.totals.red_crossings << " red crossings, "
+              << h.totals.state_mismatches << " state mismatches, " << h.totals.collisions << " collision reports)";
   std::cout << "\n  report: " << (out / "report.md").string() << '\n';
 }
 
 int run_command(const std::string& scenario, std::uint64_t seed, double penetration, const std::string& predictor,
-                const std::string& accel, std::optional<double> demand, std::optional<double> duration, const fs::path& out,
-                bool keep_inputs, bool native, const validation::SumoHostOptions::Published& published) {
+                const std::string& accel, std::optional<double> demand, std::optional<double> duration,
+                const fs::path& out, bool keep_inputs, bool native,
+                const validation::SumoHostOptions::Published& published) {
   // A twin pair is a study of one cell and one replication: the study file written here is
   // read by the study loader, so predictors and accelerations are parsed exactly as in studies.
   fs::create_directories(out);
@@ -57,7 +58,8 @@ int run_command(const std::string& scenario, std::uint64_t seed, double penetrat
     if (duration) os << "duration_s = " << *duration << "\n";
     os << "\n[grid]\n";
     if (demand) os << "demand_per_s = [" << *demand << "]\n";
-    os << "penetration = [" << penetration << "]\nacceleration = [\"" << accel << "\"]\npredictor = [\"" << predictor << "\"]\n";
+    os << "penetration = [" << penetration << "]\nacceleration = [\"" << accel << "\"]\npredictor = [\"" << predictor
+       << "\"]\n";
   }
   study::StudySpec spec;
   try {
@@ -94,7 +96,8 @@ int study_command(const std::string& file, std::optional<std::size_t> replicatio
   }
   if (replications) spec.replications = *replications;
   std::cout << "study " << spec.name << ": " << spec.replications << " replications per cell in SUMO"
-            << (published.net_file.empty() ? "" : " on " + published.net_file.filename().string() + " as published") << '\n';
+            << (published.net_file.empty() ? "" : " on " + published.net_file.filename().string() + " as published")
+            << '\n';
   validation::SumoHostOptions options;
   options.published = published;
   const validation::HostStudy h = validation::run_study_sumo(spec, progress_display(quiet), options);
@@ -110,7 +113,8 @@ int study_command(const std::string& file, std::optional<std::size_t> replicatio
   return 0;
 }
 
-int compare_command(const fs::path& native_dir, const fs::path& sumo_dir, const fs::path& out, const std::string& notes) {
+int compare_command(const fs::path& native_dir, const fs::path& sumo_dir, const fs::path& out,
+                    const std::string& notes) {
   std::string notes_md;
   if (!notes.empty()) {
     std::ifstream in(notes);
@@ -150,10 +154,14 @@ int main(int argc, char** argv) {
   CLI::App* r = app.add_subcommand("run", "One twin pair (SAS on / off) in SUMO, with the study tables of one cell");
   r->add_option("scenario", run.scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   r->add_option("--seed", run.seed, "Seed of the twin pair")->capture_default_str();
-  r->add_option("--penetration", run.penetration, "Share of equipped vehicles")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  r->add_option("--predictor", run.predictor, "Predictor: A, B<eta> or oracle (as in study files)")->capture_default_str();
+  r->add_option("--penetration", run.penetration, "Share of equipped vehicles")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  r->add_option("--predictor", run.predictor, "Predictor: A, B<eta> or oracle (as in study files)")
+      ->capture_default_str();
   r->add_option("--accel", run.accel, "fixed, random_known or random_unknown")->capture_default_str();
-  r->add_option("--demand", run.demand, "Probability per second of every flow (default: the scenario's)")->check(CLI::Range(0.0, 1.0));
+  r->add_option("--demand", run.demand, "Probability per second of every flow (default: the scenario's)")
+      ->check(CLI::Range(0.0, 1.0));
   r->add_option("--duration", run.duration, "Simulated seconds (default: the scenario's)")->check(CLI::PositiveNumber);
   r->add_option("--out", run.out, "Output folder")->capture_default_str();
   r->add_flag("--keep-inputs", run.keep, "Keep the SUMO inputs and tripinfo in <out>/sumo-inputs");
@@ -168,7 +176,8 @@ int main(int argc, char** argv) {
   CLI::App* s = app.add_subcommand("study", "A study grid in SUMO (and optionally on sasim's simulator too)");
   s->add_option("study", st.file, "Study file (TOML)")->required()->check(CLI::ExistingFile);
   s->add_option("--out", st.out, "Output folder for the SUMO host")->capture_default_str();
-  s->add_option("--replications,-r", st.replications, "Override the study's number of replications")->check(CLI::PositiveNumber);
+  s->add_option("--replications,-r", st.replications, "Override the study's number of replications")
+      ->check(CLI::PositiveNumber);
   s->add_option("--native-out", st.native_out, "Also run the study on sasim's own simulator into this folder");
   s->add_option("--jobs,-j", st.jobs, "Threads for the native host (default: all cores)");
   s->add_flag("--quiet,-q", st.quiet, "No progress display");
@@ -177,7 +186,9 @@ int main(int argc, char** argv) {
     std::string native_dir, sumo_dir, out = "validation/host-report.md", notes;
   } cmp;
   CLI::App* c = app.add_subcommand("compare", "Put a study's results from both hosts side by side, with tolerances");
-  c->add_option("native_dir", cmp.native_dir, "Study output of sasim's own simulator")->required()->check(CLI::ExistingDirectory);
+  c->add_option("native_dir", cmp.native_dir, "Study output of sasim's own simulator")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   c->add_option("sumo_dir", cmp.sumo_dir, "Study output of the SUMO host")->required()->check(CLI::ExistingDirectory);
   c->add_option("--out", cmp.out, "Markdown report to write")->capture_default_str();
   c->add_option("--notes", cmp.notes, "Markdown appended to the report (findings)")->check(CLI::ExistingFile);
@@ -187,12 +198,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> route_files;
   for (CLI::App* sub : {r, s}) {
     sub->add_option("--net", published.net_file,
-                    "Run SUMO on this network as published (internal lanes, SUMO's lane changing); the scenario must be its import")
+                    "Run SUMO on this network as published (internal lanes, SUMO's lane changing); the scenario must "
+                    "be its import")
         ->check(CLI::ExistingFile);
-    sub->add_option("--routes", route_files, "With --net: SUMO routes or flows files (vehicle ids <flow>.<n> of the scenario's flows)")
+    sub->add_option("--routes", route_files,
+                    "With --net: SUMO routes or flows files (vehicle ids <flow>.<n> of the scenario's flows)")
         ->check(CLI::ExistingFile);
-    sub->add_option("--time-to-teleport", published.time_to_teleport_s, "With --net: SUMO's --time-to-teleport")->capture_default_str();
-    sub->add_option("--sumo-arg", published.extra_args, "With --net: a further SUMO option (repeat: --sumo-arg=--ignore-junction-blocker --sumo-arg=10)")
+    sub->add_option("--time-to-teleport", published.time_to_teleport_s, "With --net: SUMO's --time-to-teleport")
+        ->capture_default_str();
+    sub->add_option("--sumo-arg", published.extra_args,
+                    "With --net: a further SUMO option (repeat: --sumo-arg=--ignore-junction-blocker --sumo-arg=10)")
         ->allow_extra_args(false);
   }
 
@@ -204,8 +219,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("run"))
-      return run_command(run.scenario, run.seed, run.penetration, run.predictor, run.accel, run.demand, run.duration, run.out,
-                         run.keep, run.native, published);
+      return run_command(run.scenario, run.seed, run.penetration, run.predictor, run.accel, run.demand, run.duration,
+                         run.out, run.keep, run.native, published);
     if (app.got_subcommand("study"))
       return study_command(st.file, st.replications, st.out, st.native_out, st.jobs, st.quiet, published);
     if (app.got_subcommand("compare")) return compare_command(cmp.native_dir, cmp.sumo_dir, cmp.out, cmp.notes);

@@ -98,12 +98,20 @@ struct Live {
 class SteppedSumoRun {
  public:
   SteppedSumoRun(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise, const std::vector<double>& oracle,
-          const SumoHostOptions& options)
-      : sc_(sc), wiring_(host_wiring(sc)), net_(wiring_.network), cfg_(cfg), ro_(study::run_options(cfg)), advise_(advise), options_(options), work_(options.work_dir) {
+                 const SumoHostOptions& options)
+      : sc_(sc),
+        wiring_(host_wiring(sc)),
+        net_(wiring_.network),
+        cfg_(cfg),
+        ro_(study::run_options(cfg)),
+        advise_(advise),
+        options_(options),
+        work_(options.work_dir) {
     ensure_sumo_home();
     for (const sim::SignalSpec& s : sc_.signals)
       if (s.kind == sim::ControllerKind::sumo_actuated)
-        throw std::invalid_argument("signal " + s.id + ": the SUMO host runs sasim's time-gap and fixed-time controllers; "
+        throw std::invalid_argument("signal " + s.id +
+                                    ": the SUMO host runs sasim's time-gap and fixed-time controllers; "
                                     "a SUMO-actuated signal is SUMO's own logic and needs no host");
     // Served signals, detector indices and controller wiring from the network description the
     // native host steps over.
@@ -140,14 +148,14 @@ class SteppedSumoRun {
     if (loaded_) {
       try {
         libsumo::Simulation::close();
-      } catch (...) {
-      }
+      } catch (...) {}
     }
   }
 
  private:
   void build_controllers() {
-    for (std::size_t s = 0; s < sc_.signals.size(); ++s) controllers_.push_back(sim::make_controller(sc_.signals[s], net_.wiring[s], 1.0));
+    for (std::size_t s = 0; s < sc_.signals.size(); ++s)
+      controllers_.push_back(sim::make_controller(sc_.signals[s], net_.wiring[s], 1.0));
     loops_.assign(sc_.detectors.size(), sim::LoopState{});
     on_loop_.assign(sc_.detectors.size(), {});
   }
@@ -174,17 +182,21 @@ class SteppedSumoRun {
   /// the run stops before SUMO starts, naming what is missing.
   void check_published_network(const fs::path& net_file) const {
     pugi::xml_document doc;
-    if (!doc.load_file(net_file.c_str())) throw std::runtime_error(net_file.string() + ": cannot read the SUMO network");
+    if (!doc.load_file(net_file.c_str()))
+      throw std::runtime_error(net_file.string() + ": cannot read the SUMO network");
     std::set<std::string> lanes, signals;
     for (const pugi::xml_node& e : doc.child("net").children("edge"))
       for (const pugi::xml_node& l : e.children("lane")) lanes.insert(l.attribute("id").value());
     for (const pugi::xml_node& t : doc.child("net").children("tlLogic")) signals.insert(t.attribute("id").value());
     for (const sim::SignalSpec& sig : sc_.signals)
-      if (!signals.count(sig.id)) throw std::runtime_error(net_file.string() + ": has no traffic light '" + sig.id + "' of the scenario (" + sig.where.file + ":" + std::to_string(sig.where.line) + ")");
+      if (!signals.count(sig.id))
+        throw std::runtime_error(net_file.string() + ": has no traffic light '" + sig.id + "' of the scenario (" +
+                                 sig.where.file + ":" + std::to_string(sig.where.line) + ")");
     for (const sim::DetectorSpec& d : sc_.detectors)
       if (!lanes.count(d.link + "_" + std::to_string(d.lane)))
-        throw std::runtime_error(net_file.string() + ": has no lane '" + d.link + "_" + std::to_string(d.lane) + "' for detector '" + d.id +
-                                 "' of the scenario (" + d.where.file + ":" + std::to_string(d.where.line) + ")");
+        throw std::runtime_error(net_file.string() + ": has no lane '" + d.link + "_" + std::to_string(d.lane) +
+                                 "' for detector '" + d.id + "' of the scenario (" + d.where.file + ":" +
+                                 std::to_string(d.where.line) + ")");
   }
 
   /// SUMO's published inputs with induction loops where the scenario's detectors are.
@@ -198,27 +210,46 @@ class SteppedSumoRun {
       std::ofstream os(loops);
       os << "<additional>\n";
       for (const sim::DetectorSpec& d : sc_.detectors)
-        os << "  <inductionLoop id=\"" << d.id << "\" lane=\"" << d.link << '_' << d.lane << "\" pos=\"" << sim::io::fixed(d.pos_m, 6)
-           << "\" freq=\"86400\" file=\"NUL\"/>\n";
+        os << "  <inductionLoop id=\"" << d.id << "\" lane=\"" << d.link << '_' << d.lane << "\" pos=\""
+           << sim::io::fixed(d.pos_m, 6) << "\" freq=\"86400\" file=\"NUL\"/>\n";
       os << "</additional>\n";
       if (!os) throw std::runtime_error(loops.string() + ": write failed");
     }
     trip_file_ = work_.path() / "host.tripinfo.xml";
     std::string routes;
     for (const fs::path& f : p.route_files) routes += (routes.empty() ? "" : ",") + f.string();
-    sumo_args_ = {"-n", p.net_file.string(), "-r", routes, "-a", loops.string(), "--begin", "0", "--end",
-                  sim::io::fixed(duration_s, 0), "--seed", std::to_string(sumo_seed(cfg_.seed, cfg_.replication)),
-                  "--time-to-teleport", sim::io::fixed(p.time_to_teleport_s, 0), "--device.emissions.probability", "1",
-                  "--tripinfo-output", trip_file_.string(), "--tripinfo-output.write-unfinished", "true",
-                  "--collision.action", options_.collision_action};
+    sumo_args_ = {"-n",
+                  p.net_file.string(),
+                  "-r",
+                  routes,
+                  "-a",
+                  loops.string(),
+                  "--begin",
+                  "0",
+                  "--end",
+                  sim::io::fixed(duration_s, 0),
+                  "--seed",
+                  std::to_string(sumo_seed(cfg_.seed, cfg_.replication)),
+                  "--time-to-teleport",
+                  sim::io::fixed(p.time_to_teleport_s, 0),
+                  "--device.emissions.probability",
+                  "1",
+                  "--tripinfo-output",
+                  trip_file_.string(),
+                  "--tripinfo-output.write-unfinished",
+                  "true",
+                  "--collision.action",
+                  options_.collision_action};
     sumo_args_.insert(sumo_args_.end(), p.extra_args.begin(), p.extra_args.end());
   }
 
   void load() {
     std::error_code ec;
     fs::remove(trip_file_, ec);
-    std::vector<std::string> args = sumo_args_.empty() ? std::vector<std::string>{"-c", sumo_config_.string()} : sumo_args_;
-    for (const char* a : {"--xml-validation", "never", "--no-warnings", "true", "--duration-log.disable", "true", "--no-step-log", "true"})
+    std::vector<std::string> args =
+        sumo_args_.empty() ? std::vector<std::string>{"-c", sumo_config_.string()} : sumo_args_;
+    for (const char* a : {"--xml-validation", "never", "--no-warnings", "true", "--duration-log.disable", "true",
+                          "--no-step-log", "true"})
       args.emplace_back(a);
     libsumo::Simulation::load(args);
     loaded_ = true;
@@ -236,7 +267,8 @@ class SteppedSumoRun {
         const std::string& to = net_.lanes[static_cast<std::size_t>(c.to_lane)].id;
         for (std::size_t j = 0; j < links.size(); ++j)
           for (const libsumo::TraCILink& l : links[j])
-            if (l.fromLane == from && l.toLane == to) perm[static_cast<std::size_t>(c.signal_index)] = static_cast<int>(j);
+            if (l.fromLane == from && l.toLane == to)
+              perm[static_cast<std::size_t>(c.signal_index)] = static_cast<int>(j);
       }
       if (links.size() != width || std::find(perm.begin(), perm.end(), -1) != perm.end())
         throw std::runtime_error("signal " + id + ": SUMO's controlled links do not match the scenario's movements");
@@ -260,7 +292,8 @@ class SteppedSumoRun {
       stats_.state_mismatches += libsumo::TrafficLight::getRedYellowGreenState(sc_.signals[s].id) != sumo;
     }
     // 2. The advisory sees the signals as switched, then advises (as the native before_plan).
-    driver_->observe(now, [&](int s) -> const sim::SignalController& { return *controllers_[static_cast<std::size_t>(s)]; });
+    driver_->observe(now,
+                     [&](int s) -> const sim::SignalController& { return *controllers_[static_cast<std::size_t>(s)]; });
     if (advise_) advise(now);
     // 3. SUMO moves every vehicle through step k.
     vehicle_steps_ += static_cast<std::int64_t>(live_.size());
@@ -337,7 +370,9 @@ class SteppedSumoRun {
     commanded_ = std::move(commanded);
   }
 
-  std::size_t link_of(const std::string& link_id) const { return static_cast<std::size_t>(net_.link_index.at(link_id)); }
+  std::size_t link_of(const std::string& link_id) const {
+    return static_cast<std::size_t>(net_.link_index.at(link_id));
+  }
   double link_length_m(const std::string& link_id) const { return sc_.links[link_of(link_id)].length_m; }
 
   int signal_index(const std::string& tls) const {
@@ -417,7 +452,8 @@ class SteppedSumoRun {
     if (to_it == net_.link_index.end() || from_it == net_.link_index.end()) return std::nullopt;
     const int to_link = to_it->second, from_link = from_it->second;
     const auto leads_to = [&](int c) {
-      return net_.lanes[static_cast<std::size_t>(net_.connections[static_cast<std::size_t>(c)].to_lane)].link == to_link;
+      return net_.lanes[static_cast<std::size_t>(net_.connections[static_cast<std::size_t>(c)].to_lane)].link ==
+             to_link;
     };
     if (const int l = lane >= 0 ? net_.lane(from, lane) : -1; l >= 0) {
       const std::vector<int>& out = net_.lanes[static_cast<std::size_t>(l)].out;
@@ -425,7 +461,9 @@ class SteppedSumoRun {
         if (leads_to(*c)) return static_cast<std::size_t>(*c);
     }
     for (std::size_t c = 0; c < net_.connections.size(); ++c)
-      if (net_.lanes[static_cast<std::size_t>(net_.connections[c].from_lane)].link == from_link && leads_to(static_cast<int>(c))) return c;
+      if (net_.lanes[static_cast<std::size_t>(net_.connections[c].from_lane)].link == from_link &&
+          leads_to(static_cast<int>(c)))
+        return c;
     return std::nullopt;
   }
 
@@ -500,11 +538,16 @@ class SteppedSumoRun {
           // A vehicle that changed lanes onto the loop after moving is reported with the time its
           // front passed the loop's position on its old lane; to the controller it arrives now.
           const double entry_s = published_ && vd.entryTime < static_cast<double>(k) ? step_end_s : vd.entryTime;
-          entries.push_back({lv ? lv->start_link : 0, lv ? lv->start_lane : 0, lv ? lv->start_pos_m : 0.0, sc_.detectors[d].pos_m,
+          entries.push_back({lv ? lv->start_link : 0,
+                             lv ? lv->start_lane : 0,
+                             lv ? lv->start_pos_m : 0.0,
+                             sc_.detectors[d].pos_m,
                              {static_cast<int>(d), *key, entry_s, speed, true}});
         }
         if (vd.leaveTime >= 0 && on.count(vd.id)) {
-          exits.push_back({d, on[vd.id], {static_cast<int>(d), *key, std::max(vd.leaveTime, static_cast<double>(k)), speed, false}});
+          exits.push_back({d,
+                           on[vd.id],
+                           {static_cast<int>(d), *key, std::max(vd.leaveTime, static_cast<double>(k)), speed, false}});
           on.erase(vd.id);
         }
       }
@@ -527,16 +570,18 @@ class SteppedSumoRun {
       if (a.pos_m != b.pos_m) return a.pos_m > b.pos_m;
       return a.det_pos_m < b.det_pos_m;
     });
-    std::sort(exits.begin(), exits.end(), [](const Exit& a, const Exit& b) { return a.det != b.det ? a.det < b.det : a.seq < b.seq; });
+    std::sort(exits.begin(), exits.end(),
+              [](const Exit& a, const Exit& b) { return a.det != b.det ? a.det < b.det : a.seq < b.seq; });
     events_.clear();
     for (const Entry& x : entries) events_.push_back(x.e);
     for (const Exit& x : exits) events_.push_back(x.e);
-    std::stable_sort(events_.begin(), events_.end(), [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
+    std::stable_sort(events_.begin(), events_.end(),
+                     [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
     for (const sim::LoopEvent& e : events_) {
       if (e.time_s < static_cast<double>(k) - 1e-9 || e.time_s > static_cast<double>(k) + 1.0 + 1e-9)
-        throw std::runtime_error("detector " + sc_.detectors[static_cast<std::size_t>(e.detector)].id + ": event of vehicle " +
-                                 sim::vehicle_id(sc_, e.vehicle) + " at " + std::to_string(e.time_s) + " s outside movement step " +
-                                 std::to_string(k));
+        throw std::runtime_error("detector " + sc_.detectors[static_cast<std::size_t>(e.detector)].id +
+                                 ": event of vehicle " + sim::vehicle_id(sc_, e.vehicle) + " at " +
+                                 std::to_string(e.time_s) + " s outside movement step " + std::to_string(k));
       sim::LoopState& ls = loops_[static_cast<std::size_t>(e.detector)];
       if (e.entered) {
         ++ls.vehicles_on;
@@ -568,7 +613,8 @@ class SteppedSumoRun {
   /// host's crossings and draws, greens from the controllers, labels from the advisory.
   study::RunRecord record() {
     pugi::xml_document doc;
-    if (!doc.load_file(trip_file_.c_str())) throw std::runtime_error("cannot read SUMO's tripinfo " + trip_file_.string());
+    if (!doc.load_file(trip_file_.c_str()))
+      throw std::runtime_error("cannot read SUMO's tripinfo " + trip_file_.string());
     std::unordered_map<std::string, std::size_t> by_id;
     for (std::size_t i = 0; i < trips_.size(); ++i) by_id[trips_[i].id] = i;
     for (const pugi::xml_node ti : doc.child("tripinfos").children("tripinfo")) {
@@ -615,7 +661,8 @@ class SteppedSumoRun {
   WorkDir work_;
   fs::path sumo_config_, trip_file_;
   std::vector<std::string> sumo_args_;
-  bool published_ = false;  ///< SUMO runs the published inputs (internal lanes) rather than the export  ///< SUMO's command line for published inputs (else the export's config)
+  bool published_ = false;  ///< SUMO runs the published inputs (internal lanes) rather than the export  ///< SUMO's
+                            ///< command line for published inputs (else the export's config)
   bool loaded_ = false;
   std::int64_t steps_ = 0;
 
@@ -643,7 +690,8 @@ class SteppedSumoRun {
 }  // namespace
 
 study::RunRecord run_once_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg, bool advise,
-                               const std::vector<double>& oracle_green_s, const SumoHostOptions& options, SumoRunStats* stats) {
+                               const std::vector<double>& oracle_green_s, const SumoHostOptions& options,
+                               SumoRunStats* stats) {
   SteppedSumoRun run(sc, cfg, advise, oracle_green_s, options);
   return run.run(stats);
 }

@@ -34,8 +34,9 @@ struct SumoHostOptions {
   struct Published {
     std::filesystem::path net_file;
     std::vector<std::filesystem::path> route_files;
-    double time_to_teleport_s = 300.0;    ///< as the published configuration
-    std::vector<std::string> extra_args;  ///< further SUMO options of a variant, e.g. {"--ignore-junction-blocker", "10"}
+    double time_to_teleport_s = 300.0;  ///< as the published configuration
+    std::vector<std::string>
+        extra_args;  ///< further SUMO options of a variant, e.g. {"--ignore-junction-blocker", "10"}
   };
   Published published;
 };
@@ -51,7 +52,7 @@ struct SumoRunStats {
   std::int64_t counter_events = 0;    ///< counter entries passed to the advisory
   std::int64_t commands = 0;          ///< setSpeed commands (vehicle-steps under advice)
   std::int64_t commanded_vehicles = 0;
-  std::int64_t releases = 0;          ///< setSpeed(-1) handing a vehicle back to car following
+  std::int64_t releases = 0;  ///< setSpeed(-1) handing a vehicle back to car following
   std::int64_t collisions = 0;
   std::int64_t teleports = 0;
   std::int64_t emergency_stops = 0;
@@ -76,8 +77,9 @@ study::RunRecord run_once_sumo(const sim::Scenario& sc, const study::TwinConfig&
                                SumoRunStats* stats = nullptr);
 
 /// Both twins in SUMO (no-SAS first; its greens feed the oracle), compared by study::compare.
-study::TwinMeasures run_twin_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg, const SumoHostOptions& options = {},
-                                  study::RunRecord* sas_on = nullptr, study::RunRecord* sas_off = nullptr,
-                                  SumoRunStats* stats_on = nullptr, SumoRunStats* stats_off = nullptr);
+study::TwinMeasures run_twin_sumo(const sim::Scenario& sc, const study::TwinConfig& cfg,
+                                  const SumoHostOptions& options = {}, study::RunRecord* sas_on = nullptr,
+                                  study::RunRecord* sas_off = nullptr, SumoRunStats* stats_on = nullptr,
+                                  SumoRunStats* stats_off = nullptr);
 
 }  // namespace sasim::validation

@@ -298,4 +298,3 @@ TEST(SumoHost, WiresControllersAndApproachesAsTheNativeSimulator) {
 }
 
 }  // namespace sasim::validation
-

@@ -32,9 +32,12 @@ namespace {
 
 const char* termination_name(sim::Termination t) {
   switch (t) {
-    case sim::Termination::omit: return "omit";
-    case sim::Termination::gap_out: return "gap-out";
-    case sim::Termination::max_out: return "max-out";
+    case sim::Termination::omit:
+      return "omit";
+    case sim::Termination::gap_out:
+      return "gap-out";
+    case sim::Termination::max_out:
+      return "max-out";
   }
   return "";
 }
@@ -69,13 +72,35 @@ int main(int argc, char** argv) {
   // the lanes to the stop line).
   const sim::Network net = sim::describe_network(sc);
   std::vector<std::unique_ptr<sim::SignalController>> ctl;
-  for (std::size_t s = 0; s < sc.signals.size(); ++s) ctl.push_back(sim::make_controller(sc.signals[s], net.wiring[s], 1.0));
+  for (std::size_t s = 0; s < sc.signals.size(); ++s)
+    ctl.push_back(sim::make_controller(sc.signals[s], net.wiring[s], 1.0));
 
-  libsumo::Simulation::load({"-n", argv[2], "-r", argv[3], "-a", (out / "loops.add.xml").string(), "--begin", "0", "--end",
-                             std::to_string(end_s), "--seed", seed, "--time-to-teleport", "300", "--no-step-log", "true",
-                             "--device.emissions.probability", "1", "--tripinfo-output", (out / "tripinfo.xml").string(),
-                             "--tripinfo-output.write-unfinished", "true", "--duration-log.statistics", "true",
-                             "--statistic-output", (out / "statistics.xml").string()});
+  libsumo::Simulation::load({"-n",
+                             argv[2],
+                             "-r",
+                             argv[3],
+                             "-a",
+                             (out / "loops.add.xml").string(),
+                             "--begin",
+                             "0",
+                             "--end",
+                             std::to_string(end_s),
+                             "--seed",
+                             seed,
+                             "--time-to-teleport",
+                             "300",
+                             "--no-step-log",
+                             "true",
+                             "--device.emissions.probability",
+                             "1",
+                             "--tripinfo-output",
+                             (out / "tripinfo.xml").string(),
+                             "--tripinfo-output.write-unfinished",
+                             "true",
+                             "--duration-log.statistics",
+                             "true",
+                             "--statistic-output",
+                             (out / "statistics.xml").string()});
 
   std::vector<sim::LoopState> loops(sc.detectors.size());
   std::vector<sim::LoopEvent> events;
@@ -107,7 +132,8 @@ int main(int argc, char** argv) {
       }
       loops[d].vehicles_on = on;
     }
-    std::stable_sort(events.begin(), events.end(), [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
+    std::stable_sort(events.begin(), events.end(),
+                     [](const sim::LoopEvent& a, const sim::LoopEvent& b) { return a.time_s < b.time_s; });
   }
   libsumo::Simulation::close();
 
@@ -116,8 +142,9 @@ int main(int argc, char** argv) {
   for (std::size_t s = 0; s < ctl.size(); ++s)
     for (const sim::GreenRecord& r : ctl[s]->greens()) {
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%lld,%d,%.2f,%.2f,%.2f,%d,%s\n", sc.signals[s].id.c_str(), static_cast<long long>(r.cycle), r.phase,
-                    r.start_s, r.end_s, r.end_s - r.start_s, r.actuated ? 1 : 0, r.actuated ? termination_name(r.termination) : "");
+      std::snprintf(line, sizeof line, "%s,%lld,%d,%.2f,%.2f,%.2f,%d,%s\n", sc.signals[s].id.c_str(),
+                    static_cast<long long>(r.cycle), r.phase, r.start_s, r.end_s, r.end_s - r.start_s,
+                    r.actuated ? 1 : 0, r.actuated ? termination_name(r.termination) : "");
       g << line;
     }
   std::cout << "sumo_drive: " << end_s << " s, greens and tripinfo in " << out.string() << '\n';

@@ -60,7 +60,8 @@ Sample sample_of(const std::vector<double>& x) {
 double incomplete_beta(double x, double a, double b) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+  const double front =
+      std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_fraction(x, a, b) / a;
   return 1.0 - front * beta_fraction(1.0 - x, b, a) / b;
 }
@@ -71,14 +72,17 @@ double welch_p_value(const std::vector<double>& a, const std::vector<double>& b)
   const double va = sa.sd * sa.sd / static_cast<double>(sa.n), vb = sb.sd * sb.sd / static_cast<double>(sb.n);
   if (va + vb == 0.0) return sa.mean == sb.mean ? 1.0 : 0.0;
   const double t = (sa.mean - sb.mean) / std::sqrt(va + vb);
-  const double df = (va + vb) * (va + vb) / (va * va / static_cast<double>(sa.n - 1) + vb * vb / static_cast<double>(sb.n - 1));
+  const double df =
+      (va + vb) * (va + vb) / (va * va / static_cast<double>(sa.n - 1) + vb * vb / static_cast<double>(sb.n - 1));
   return incomplete_beta(df / (df + t * t), 0.5 * df, 0.5);
 }
 
 std::vector<MetricSpec> default_metrics() {
   return {
-      {"mean travel time", "s", ToleranceKind::relative, 0.03, [](const RunMetrics& m) { return m.mean_travel_time_s; }},
-      {"mean waiting time", "s", ToleranceKind::relative, 0.03, [](const RunMetrics& m) { return m.mean_waiting_time_s; }},
+      {"mean travel time", "s", ToleranceKind::relative, 0.03,
+       [](const RunMetrics& m) { return m.mean_travel_time_s; }},
+      {"mean waiting time", "s", ToleranceKind::relative, 0.03,
+       [](const RunMetrics& m) { return m.mean_waiting_time_s; }},
       {"mean E-W green", "s", ToleranceKind::absolute, 0.5, [](const RunMetrics& m) { return m.mean_green_s; }},
       {"gap-out share", "%", ToleranceKind::points, 3.0, [](const RunMetrics& m) { return 100.0 * m.gap_out_share; }},
       {"max-out share", "%", ToleranceKind::points, 3.0, [](const RunMetrics& m) { return 100.0 * m.max_out_share; }},
@@ -102,10 +106,13 @@ std::vector<MetricCheck> compare_runs(const std::vector<RunMetrics>& sasim, cons
     c.sumo = sample_of(b);
     c.tolerance = m.tolerance;
     const double diff = c.sasim.mean - c.sumo.mean;
-    c.difference = m.kind == ToleranceKind::relative ? (c.sumo.mean != 0.0 ? diff / c.sumo.mean : (diff == 0.0 ? 0.0 : INFINITY)) : diff;
+    c.difference = m.kind == ToleranceKind::relative
+                       ? (c.sumo.mean != 0.0 ? diff / c.sumo.mean : (diff == 0.0 ? 0.0 : INFINITY))
+                       : diff;
     c.p_value = welch_p_value(a, b);
     if (noise_sigmas > 0 && c.sasim.n > 1 && c.sumo.n > 1) {
-      double se = std::sqrt(c.sasim.sd * c.sasim.sd / static_cast<double>(c.sasim.n) + c.sumo.sd * c.sumo.sd / static_cast<double>(c.sumo.n));
+      double se = std::sqrt(c.sasim.sd * c.sasim.sd / static_cast<double>(c.sasim.n) +
+                            c.sumo.sd * c.sumo.sd / static_cast<double>(c.sumo.n));
       if (m.kind == ToleranceKind::relative) se = c.sumo.mean != 0.0 ? se / std::abs(c.sumo.mean) : 0.0;
       if (noise_sigmas * se > c.tolerance) {
         c.tolerance = noise_sigmas * se;
@@ -188,8 +195,8 @@ std::vector<DemandResult> run_distribution_check(const DistributionOptions& o) {
         if (!o.progress) return;
         std::lock_guard<std::mutex> lock(progress_mutex);
         ++done;
-        o.progress("distribution " + o.demands[di].name + " seed " + std::to_string(seed) + " " + side + " (" + std::to_string(done) +
-                   "/" + std::to_string(total) + ")");
+        o.progress("distribution " + o.demands[di].name + " seed " + std::to_string(seed) + " " + side + " (" +
+                   std::to_string(done) + "/" + std::to_string(total) + ")");
       };
       tasks.push_back([&, di, ki, seed, note] {
         const fs::path dir = o.work_dir / (o.demands[di].name + "-sumo-" + std::to_string(seed));

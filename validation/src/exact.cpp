@@ -37,7 +37,8 @@ struct FirstDifference {
   }
 };
 
-void compare_fcd(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r, FirstDifference& first) {
+void compare_fcd(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r,
+                 FirstDifference& first) {
   std::map<std::pair<long, std::string>, const FcdRow*> mine;
   for (const FcdRow& row : ours.fcd) mine[{row.step, row.vehicle}] = &row;
   r.sumo_rows = static_cast<long>(sumo.fcd.size());
@@ -56,21 +57,23 @@ void compare_fcd(const SumoRun& sumo, const NativeRun& ours, const ExactToleranc
     r.max_speed_err_mps = std::max(r.max_speed_err_mps, dv);
     if (o.lane != s.lane) ++r.lane_mismatches;
     if (dp > tol.pos_m || dv > tol.speed_mps || o.lane != s.lane)
-      first.note(static_cast<double>(s.step), at_step(s.step, s.vehicle + ": SUMO " + s.lane + " pos " + short_num(s.pos_m) + " speed " +
-                                                                  short_num(s.speed_mps) + ", sasim " + o.lane + " pos " +
-                                                                  short_num(o.pos_m) + " speed " + short_num(o.speed_mps)));
+      first.note(static_cast<double>(s.step),
+                 at_step(s.step, s.vehicle + ": SUMO " + s.lane + " pos " + short_num(s.pos_m) + " speed " +
+                                     short_num(s.speed_mps) + ", sasim " + o.lane + " pos " + short_num(o.pos_m) +
+                                     " speed " + short_num(o.speed_mps)));
   }
   if (r.sasim_rows > r.compared_rows) {
     std::set<std::pair<long, std::string>> theirs;
     for (const FcdRow& s : sumo.fcd) theirs.insert({s.step, s.vehicle});
     for (const FcdRow& o : ours.fcd)
       if (!theirs.count({o.step, o.vehicle}))
-        first.note(static_cast<double>(o.step), at_step(o.step, o.vehicle + " is in sasim's fcd (" + o.lane + " pos " + short_num(o.pos_m) +
-                                                                     ") but not in SUMO's"));
+        first.note(static_cast<double>(o.step), at_step(o.step, o.vehicle + " is in sasim's fcd (" + o.lane + " pos " +
+                                                                    short_num(o.pos_m) + ") but not in SUMO's"));
   }
 }
 
-void compare_trips(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r, FirstDifference& first) {
+void compare_trips(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r,
+                   FirstDifference& first) {
   std::map<std::string, const sim::TripRecord*> mine;
   for (const sim::TripRecord& t : ours.trips) mine[t.id] = &t;
   r.sasim_trips = static_cast<int>(ours.trips.size());
@@ -90,13 +93,13 @@ void compare_trips(const SumoRun& sumo, const NativeRun& ours, const ExactTolera
     // fuel_abs is printed with 6 decimals: below that the difference is print rounding.
     const double fuel_rel = std::abs(t.fuel_mg - s.fuel_mg) <= 6e-7 ? 0.0 : rel;
     r.max_fuel_rel = std::max(r.max_fuel_rel, fuel_rel);
-    const bool same = t.depart_s == s.depart_s && t.arrival_s == s.arrival_s && std::abs(t.waiting_time_s - s.waiting_time_s) < 1e-6 &&
-                      t.waiting_count == s.waiting_count;
+    const bool same = t.depart_s == s.depart_s && t.arrival_s == s.arrival_s &&
+                      std::abs(t.waiting_time_s - s.waiting_time_s) < 1e-6 && t.waiting_count == s.waiting_count;
     if (!same || fuel_rel > tol.fuel_rel) {
       ++r.trip_mismatches;
-      first.note(s.arrival_s, s.id + ": SUMO depart " + short_num(s.depart_s) + " arrival " + short_num(s.arrival_s) + " fuel " +
-                                  short_num(s.fuel_mg) + " mg, sasim depart " + short_num(t.depart_s) + " arrival " +
-                                  short_num(t.arrival_s) + " fuel " + short_num(t.fuel_mg) + " mg");
+      first.note(s.arrival_s, s.id + ": SUMO depart " + short_num(s.depart_s) + " arrival " + short_num(s.arrival_s) +
+                                  " fuel " + short_num(s.fuel_mg) + " mg, sasim depart " + short_num(t.depart_s) +
+                                  " arrival " + short_num(t.arrival_s) + " fuel " + short_num(t.fuel_mg) + " mg");
     }
   }
   r.trip_mismatches += r.sasim_trips - matched;
@@ -122,17 +125,21 @@ void compare_switches(const SumoRun& sumo, const NativeRun& ours, ExactResult& r
       ++r.switch_mismatches;
       const double t = s ? s->time_s : o->time_s;
       first.note(t, "signal " + id + " switch " + std::to_string(i) + ": SUMO " +
-                        (s ? "t=" + short_num(s->time_s) + " phase " + std::to_string(s->phase) + " " + s->state : std::string("none")) +
+                        (s ? "t=" + short_num(s->time_s) + " phase " + std::to_string(s->phase) + " " + s->state
+                           : std::string("none")) +
                         ", sasim " +
-                        (o ? "t=" + short_num(o->time_s) + " phase " + std::to_string(o->phase) + " " + o->state : std::string("none")));
+                        (o ? "t=" + short_num(o->time_s) + " phase " + std::to_string(o->phase) + " " + o->state
+                           : std::string("none")));
     }
   }
 }
 
-void compare_crossings(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r, FirstDifference& first) {
+void compare_crossings(const SumoRun& sumo, const NativeRun& ours, const ExactTolerance& tol, ExactResult& r,
+                       FirstDifference& first) {
   using Key = std::tuple<std::string, std::string, bool>;
   std::map<Key, std::vector<double>> a, b;
-  for (const LoopCrossing& c : sumo.loop_crossings) a[{c.detector, c.vehicle, c.entered}].push_back(c.time_s + kInstantLoopOffset_s);
+  for (const LoopCrossing& c : sumo.loop_crossings)
+    a[{c.detector, c.vehicle, c.entered}].push_back(c.time_s + kInstantLoopOffset_s);
   for (const LoopCrossing& c : ours.loop_crossings) b[{c.detector, c.vehicle, c.entered}].push_back(c.time_s);
   r.sumo_crossings = static_cast<int>(sumo.loop_crossings.size());
   r.sasim_crossings = static_cast<int>(ours.loop_crossings.size());
@@ -167,9 +174,10 @@ void compare_crossings(const SumoRun& sumo, const NativeRun& ours, const ExactTo
 std::string ExactCase::name() const { return scenario_label + " " + demand + " seed " + std::to_string(seed); }
 
 bool ExactResult::passed(const ExactTolerance& tol) const {
-  return error.empty() && compared_rows > 0 && missing_rows == 0 && sasim_rows == compared_rows && lane_mismatches == 0 &&
-         max_pos_err_m <= tol.pos_m && max_speed_err_mps <= tol.speed_mps && trip_mismatches == 0 && max_fuel_rel <= tol.fuel_rel &&
-         switch_mismatches == 0 && crossing_mismatches == 0 && max_crossing_err_s <= tol.loop_time_s;
+  return error.empty() && compared_rows > 0 && missing_rows == 0 && sasim_rows == compared_rows &&
+         lane_mismatches == 0 && max_pos_err_m <= tol.pos_m && max_speed_err_mps <= tol.speed_mps &&
+         trip_mismatches == 0 && max_fuel_rel <= tol.fuel_rel && switch_mismatches == 0 && crossing_mismatches == 0 &&
+         max_crossing_err_s <= tol.loop_time_s;
 }
 
 std::vector<ExactCase> exact_cases(const fs::path& dir, bool reduced) {
@@ -185,7 +193,8 @@ std::vector<ExactCase> exact_cases(const fs::path& dir, bool reduced) {
       {"corridor-3-actuated", "corridor-3-actuated.toml", false},
       {"intersection-straight", "simple-intersection-sumo-actuated.toml", true},
   };
-  const std::vector<std::uint64_t> seeds = reduced ? std::vector<std::uint64_t>{42, 7} : std::vector<std::uint64_t>{42, 7, 2024};
+  const std::vector<std::uint64_t> seeds =
+      reduced ? std::vector<std::uint64_t>{42, 7} : std::vector<std::uint64_t>{42, 7, 2024};
   std::vector<ExactCase> out;
   for (const File& f : files)
     for (const auto& [demand, scale] : {std::pair{"low", 1.0 / 3.0}, std::pair{"medium", 1.0}, std::pair{"high", 2.0}})
@@ -228,7 +237,8 @@ sim::Scenario exact_scenario(const ExactCase& c) {
   if (c.flow_per_route) {
     std::vector<sim::FlowSpec> flows;
     for (const sim::FlowSpec& f : sc.flows) {
-      const auto t = std::find_if(sc.turns.begin(), sc.turns.end(), [&](const sim::TurnSpec& x) { return x.at_link == f.from_link; });
+      const auto t = std::find_if(sc.turns.begin(), sc.turns.end(),
+                                  [&](const sim::TurnSpec& x) { return x.at_link == f.from_link; });
       if (!f.routes.empty() || t == sc.turns.end()) {
         flows.push_back(f);
         continue;
@@ -249,14 +259,16 @@ sim::Scenario exact_scenario(const ExactCase& c) {
   }
   if (c.straight_only) {
     for (sim::TurnSpec& t : sc.turns) {
-      auto best = std::max_element(t.to.begin(), t.to.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+      auto best =
+          std::max_element(t.to.begin(), t.to.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
       for (auto& [link, fraction] : t.to) fraction = &link == &best->first ? 1.0 : 0.0;
     }
   }
   return sc;
 }
 
-ExactResult compare_exact(const sim::Scenario& sc, std::uint64_t seed, const fs::path& work_dir, const ExactTolerance& tol) {
+ExactResult compare_exact(const sim::Scenario& sc, std::uint64_t seed, const fs::path& work_dir,
+                          const ExactTolerance& tol) {
   ExactResult r;
   try {
     sim::io::SumoExportOptions eo;

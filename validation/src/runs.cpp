@@ -42,7 +42,8 @@ std::pair<std::string, std::string> phase0_movement(const sim::Scenario& sc, con
 
 double phase0_max_s(const sim::Scenario& sc, const std::string& signal) {
   for (const sim::SignalSpec& g : sc.signals)
-    if (g.id == signal && !g.phases.empty()) return g.phases[0].role == sim::PhaseRole::fixed ? g.phases[0].duration_s : g.phases[0].max_dur_s;
+    if (g.id == signal && !g.phases.empty())
+      return g.phases[0].role == sim::PhaseRole::fixed ? g.phases[0].duration_s : g.phases[0].max_dur_s;
   throw std::invalid_argument("no signal '" + signal + "'");
 }
 
@@ -77,7 +78,9 @@ SumoRun run_in_sumo(const sim::Scenario& sc, const sim::io::SumoExportOptions& o
   const sim::io::ProgramRun r = sim::io::run_program(argv);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.log = r.output;
-  if (r.exit_code != 0) throw std::runtime_error("sumo failed in " + abs.string() + " (exit " + std::to_string(r.exit_code) + "):\n" + r.output);
+  if (r.exit_code != 0)
+    throw std::runtime_error("sumo failed in " + abs.string() + " (exit " + std::to_string(r.exit_code) + "):\n" +
+                             r.output);
   out.sim_s = reported_duration_s(r.output);
   out.collisions = count_of(r.output, "collision with vehicle");
   out.teleports = count_of(r.output, "Teleporting vehicle");
@@ -113,10 +116,11 @@ NativeRun run_in_sasim(const sim::Scenario& sc, const sim::RunOptions& options) 
   out.trips = sim.trips();
   out.arrived = sim.counters().arrived;
   for (const sim::TrajectoryRow& r : sim.trajectories())
-    out.fcd.push_back({static_cast<long>(r.step), sim::vehicle_id(sc, r.key), sim.lanes()[static_cast<std::size_t>(r.lane)].id, r.pos_m,
-                       r.speed_mps});
+    out.fcd.push_back({static_cast<long>(r.step), sim::vehicle_id(sc, r.key),
+                       sim.lanes()[static_cast<std::size_t>(r.lane)].id, r.pos_m, r.speed_mps});
   for (const sim::LoopEvent& e : sim.detector_log())
-    out.loop_crossings.push_back({sim.detectors()[static_cast<std::size_t>(e.detector)].id, sim::vehicle_id(sc, e.vehicle), e.time_s, e.entered});
+    out.loop_crossings.push_back({sim.detectors()[static_cast<std::size_t>(e.detector)].id,
+                                  sim::vehicle_id(sc, e.vehicle), e.time_s, e.entered});
   for (int i = 0; i < sim.signal_count(); ++i) {
     std::vector<sim::GreenRecord> g;
     for (const sim::GreenRecord& r : sim.signal(i).greens())
@@ -168,8 +172,7 @@ RunMetrics metrics_of(const NativeRun& r, const sim::Scenario& sc, const std::st
   m.throughput = n;
   m.total_fuel_kg = fuel / 1e6;
   std::size_t index = 0;
-  for (; index < sc.signals.size() && sc.signals[index].id != signal; ++index) {
-  }
+  for (; index < sc.signals.size() && sc.signals[index].id != signal; ++index) {}
   if (index == sc.signals.size()) throw std::invalid_argument("no signal '" + signal + "'");
   std::vector<double> d;
   for (const sim::GreenRecord& g : r.greens[index]) d.push_back(g.end_s - g.start_s);

@@ -69,8 +69,9 @@ std::vector<TlsGreen> read_tls_switches(const std::filesystem::path& p) {
   pugi::xml_document doc;
   std::vector<TlsGreen> out;
   for (const pugi::xml_node x : load_root(doc, p, "tlsSwitches").children("tlsSwitch"))
-    out.push_back({x.attribute("id").as_string(), x.attribute("fromLane").as_string(), x.attribute("toLane").as_string(),
-                   x.attribute("begin").as_double(), x.attribute("end").as_double()});
+    out.push_back({x.attribute("id").as_string(), x.attribute("fromLane").as_string(),
+                   x.attribute("toLane").as_string(), x.attribute("begin").as_double(),
+                   x.attribute("end").as_double()});
   return out;
 }
 
@@ -80,7 +81,8 @@ std::vector<LoopCrossing> read_instant_loops(const std::filesystem::path& p) {
   for (const pugi::xml_node x : load_root(doc, p, "instantE1").children("instantOut")) {
     const std::string state = x.attribute("state").as_string();
     if (state != "enter" && state != "leave") continue;
-    out.push_back({x.attribute("id").as_string(), x.attribute("vehID").as_string(), x.attribute("time").as_double(), state == "enter"});
+    out.push_back({x.attribute("id").as_string(), x.attribute("vehID").as_string(), x.attribute("time").as_double(),
+                   state == "enter"});
   }
   return out;
 }

@@ -83,22 +83,30 @@ class WorkDir {
   bool owned_ = false;
 };
 
-std::string folder_name(const ExactCase& c) { return c.scenario_label + "-" + c.demand + "-seed" + std::to_string(c.seed); }
+std::string folder_name(const ExactCase& c) {
+  return c.scenario_label + "-" + c.demand + "-seed" + std::to_string(c.seed);
+}
 
 std::string tolerance_text(const MetricCheck& c) {
   switch (c.kind) {
-    case ToleranceKind::relative: return "±" + fixed(100.0 * c.tolerance, c.noise_limited ? 1 : 0) + " %" + (c.noise_limited ? " (noise)" : "");
-    case ToleranceKind::absolute: return "±" + fixed(c.tolerance, c.noise_limited ? 2 : 1) + " " + c.unit + (c.noise_limited ? " (noise)" : "");
-    case ToleranceKind::points: return "±" + fixed(c.tolerance, c.noise_limited ? 1 : 0) + " points" + (c.noise_limited ? " (noise)" : "");
+    case ToleranceKind::relative:
+      return "±" + fixed(100.0 * c.tolerance, c.noise_limited ? 1 : 0) + " %" + (c.noise_limited ? " (noise)" : "");
+    case ToleranceKind::absolute:
+      return "±" + fixed(c.tolerance, c.noise_limited ? 2 : 1) + " " + c.unit + (c.noise_limited ? " (noise)" : "");
+    case ToleranceKind::points:
+      return "±" + fixed(c.tolerance, c.noise_limited ? 1 : 0) + " points" + (c.noise_limited ? " (noise)" : "");
   }
   return "";
 }
 
 std::string difference_text(const MetricCheck& c) {
   switch (c.kind) {
-    case ToleranceKind::relative: return signed_fixed(100.0 * c.difference, 2) + " %";
-    case ToleranceKind::absolute: return signed_fixed(c.difference, 2) + " " + c.unit;
-    case ToleranceKind::points: return signed_fixed(c.difference, 1) + " points";
+    case ToleranceKind::relative:
+      return signed_fixed(100.0 * c.difference, 2) + " %";
+    case ToleranceKind::absolute:
+      return signed_fixed(c.difference, 2) + " " + c.unit;
+    case ToleranceKind::points:
+      return signed_fixed(c.difference, 1) + " points";
   }
   return "";
 }
@@ -149,7 +157,9 @@ ValidationReport run_validation(const ValidationOptions& o) {
     // First, so that none of the other runs competes for the processor.
     say("timing: the 1 h simple network at medium demand, seed 42");
     TimingResult& t = r.timing;
-    t.scenario = "validation/scenarios/simple-intersection-sumo-actuated.toml, medium demand (0.1 veh/s per approach), seed 42, 3600 s";
+    t.scenario =
+        "validation/scenarios/simple-intersection-sumo-actuated.toml, medium demand (0.1 veh/s per approach), seed 42, "
+        "3600 s";
     t.repeats = 3;
     sim::Scenario sc = at_demand(simple_sc, {"medium", 0.1});
     std::vector<double> ours, sumo_wall, sumo_loop;
@@ -186,8 +196,8 @@ ValidationReport run_validation(const ValidationOptions& o) {
         std::error_code ec;
         if (r.exact[i].passed(r.exact_tolerance)) fs::remove_all(dir, ec);
         std::lock_guard<std::mutex> lock(m);
-        say("exact " + cases[i].name() + ": " + (r.exact[i].passed(r.exact_tolerance) ? "pass" : "FAIL") + " (" + std::to_string(++done) +
-            "/" + std::to_string(cases.size()) + ")");
+        say("exact " + cases[i].name() + ": " + (r.exact[i].passed(r.exact_tolerance) ? "pass" : "FAIL") + " (" +
+            std::to_string(++done) + "/" + std::to_string(cases.size()) + ")");
       });
     run_parallel(std::move(tasks), o.jobs);
     const std::vector<ExactCase> turning = merge_residual_cases(scenarios);
@@ -252,23 +262,29 @@ std::string report_markdown(const ValidationReport& r) {
       passed += c.pass;
     }
   os << "# sasim against SUMO 1.15: validation report\n\n"
-     << "Written by `sasim validate` on " << date << " (" << r.sumo_version << "; " << r.machine << "; " << fixed(r.wall_s, 0)
-     << " s wall, " << r.options.jobs << " job" << (r.options.jobs == 1 ? "" : "s") << "). What is checked and why is explained in "
+     << "Written by `sasim validate` on " << date << " (" << r.sumo_version << "; " << r.machine << "; "
+     << fixed(r.wall_s, 0) << " s wall, " << r.options.jobs << " job" << (r.options.jobs == 1 ? "" : "s")
+     << "). What is checked and why is explained in "
      << "[README.md](README.md).\n\n"
      << "**Result: " << (r.passed() ? "PASS" : "FAIL") << "**, " << passed << " of " << checks << " checks pass.\n\n";
 
   if (!r.exact.empty()) {
     const ExactTolerance& t = r.exact_tolerance;
     os << "## 1. Exact mode\n\n"
-       << "sasim with `--rng sumo` and `MergeModel::none` against SUMO on the exported scenario, every vehicle at every step "
+       << "sasim with `--rng sumo` and `MergeModel::none` against SUMO on the exported scenario, every vehicle at "
+          "every step "
        << "(fcd with `--precision 6`), every signal state change (SaveTLSSwitchStates), every loop entry and exit "
-       << "(instantInductionLoop, at the scenario's loops and at the automatic loops of actuated signals) and every finished "
-       << "trip's depart, arrival, waiting time and fuel (tripinfo). Each case runs 900 s; demand scales the file's arrival "
+       << "(instantInductionLoop, at the scenario's loops and at the automatic loops of actuated signals) and every "
+          "finished "
+       << "trip's depart, arrival, waiting time and fuel (tripinfo). Each case runs 900 s; demand scales the file's "
+          "arrival "
        << "probabilities by 1/3, 1 and 2. Tolerances: position " << sci(t.pos_m) << " m, speed " << sci(t.speed_mps)
        << " m/s, loop crossing time " << sci(t.loop_time_s) << " s, fuel " << sci(t.fuel_rel)
-       << " relative; vehicle-steps, lanes, switches, crossings and trips must all be the same. The differences left are "
+       << " relative; vehicle-steps, lanes, switches, crossings and trips must all be the same. The differences left "
+          "are "
           "the 6-decimal print rounding of SUMO's files (at most 5e-7).\n\n"
-       << "| case | vehicle-steps sasim / SUMO | max Δpos (m) | max Δspeed (m/s) | switches sasim / SUMO | loop crossings sasim / "
+       << "| case | vehicle-steps sasim / SUMO | max Δpos (m) | max Δspeed (m/s) | switches sasim / SUMO | loop "
+          "crossings sasim / "
           "SUMO | max Δt crossing (s) | finished trips sasim / SUMO | max fuel diff (rel.) | result |\n"
        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ExactResult& e : r.exact) {
@@ -278,10 +294,10 @@ std::string report_markdown(const ValidationReport& r) {
         os << "error: " << first_line(e.error) << " | | | | | | | | **fail** |\n";
         continue;
       }
-      os << e.sasim_rows << " / " << e.sumo_rows << " | " << sci(e.max_pos_err_m) << " | " << sci(e.max_speed_err_mps) << " | "
-         << e.sasim_switches << " / " << e.sumo_switches << " | " << e.sasim_crossings << " / " << e.sumo_crossings << " | "
-         << sci(e.max_crossing_err_s) << " | " << e.sasim_trips << " / " << e.sumo_trips << " | " << sci(e.max_fuel_rel) << " | "
-         << (ok ? "pass" : "**fail**: " + e.first_difference) << " |\n";
+      os << e.sasim_rows << " / " << e.sumo_rows << " | " << sci(e.max_pos_err_m) << " | " << sci(e.max_speed_err_mps)
+         << " | " << e.sasim_switches << " / " << e.sumo_switches << " | " << e.sasim_crossings << " / "
+         << e.sumo_crossings << " | " << sci(e.max_crossing_err_s) << " | " << e.sasim_trips << " / " << e.sumo_trips
+         << " | " << sci(e.max_fuel_rel) << " | " << (ok ? "pass" : "**fail**: " + e.first_difference) << " |\n";
     }
     os << '\n';
   }
@@ -289,19 +305,22 @@ std::string report_markdown(const ValidationReport& r) {
   if (!r.merge_residual.empty()) {
     os << "### Where exact agreement ends: turning traffic\n\n"
        << "The simple network with its turns, each flow split into one flow per route so that both sides draw routes "
-          "alike, 1 h (information, not a pass criterion; see README.md §2.3). Right turns and opposing left turns share "
+          "alike, 1 h (information, not a pass criterion; see README.md §2.3). Right turns and opposing left turns "
+          "share "
           "an exit lane in the same green; without internal links SUMO lets them collide and teleports the colliding "
-          "vehicle to the end of its route, which sasim does not do. Up to SUMO's first collision both agree to the print "
+          "vehicle to the end of its route, which sasim does not do. Up to SUMO's first collision both agree to the "
+          "print "
           "rounding; from there on the lane random-number generators are consumed differently.\n\n"
-       << "| case | SUMO collisions | first collision (s) | first difference (s) | first difference |\n|---|---|---|---|---|\n";
+       << "| case | SUMO collisions | first collision (s) | first difference (s) | first difference "
+          "|\n|---|---|---|---|---|\n";
     for (const ExactResult& e : r.merge_residual) {
       os << "| " << e.c.name() << " | ";
       if (!e.error.empty()) {
         os << "error: " << first_line(e.error) << " | | | |\n";
         continue;
       }
-      os << e.collisions << " | " << (e.first_collision_s < 0 ? std::string("none") : fixed(e.first_collision_s, 0)) << " | "
-         << (e.first_difference_s < 0 ? std::string("none") : fixed(e.first_difference_s, 0)) << " | "
+      os << e.collisions << " | " << (e.first_collision_s < 0 ? std::string("none") : fixed(e.first_collision_s, 0))
+         << " | " << (e.first_difference_s < 0 ? std::string("none") : fixed(e.first_difference_s, 0)) << " | "
          << (e.first_difference.empty() ? std::string("identical") : e.first_difference) << " |\n";
     }
     os << '\n';
@@ -310,32 +329,41 @@ std::string report_markdown(const ValidationReport& r) {
   if (!r.distribution.empty()) {
     const DistributionOptions& d = r.distribution_options;
     os << "## 2. Distribution check\n\n"
-       << "`validation/scenarios/simple-intersection-sumo-actuated.toml` (the simple network with the paper's Table I program "
+       << "`validation/scenarios/simple-intersection-sumo-actuated.toml` (the simple network with the paper's Table I "
+          "program "
           "as a coordinated SUMO actuated signal, 90 s cycle), 1 h, "
        << d.seeds << " seeds per side (1 to " << d.seeds << "): sasim with keyed random numbers and `MergeModel::"
-       << (d.merge == sim::MergeModel::none ? "none" : "zipper") << "`, SUMO with its own generators and its defaults (collisions "
-       << "teleport the colliding vehicle). Each figure is the mean over seeds of a run's value (sd: between seeds); the "
-          "difference is sasim − SUMO. p: Welch's two-sample t-test on the per-run values (reported, not a pass criterion). "
-          "Green lengths and terminations are those of the E-W green (phase 0), a green lasting its maximum (48 s) being a "
-          "max-out and any other a gap-out (SUMO's output does not tell gap-outs from omits). Throughput and fuel count "
+       << (d.merge == sim::MergeModel::none ? "none" : "zipper")
+       << "`, SUMO with its own generators and its defaults (collisions "
+       << "teleport the colliding vehicle). Each figure is the mean over seeds of a run's value (sd: between seeds); "
+          "the "
+          "difference is sasim − SUMO. p: Welch's two-sample t-test on the per-run values (reported, not a pass "
+          "criterion). "
+          "Green lengths and terminations are those of the E-W green (phase 0), a green lasting its maximum (48 s) "
+          "being a "
+          "max-out and any other a gap-out (SUMO's output does not tell gap-outs from omits). Throughput and fuel "
+          "count "
           "finished trips. "
        << (d.noise_sigmas > 0 ? "With this few seeds a tolerance marked (noise) is " + fixed(d.noise_sigmas, 0) +
                                     " standard errors of the difference, where that exceeds the stated one. "
                               : std::string())
-       << "The last column runs sasim with `MergeModel::"
-       << (d.merge == sim::MergeModel::none ? "zipper" : "none") << "` instead (reported, not a pass criterion).\n\n";
+       << "The last column runs sasim with `MergeModel::" << (d.merge == sim::MergeModel::none ? "zipper" : "none")
+       << "` instead (reported, not a pass criterion).\n\n";
     for (const DemandResult& dr : r.distribution) {
-      os << "### " << dr.demand.name << " demand (" << fixed(dr.demand.probability_per_s, 4) << " veh/s per approach)\n\n"
-         << "SUMO per run: " << fixed(dr.sumo_collisions_per_run, 1) << " collisions where merging streams meet on an exit "
+      os << "### " << dr.demand.name << " demand (" << fixed(dr.demand.probability_per_s, 4)
+         << " veh/s per approach)\n\n"
+         << "SUMO per run: " << fixed(dr.sumo_collisions_per_run, 1)
+         << " collisions where merging streams meet on an exit "
          << "link, " << fixed(dr.sumo_teleports_per_run, 1) << " teleports (colliding vehicles and jams).\n\n"
-         << "| figure | sasim | SUMO | difference | tolerance | Welch p | result | sasim, other merge model (difference) |\n"
+         << "| figure | sasim | SUMO | difference | tolerance | Welch p | result | sasim, other merge model "
+            "(difference) |\n"
          << "|---|---|---|---|---|---|---|---|\n";
       for (std::size_t i = 0; i < dr.checks.size(); ++i) {
         const MetricCheck& c = dr.checks[i];
         const int dg = value_digits(c);
-        os << "| " << c.metric << " (" << c.unit << ") | " << sample_text(c.sasim, dg) << " | " << sample_text(c.sumo, dg) << " | "
-           << difference_text(c) << " | " << tolerance_text(c) << " | " << fixed(c.p_value, 3) << " | " << (c.pass ? "pass" : "**fail**")
-           << " | ";
+        os << "| " << c.metric << " (" << c.unit << ") | " << sample_text(c.sasim, dg) << " | "
+           << sample_text(c.sumo, dg) << " | " << difference_text(c) << " | " << tolerance_text(c) << " | "
+           << fixed(c.p_value, 3) << " | " << (c.pass ? "pass" : "**fail**") << " | ";
         if (i < dr.other_checks.size()) {
           const MetricCheck& z = dr.other_checks[i];
           os << fixed(z.sasim.mean, dg) << " (" << difference_text(z) << (z.pass ? "" : ", outside") << ")";
@@ -349,15 +377,18 @@ std::string report_markdown(const ValidationReport& r) {
   if (!r.reference.empty()) {
     os << "## 3. The issue's SUMO figures\n\n"
        << "The issue quotes SUMO 1.15 at seed 42 (1 h, 600 m approaches, 13.89 m/s, 90 s cycle). The same figures from "
-          "SUMO on this export of the sibling scenario, seed 42 (information, not a pass criterion; see README.md §3):\n\n"
-       << "| demand | mean travel time issue / here (s) | mean E-W green issue / here (s) | gap-outs / max-outs issue | here |\n"
+          "SUMO on this export of the sibling scenario, seed 42 (information, not a pass criterion; see README.md "
+          "§3):\n\n"
+       << "| demand | mean travel time issue / here (s) | mean E-W green issue / here (s) | gap-outs / max-outs issue "
+          "| here |\n"
        << "|---|---|---|---|---|\n";
     for (const ReferenceRow& row : r.reference) {
       const int max_outs = static_cast<int>(std::lround(row.sumo.max_out_share * row.sumo.greens));
-      os << "| " << row.issue.demand << " | " << fixed(row.issue.mean_travel_time_s, 1) << " / " << fixed(row.sumo.mean_travel_time_s, 1)
-         << " (" << signed_fixed(100.0 * (row.sumo.mean_travel_time_s / row.issue.mean_travel_time_s - 1.0), 1) << " %) | "
-         << fixed(row.issue.mean_green_s, 1) << " / " << fixed(row.sumo.mean_green_s, 1) << " | " << row.issue.gap_outs << " / "
-         << row.issue.max_outs << " | " << row.sumo.greens - max_outs << " / " << max_outs << " |\n";
+      os << "| " << row.issue.demand << " | " << fixed(row.issue.mean_travel_time_s, 1) << " / "
+         << fixed(row.sumo.mean_travel_time_s, 1) << " ("
+         << signed_fixed(100.0 * (row.sumo.mean_travel_time_s / row.issue.mean_travel_time_s - 1.0), 1) << " %) | "
+         << fixed(row.issue.mean_green_s, 1) << " / " << fixed(row.sumo.mean_green_s, 1) << " | " << row.issue.gap_outs
+         << " / " << row.issue.max_outs << " | " << row.sumo.greens - max_outs << " / " << max_outs << " |\n";
     }
     os << '\n';
   }
@@ -365,15 +396,16 @@ std::string report_markdown(const ValidationReport& r) {
   if (r.timing.repeats > 0) {
     const TimingResult& t = r.timing;
     os << "## 4. Wall time\n\n"
-       << t.scenario << ", measured in this run before the other checks (none of them running), median of " << t.repeats << ":\n\n"
+       << t.scenario << ", measured in this run before the other checks (none of them running), median of " << t.repeats
+       << ":\n\n"
        << "| | wall time (s) | ratio SUMO / sasim |\n|---|---|---|\n"
-       << "| sasim (build and run the simulation, " << t.sasim_vehicle_steps << " vehicle-steps) | " << fixed(t.sasim_wall_s, 3)
-       << " | 1 |\n"
-       << "| SUMO, whole `sumo` process (loading, simulation, tripinfo and signal outputs) | " << fixed(t.sumo_wall_s, 3) << " | "
-       << fixed(t.sumo_wall_s / std::max(t.sasim_wall_s, 1e-9), 1) << " |\n";
+       << "| sasim (build and run the simulation, " << t.sasim_vehicle_steps << " vehicle-steps) | "
+       << fixed(t.sasim_wall_s, 3) << " | 1 |\n"
+       << "| SUMO, whole `sumo` process (loading, simulation, tripinfo and signal outputs) | "
+       << fixed(t.sumo_wall_s, 3) << " | " << fixed(t.sumo_wall_s / std::max(t.sasim_wall_s, 1e-9), 1) << " |\n";
     if (t.sumo_loop_s >= 0)
-      os << "| SUMO, its own simulation-loop duration (`--duration-log.statistics`) | " << fixed(t.sumo_loop_s, 3) << " | "
-         << fixed(t.sumo_loop_s / std::max(t.sasim_wall_s, 1e-9), 1) << " |\n";
+      os << "| SUMO, its own simulation-loop duration (`--duration-log.statistics`) | " << fixed(t.sumo_loop_s, 3)
+         << " | " << fixed(t.sumo_loop_s / std::max(t.sasim_wall_s, 1e-9), 1) << " |\n";
     os << '\n';
   }
   return os.str();

@@ -31,8 +31,8 @@ TEST(Distribution, FiveSeedsPerSideAgreeWithSumo) {
     ASSERT_EQ(d.sumo.size(), 5u);
     ASSERT_EQ(d.sasim.size(), 5u);
     for (const MetricCheck& c : d.checks)
-      EXPECT_TRUE(c.pass) << d.demand.name << " " << c.metric << ": sasim " << c.sasim.mean << ", SUMO " << c.sumo.mean << ", difference "
-                          << c.difference << ", tolerance " << c.tolerance;
+      EXPECT_TRUE(c.pass) << d.demand.name << " " << c.metric << ": sasim " << c.sasim.mean << ", SUMO " << c.sumo.mean
+                          << ", difference " << c.difference << ", tolerance " << c.tolerance;
     // The coordinated program holds the 90 s cycle on both sides: 40 greens an hour.
     for (const RunMetrics& m : d.sumo) EXPECT_EQ(m.greens, 40) << d.demand.name;
     for (const RunMetrics& m : d.sasim) EXPECT_EQ(m.greens, 40) << d.demand.name;

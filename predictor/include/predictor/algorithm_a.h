@@ -43,7 +43,7 @@ enum class QueueModel : std::uint8_t {
 };
 
 struct AlgorithmAOptions {
-  SortScope sort_scope = SortScope::phase;                ///< how estimates are grouped into chains
+  SortScope sort_scope = SortScope::phase;                 ///< how estimates are grouped into chains
   OverspeedTravel overspeed = OverspeedTravel::own_speed;  ///< travel time of a vehicle at or above SL
   /// true: every counter event re-labels every stored vehicle (labels follow the chain); false:
   /// a vehicle is labelled once, when it crosses the counter, and keeps that label.
@@ -70,22 +70,22 @@ std::vector<std::string> validate(const ActuatedPhase& spec);
 
 /// A vehicle crossing the counter (what the infrastructure records).
 struct CounterEvent {
-  std::uint64_t vehicle = 0;  ///< vehicle key
-  int approach = 0;           ///< key of the approach whose counter was crossed
-  double time_s = 0;          ///< absolute simulation time of the crossing (fractional)
-  double speed_mps = 0;       ///< speed measured at the counter
+  std::uint64_t vehicle = 0;    ///< vehicle key
+  int approach = 0;             ///< key of the approach whose counter was crossed
+  double time_s = 0;            ///< absolute simulation time of the crossing (fractional)
+  double speed_mps = 0;         ///< speed measured at the counter
   double max_accel_mps2 = 2.5;  ///< a_max assumed for this vehicle (its true value, or 2.75 when unknown)
 };
 
 /// One label as issued, kept so accuracy can be judged after the run.
 struct LabelRecord {
-  std::uint64_t vehicle = 0;      ///< vehicle key
-  int approach = 0;               ///< approach key of the vehicle's counter
-  double issued_at_s = 0;         ///< absolute time of the counter event that caused the record
-  Label label = Label::wait;      ///< the verdict
-  double t_est_s = 0;             ///< estimated actuator time, since green start
-  double green_estimate_s = 0;    ///< T_green estimate when the record was issued
-  std::int64_t cycle = 0;         ///< index of the cycle (green) the label is about
+  std::uint64_t vehicle = 0;    ///< vehicle key
+  int approach = 0;             ///< approach key of the vehicle's counter
+  double issued_at_s = 0;       ///< absolute time of the counter event that caused the record
+  Label label = Label::wait;    ///< the verdict
+  double t_est_s = 0;           ///< estimated actuator time, since green start
+  double green_estimate_s = 0;  ///< T_green estimate when the record was issued
+  std::int64_t cycle = 0;       ///< index of the cycle (green) the label is about
 };
 
 /// Algorithm A for one actuated phase of one signal.
@@ -141,8 +141,8 @@ class AlgorithmA {
     std::uint64_t vehicle = 0;
     int approach = 0;
     double t_est_s = 0;
-    double t_free_s = 0;      ///< the paper's free-flow estimate
-    double counter_s = 0;     ///< counter time since green start (FIFO order)
+    double t_free_s = 0;   ///< the paper's free-flow estimate
+    double counter_s = 0;  ///< counter time since green start (FIFO order)
     double tai_s = 0;
     std::optional<Label> label;
     double green_estimate_s = 0;
@@ -156,7 +156,7 @@ class AlgorithmA {
 
   ActuatedPhase spec_;
   AlgorithmAOptions options_;
-  std::vector<Stored> stored_;  // sorted by (t_est_s, vehicle)
+  std::vector<Stored> stored_;        // sorted by (t_est_s, vehicle)
   std::vector<double> queue_tail_s_;  // per approach (spec order): actuator time of the last queued vehicle
   struct Pending {
     std::uint64_t vehicle;
@@ -164,9 +164,9 @@ class AlgorithmA {
     double counter_time_s;
     double travel_s;  ///< unscaled estimate
   };
-  std::vector<Pending> pending_;                 // counted, not yet at the actuator
-  std::vector<std::vector<double>> ratios_;      // per approach (spec order): recent measured / estimated
-  std::vector<double> scale_;                    // per approach: current median ratio
+  std::vector<Pending> pending_;             // counted, not yet at the actuator
+  std::vector<std::vector<double>> ratios_;  // per approach (spec order): recent measured / estimated
+  std::vector<double> scale_;                // per approach: current median ratio
   std::vector<LabelRecord> history_;
   double green_start_s_ = 0;
   double green_estimate_s_ = 0;

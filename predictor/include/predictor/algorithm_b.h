@@ -43,8 +43,8 @@ class AlgorithmB {
   /// F(x): weight of atoms with (green - minDur) <= excess_s over the total; 0 when empty.
   double cdf(double excess_s) const;
   /// PASS iff at full speed the vehicle reaches the stop line by green_start_s + predict_green_s(eta).
-  Label label(double distance_m, double speed_mps, double speed_limit_mps, double max_accel_mps2,
-              double green_start_s, double now_s, double eta) const;
+  Label label(double distance_m, double speed_mps, double speed_limit_mps, double max_accel_mps2, double green_start_s,
+              double now_s, double eta) const;
   /// Observed greens so far (the prior excluded).
   std::size_t observation_count() const { return observations_; }
   /// Prior weight plus observations.

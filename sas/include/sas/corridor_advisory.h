@@ -40,14 +40,14 @@ struct AdvisoryOptions {
 
 /// One actuated signal served by the layer.
 struct SignalSetup {
-  int actuated_phase = 0;       ///< index of the actuated green in the signal's program
-  predictor::ActuatedPhase phase;   ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
+  int actuated_phase = 0;                     ///< index of the actuated green in the signal's program
+  predictor::ActuatedPhase phase;             ///< approaches keyed 0..n-1, in the order of `counter_to_stopline_m`
   std::vector<double> counter_to_stopline_m;  ///< per approach
   /// Per approach: whether the host reports stop-line crossings (a stop-bar loop), so that the
   /// vehicles standing between counter and stop line can be counted for the queue model.
   std::vector<bool> counts_queue;
-  std::vector<double> prior_green_s;          ///< Algorithm B's prior (past green lengths)
-  std::vector<double> oracle_green_s;         ///< by cycle: the greens of the no-SAS twin (oracle only)
+  std::vector<double> prior_green_s;   ///< Algorithm B's prior (past green lengths)
+  std::vector<double> oracle_green_s;  ///< by cycle: the greens of the no-SAS twin (oracle only)
 };
 
 /// What the host reports about a served signal at the start of each step.
@@ -61,7 +61,7 @@ struct SignalObservation {
 /// An equipped vehicle heading for a served signal, as the host sees it this step.
 struct ApproachingVehicle {
   std::uint64_t key = 0;
-  int handle = 0;  ///< host's handle for the speed command
+  int handle = 0;          ///< host's handle for the speed command
   std::size_t signal = 0;  ///< index into the layer's setups
   double distance_to_stopline_m = 0.0;
   double speed_mps = 0.0;
@@ -90,10 +90,10 @@ struct GreenOutcome {
   std::int64_t cycle = 0;
   double start_s = 0.0;
   double actual_s = 0.0;
-  double algorithm_a_s = 0.0;  ///< Algorithm A's estimate in force when the green ended
+  double algorithm_a_s = 0.0;    ///< Algorithm A's estimate in force when the green ended
   double algorithm_b08_s = 0.0;  ///< Algorithm B (eta 0.8): prediction made at the green's start
   double algorithm_b01_s = 0.0;  ///< Algorithm B (eta 0.1)
-  double oracle_s = 0.0;       ///< the no-SAS twin's green of the same cycle (NaN if unknown)
+  double oracle_s = 0.0;         ///< the no-SAS twin's green of the same cycle (NaN if unknown)
 };
 
 /// When the running green will end, as a SAE J2735 SPaT message states it (absolute times in s).
@@ -127,8 +127,8 @@ class CorridorAdvisory {
   void observe_signal(std::size_t s, const SignalObservation& obs, double now_s);
   /// A vehicle's front reached the counter of approach `approach` of signal `s`. Every vehicle
   /// counts (the infrastructure sees all of them); `max_accel_mps2` is what the predictor assumes.
-  void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps, double max_accel_mps2,
-                  bool equipped);
+  void on_counter(std::size_t s, int approach, std::uint64_t key, double time_s, double speed_mps,
+                  double max_accel_mps2, bool equipped);
   /// A vehicle's front reached the actuator of approach `approach` of signal `s` (every vehicle).
   void on_actuator(std::size_t s, int approach, std::uint64_t key, double time_s);
   /// A vehicle's front reached the stop-bar loop of approach `approach` of signal `s` (every vehicle).
@@ -174,8 +174,8 @@ class CorridorAdvisory {
     double green_start_s = 0.0;
     std::int64_t cycle = -1;
     double cycle_start_s = 0.0;
-    double b_prediction_s = 0.0;  ///< at the chosen eta, for the running green
-    std::vector<int> in_segment;  ///< per approach: vehicles between counter and stop line
+    double b_prediction_s = 0.0;              ///< at the chosen eta, for the running green
+    std::vector<int> in_segment;              ///< per approach: vehicles between counter and stop line
     std::vector<std::int64_t> entered, left;  ///< per approach: counter and stop-line crossings so far
     double b08_s = 0.0, b01_s = 0.0;
   };

@@ -38,7 +38,8 @@ void AdvisoryDriver::observe(double now_s, const std::function<const sim::Signal
       starts[k] = c.cycle_start_s();
     }
     auto& ph = phases_[i];
-    if (ph.empty() || ph.back().second != c.phase() || ph.back().first != c.phase_start_s()) ph.emplace_back(c.phase_start_s(), c.phase());
+    if (ph.empty() || ph.back().second != c.phase() || ph.back().first != c.phase_start_s())
+      ph.emplace_back(c.phase_start_s(), c.phase());
     if (!cfg_.record_spat) continue;
     const std::optional<sas::GreenEndPredictions> p = layer_.green_end(i, now_s);
     std::size_t& open = spat_open_[i];
@@ -103,7 +104,8 @@ void AdvisoryDriver::on_events(std::span<const sim::LoopEvent> events,
                                const std::function<std::optional<CountedVehicle>(std::uint64_t)>& traits) {
   for (const sim::LoopEvent& e : events) {
     if (!e.entered) continue;
-    if (auto b = stop_bar_.find(e.detector); b != stop_bar_.end()) layer_.on_stop_line(b->second.first, b->second.second);
+    if (auto b = stop_bar_.find(e.detector); b != stop_bar_.end())
+      layer_.on_stop_line(b->second.first, b->second.second);
     if (auto a = actuator_.find(e.detector); a != actuator_.end())
       layer_.on_actuator(a->second.first, a->second.second, e.vehicle, e.time_s);
   }

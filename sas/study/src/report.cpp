@@ -31,7 +31,8 @@ std::string pct(double share) { return fixed(100.0 * share, 0) + " %"; }
 
 /// Aggregates of one (cell, signal) over replications.
 struct Agg {
-  MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01, mae_oracle, pog, pog_off, tt_e, tt_o;
+  MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01,
+      mae_oracle, pog, pog_off, tt_e, tt_o;
   MeanCi pog_proj, pog_proj_off;
   MeanCi full_cycles, full_cycles_off;  ///< cycles per replication with every arrival on green
   /// Fuel savings [group: 0 advised, 1 ordinary][segment][rule] (signal-independent).
@@ -88,7 +89,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
     for (double x : s.pog) p += x;
     for (double x : s.pog_off) po += x;
     pg.push_back(s.pog.empty() ? std::numeric_limits<double>::quiet_NaN() : p / static_cast<double>(s.pog.size()));
-    pgo.push_back(s.pog_off.empty() ? std::numeric_limits<double>::quiet_NaN() : po / static_cast<double>(s.pog_off.size()));
+    pgo.push_back(s.pog_off.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                    : po / static_cast<double>(s.pog_off.size()));
     auto full = [](const std::vector<double>& v) {
       return static_cast<double>(std::count_if(v.begin(), v.end(), [](double x) { return x >= 100.0 - 1e-9; }));
     };
@@ -141,11 +143,15 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   a.pog_proj_off = mean_ci(ppo);
   for (std::size_t grp = 0; grp < 2; ++grp)
     for (std::size_t sg = 0; sg < 3; ++sg)
-      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) a.fuel_seg[grp][sg][rule] = mean_ci(seg[grp][sg][rule]);
+      for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule)
+        a.fuel_seg[grp][sg][rule] = mean_ci(seg[grp][sg][rule]);
   for (std::size_t p = 0; p < 2; ++p)
     for (std::size_t b = 0; b < 8; ++b)
-      a.spat_mae[p][b] = a.spat_n[p][b] ? spat_sum[p][b] / static_cast<double>(a.spat_n[p][b]) : std::numeric_limits<double>::quiet_NaN();
-  auto share = [](std::int64_t k, std::int64_t total) { return total ? static_cast<double>(k) / static_cast<double>(total) : 0.0; };
+      a.spat_mae[p][b] = a.spat_n[p][b] ? spat_sum[p][b] / static_cast<double>(a.spat_n[p][b])
+                                        : std::numeric_limits<double>::quiet_NaN();
+  auto share = [](std::int64_t k, std::int64_t total) {
+    return total ? static_cast<double>(k) / static_cast<double>(total) : 0.0;
+  };
   a.omit = share(omit, n);
   a.gap = share(gap, n);
   a.max = share(mx, n);
@@ -162,7 +168,9 @@ std::string ci(const MeanCi& m, int digits) {
   return fixed(m.mean, digits) + " ± " + fixed(m.half_width, digits);
 }
 
-double demand_of(const StudyResult& r, const Cell& c) { return r.spec.demand_per_s.empty() ? -1.0 : r.spec.demand_per_s[c.demand]; }
+double demand_of(const StudyResult& r, const Cell& c) {
+  return r.spec.demand_per_s.empty() ? -1.0 : r.spec.demand_per_s[c.demand];
+}
 
 /// The first columns of a table row about a cell: demand, SAS share, acceleration, predictor.
 std::string cell_row_start(const StudyResult& r, const Cell& cell) {
@@ -178,11 +186,15 @@ int match(const std::vector<double>& v, double x) {
 }
 
 void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
-  os << "cell,demand_per_s,penetration,acceleration,predictor,signal,replications,equipped_crossing_mean,equipped_crossing_ci,"
+  os << "cell,demand_per_s,penetration,acceleration,predictor,signal,replications,equipped_crossing_mean,equipped_"
+        "crossing_ci,"
         "mismatches_mean,mismatches_ci,false_pass_mean,false_pass_ci,accuracy_pct_mean,accuracy_pct_ci,"
-        "fuel_saving_equipped_pct_mean,fuel_saving_equipped_pct_ci,fuel_saving_ordinary_pct_mean,fuel_saving_ordinary_pct_ci,"
-        "mae_a_s_mean,mae_a_s_ci,mae_b08_s_mean,mae_b08_s_ci,mae_b01_s_mean,mae_b01_s_ci,mae_oracle_s_mean,mae_oracle_s_ci,"
-        "omit_share_pct,gap_out_share_pct,max_out_share_pct,omit_share_off_pct,gap_out_share_off_pct,max_out_share_off_pct,"
+        "fuel_saving_equipped_pct_mean,fuel_saving_equipped_pct_ci,fuel_saving_ordinary_pct_mean,fuel_saving_ordinary_"
+        "pct_ci,"
+        "mae_a_s_mean,mae_a_s_ci,mae_b08_s_mean,mae_b08_s_ci,mae_b01_s_mean,mae_b01_s_ci,mae_oracle_s_mean,mae_oracle_"
+        "s_ci,"
+        "omit_share_pct,gap_out_share_pct,max_out_share_pct,omit_share_off_pct,gap_out_share_off_pct,max_out_share_off_"
+        "pct,"
         "pog_pct_mean,pog_pct_ci,pog_off_pct_mean,pog_off_pct_ci,mean_green_s,mean_green_off_s,"
         "travel_time_change_equipped_s_mean,travel_time_change_ordinary_s_mean,mismatch_accuracy_pct_mean,"
         "mismatch_accuracy_pct_ci,fuel_saving_advised_pct_mean,fuel_saving_advised_pct_ci,"
@@ -195,11 +207,12 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
         os << ',' << n << "_mean," << n << "_ci";
       }
   for (const char* p : {"a", "b"})
-    for (std::size_t b = 0; b < 8; ++b)
-    {
+    for (std::size_t b = 0; b < 8; ++b) {
       os << ",likely_mae_" << p << "_s_to_end_" << fixed(kSpatBin_s * static_cast<double>(b), 0) << '_';
-      if (b < 7) os << fixed(kSpatBin_s * static_cast<double>(b + 1), 0);
-      else os << "up";
+      if (b < 7)
+        os << fixed(kSpatBin_s * static_cast<double>(b + 1), 0);
+      else
+        os << "up";
     }
   os << '\n';
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
@@ -208,14 +221,15 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
       const Agg& a = aggs[c][s];
       auto mc = [&](const MeanCi& m, int d) { return num(m.mean, d) + "," + num(m.half_width, d); };
       os << c << ',' << num(demand_of(r, cell), 6) << ',' << num(r.spec.penetration[cell.penetration], 2) << ','
-         << to_string(r.spec.acceleration[cell.accel]) << ',' << r.spec.predictor_names[cell.predictor] << ',' << r.signals[s]
-         << ',' << r.spec.replications << ',' << mc(a.equipped, 2) << ',' << mc(a.mismatches, 2) << ',' << mc(a.false_pass, 2)
-         << ',' << mc(a.accuracy, 2) << ',' << mc(a.fuel_e, 2) << ',' << mc(a.fuel_o, 2) << ',' << mc(a.mae_a, 3) << ','
-         << mc(a.mae_b08, 3) << ',' << mc(a.mae_b01, 3) << ',' << mc(a.mae_oracle, 3) << ',' << num(100 * a.omit, 2) << ','
-         << num(100 * a.gap, 2) << ',' << num(100 * a.max, 2) << ',' << num(100 * a.omit_off, 2) << ',' << num(100 * a.gap_off, 2)
-         << ',' << num(100 * a.max_off, 2) << ',' << mc(a.pog, 2) << ',' << mc(a.pog_off, 2) << ',' << num(a.green, 3) << ','
-         << num(a.green_off, 3) << ',' << num(a.tt_e.mean, 2) << ',' << num(a.tt_o.mean, 2) << ',' << mc(a.mm_accuracy, 3) << ','
-         << mc(a.fuel_adv, 2) << ',' << mc(a.pog_proj, 2) << ',' << mc(a.pog_proj_off, 2);
+         << to_string(r.spec.acceleration[cell.accel]) << ',' << r.spec.predictor_names[cell.predictor] << ','
+         << r.signals[s] << ',' << r.spec.replications << ',' << mc(a.equipped, 2) << ',' << mc(a.mismatches, 2) << ','
+         << mc(a.false_pass, 2) << ',' << mc(a.accuracy, 2) << ',' << mc(a.fuel_e, 2) << ',' << mc(a.fuel_o, 2) << ','
+         << mc(a.mae_a, 3) << ',' << mc(a.mae_b08, 3) << ',' << mc(a.mae_b01, 3) << ',' << mc(a.mae_oracle, 3) << ','
+         << num(100 * a.omit, 2) << ',' << num(100 * a.gap, 2) << ',' << num(100 * a.max, 2) << ','
+         << num(100 * a.omit_off, 2) << ',' << num(100 * a.gap_off, 2) << ',' << num(100 * a.max_off, 2) << ','
+         << mc(a.pog, 2) << ',' << mc(a.pog_off, 2) << ',' << num(a.green, 3) << ',' << num(a.green_off, 3) << ','
+         << num(a.tt_e.mean, 2) << ',' << num(a.tt_o.mean, 2) << ',' << mc(a.mm_accuracy, 3) << ',' << mc(a.fuel_adv, 2)
+         << ',' << mc(a.pog_proj, 2) << ',' << mc(a.pog_proj_off, 2);
       for (std::size_t grp = 0; grp < 2; ++grp)
         for (std::size_t sg = 0; sg < 3; ++sg)
           for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) os << ',' << mc(a.fuel_seg[grp][sg][rule], 2);
@@ -227,19 +241,21 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
 }
 
 void write_replications(std::ostream& os, const StudyResult& r) {
-  os << "cell,replication,signal,equipped_crossing,mismatches,earlier,labelled,correct,false_pass,false_wait,accuracy_pct,"
+  os << "cell,replication,signal,equipped_crossing,mismatches,earlier,labelled,correct,false_pass,false_wait,accuracy_"
+        "pct,"
         "equipped_trips,ordinary_trips,fuel_equipped_sas_g,fuel_equipped_off_g,fuel_ordinary_sas_g,fuel_ordinary_off_g,"
         "greens,omit,gap_out,max_out,greens_off,omit_off,gap_out_off,max_out_off,replans\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c)
     for (std::size_t k = 0; k < r.measures[c].size(); ++k) {
       const TwinMeasures& m = r.measures[c][k];
       for (const SignalMeasures& s : m.signals)
-        os << c << ',' << k << ',' << s.signal << ',' << s.equipped_crossing << ',' << s.mismatches << ',' << s.earlier << ','
-           << s.labelled << ',' << s.correct << ',' << s.false_pass << ',' << s.false_wait << ',' << num(100 * s.accuracy, 3)
-           << ',' << m.equipped << ',' << m.ordinary << ',' << num(m.fuel_equipped_sas_g, 3) << ','
-           << num(m.fuel_equipped_off_g, 3) << ',' << num(m.fuel_ordinary_sas_g, 3) << ',' << num(m.fuel_ordinary_off_g, 3) << ','
-           << s.greens << ',' << s.omit << ',' << s.gap_out << ',' << s.max_out << ',' << s.greens_off << ',' << s.omit_off << ','
-           << s.gap_out_off << ',' << s.max_out_off << ',' << m.replans << '\n';
+        os << c << ',' << k << ',' << s.signal << ',' << s.equipped_crossing << ',' << s.mismatches << ',' << s.earlier
+           << ',' << s.labelled << ',' << s.correct << ',' << s.false_pass << ',' << s.false_wait << ','
+           << num(100 * s.accuracy, 3) << ',' << m.equipped << ',' << m.ordinary << ',' << num(m.fuel_equipped_sas_g, 3)
+           << ',' << num(m.fuel_equipped_off_g, 3) << ',' << num(m.fuel_ordinary_sas_g, 3) << ','
+           << num(m.fuel_ordinary_off_g, 3) << ',' << s.greens << ',' << s.omit << ',' << s.gap_out << ',' << s.max_out
+           << ',' << s.greens_off << ',' << s.omit_off << ',' << s.gap_out_off << ',' << s.max_out_off << ','
+           << m.replans << '\n';
     }
 }
 
@@ -249,8 +265,9 @@ void write_green_errors(std::ostream& os, const StudyResult& r) {
     for (std::size_t k = 0; k < r.measures[c].size(); ++k)
       for (const SignalMeasures& s : r.measures[c][k].signals)
         for (std::size_t g = 0; g < s.err_a_s.size(); ++g)
-          os << c << ',' << k << ',' << s.signal << ',' << g << ',' << num(s.err_a_s[g], 3) << ',' << num(s.err_b08_s[g], 3)
-             << ',' << num(s.err_b01_s[g], 3) << ',' << (g < s.err_oracle_s.size() ? num(s.err_oracle_s[g], 3) : "nan") << '\n';
+          os << c << ',' << k << ',' << s.signal << ',' << g << ',' << num(s.err_a_s[g], 3) << ','
+             << num(s.err_b08_s[g], 3) << ',' << num(s.err_b01_s[g], 3) << ','
+             << (g < s.err_oracle_s.size() ? num(s.err_oracle_s[g], 3) : "nan") << '\n';
 }
 
 void write_pog(std::ostream& os, const StudyResult& r) {
@@ -258,7 +275,8 @@ void write_pog(std::ostream& os, const StudyResult& r) {
   for (std::size_t c = 0; c < r.cells.size(); ++c)
     for (std::size_t k = 0; k < r.measures[c].size(); ++k)
       for (const SignalMeasures& s : r.measures[c][k].signals) {
-        for (std::size_t g = 0; g < s.pog.size(); ++g) os << c << ',' << k << ',' << s.signal << ",sas," << g << ',' << num(s.pog[g], 2) << '\n';
+        for (std::size_t g = 0; g < s.pog.size(); ++g)
+          os << c << ',' << k << ',' << s.signal << ",sas," << g << ',' << num(s.pog[g], 2) << '\n';
         for (std::size_t g = 0; g < s.pog_off.size(); ++g)
           os << c << ',' << k << ',' << s.signal << ",off," << g << ',' << num(s.pog_off[g], 2) << '\n';
       }
@@ -267,7 +285,8 @@ void write_pog(std::ostream& os, const StudyResult& r) {
 /// Purdue Coordination Diagram of the detail replication: arrivals, and per cycle the bands.
 void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& r) {
   arrivals << "cell,replication,signal,twin,cycle_start_s,arrival_in_cycle_s,on_green\n";
-  cycles << "cell,replication,signal,twin,cycle_start_s,green_start_in_cycle_s,green_end_in_cycle_s,yellow_end_in_cycle_s\n";
+  cycles << "cell,replication,signal,twin,cycle_start_s,green_start_in_cycle_s,green_end_in_cycle_s,yellow_end_in_"
+            "cycle_s\n";
   const std::size_t k = r.spec.detail_replication;
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     if (k >= r.measures[c].size()) continue;
@@ -275,8 +294,8 @@ void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& 
       for (std::size_t twin = 0; twin < 2; ++twin) {
         const char* name = twin == 0 ? "sas" : "off";
         for (const auto& a : s.pcd_arrivals[twin])
-          arrivals << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(a[0], 1) << ',' << num(a[1], 2) << ','
-                   << (a[2] > 0 ? 1 : 0) << '\n';
+          arrivals << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(a[0], 1) << ',' << num(a[1], 2)
+                   << ',' << (a[2] > 0 ? 1 : 0) << '\n';
         for (const auto& y : s.pcd_cycles[twin])
           cycles << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(y[0], 1) << ',' << num(y[1], 1) << ','
                  << num(y[2], 1) << ',' << num(y[3], 1) << '\n';
@@ -285,16 +304,16 @@ void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& 
 }
 
 void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
-  os << "{\n  \"study\": \"" << r.spec.name << "\",\n  \"network\": \"" << r.network.name << "\",\n  \"replications\": "
-     << r.spec.replications << ",\n  \"seed\": " << r.spec.seed << ",\n  \"signals\": [";
+  os << "{\n  \"study\": \"" << r.spec.name << "\",\n  \"network\": \"" << r.network.name
+     << "\",\n  \"replications\": " << r.spec.replications << ",\n  \"seed\": " << r.spec.seed << ",\n  \"signals\": [";
   for (std::size_t s = 0; s < r.signals.size(); ++s) os << (s ? ", " : "") << '"' << r.signals[s] << '"';
   os << "],\n  \"cells\": [";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     os << (c ? "," : "") << "\n    {\"cell\": " << c << ", \"demand_per_s\": " << num(demand_of(r, cell), 6)
        << ", \"penetration\": " << num(r.spec.penetration[cell.penetration], 2) << ", \"acceleration\": \""
-       << to_string(r.spec.acceleration[cell.accel]) << "\", \"predictor\": \"" << r.spec.predictor_names[cell.predictor]
-       << "\", \"signals\": [";
+       << to_string(r.spec.acceleration[cell.accel]) << "\", \"predictor\": \""
+       << r.spec.predictor_names[cell.predictor] << "\", \"signals\": [";
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
       const Agg& a = aggs[c][s];
       auto j = [](const MeanCi& m, int d) {
@@ -304,12 +323,13 @@ void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std
       os << (s ? ", " : "") << "{\"signal\": \"" << r.signals[s] << "\", \"equipped_crossing\": " << j(a.equipped, 2)
          << ", \"mismatches\": " << j(a.mismatches, 2) << ", \"false_pass\": " << j(a.false_pass, 2)
          << ", \"accuracy_pct\": " << j(a.accuracy, 2) << ", \"mismatch_accuracy_pct\": " << j(a.mm_accuracy, 3)
-         << ", \"fuel_saving_advised_pct\": " << j(a.fuel_adv, 2) << ", \"fuel_saving_equipped_pct\": " << j(a.fuel_e, 2)
-         << ", \"fuel_saving_ordinary_pct\": " << j(a.fuel_o, 2) << ", \"green_mae_s\": {\"A\": " << j(a.mae_a, 3)
-         << ", \"B0.8\": " << j(a.mae_b08, 3) << ", \"B0.1\": " << j(a.mae_b01, 3) << ", \"oracle\": " << j(a.mae_oracle, 3)
-         << "}, \"termination_pct\": {\"omit\": " << fixed(100 * a.omit, 2) << ", \"gap_out\": " << fixed(100 * a.gap, 2)
-         << ", \"max_out\": " << fixed(100 * a.max, 2) << "}, \"pog_pct\": " << j(a.pog, 2) << ", \"pog_off_pct\": " << j(a.pog_off, 2)
-         << "}";
+         << ", \"fuel_saving_advised_pct\": " << j(a.fuel_adv, 2)
+         << ", \"fuel_saving_equipped_pct\": " << j(a.fuel_e, 2) << ", \"fuel_saving_ordinary_pct\": " << j(a.fuel_o, 2)
+         << ", \"green_mae_s\": {\"A\": " << j(a.mae_a, 3) << ", \"B0.8\": " << j(a.mae_b08, 3)
+         << ", \"B0.1\": " << j(a.mae_b01, 3) << ", \"oracle\": " << j(a.mae_oracle, 3)
+         << "}, \"termination_pct\": {\"omit\": " << fixed(100 * a.omit, 2)
+         << ", \"gap_out\": " << fixed(100 * a.gap, 2) << ", \"max_out\": " << fixed(100 * a.max, 2)
+         << "}, \"pog_pct\": " << j(a.pog, 2) << ", \"pog_off_pct\": " << j(a.pog_off, 2) << "}";
     }
     os << "]}";
   }
@@ -335,8 +355,8 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
   auto pen_index = [&](double p) -> int { return match(sp.penetration, p); };
   auto cell_of = [&](int pen, int acc, int pred) -> int {
     for (std::size_t c = 0; c < r.cells.size(); ++c)
-      if (r.cells[c].demand == 0 && static_cast<int>(r.cells[c].penetration) == pen && static_cast<int>(r.cells[c].accel) == acc &&
-          static_cast<int>(r.cells[c].predictor) == pred)
+      if (r.cells[c].demand == 0 && static_cast<int>(r.cells[c].penetration) == pen &&
+          static_cast<int>(r.cells[c].accel) == acc && static_cast<int>(r.cells[c].predictor) == pred)
         return static_cast<int>(c);
     return -1;
   };
@@ -352,18 +372,25 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
   };
   std::vector<Row> rows;
   for (std::size_t k = 0; k < pr.intersections.size(); ++k)
-    rows.push_back({std::to_string(k + 1), k < pr.demand_level.size() ? pr.demand_level[k] : "", static_cast<int>(k), served_index(pr.intersections[k])});
+    rows.push_back({std::to_string(k + 1), k < pr.demand_level.size() ? pr.demand_level[k] : "", static_cast<int>(k),
+                    served_index(pr.intersections[k])});
   for (std::size_t s = 0; s < r.signals.size(); ++s)
     if (std::find(pr.intersections.begin(), pr.intersections.end(), r.signals[s]) == pr.intersections.end())
       rows.push_back({"–", "", -1, static_cast<int>(s)});
-  auto name = [&](const Row& row) { return row.signal >= 0 ? "`" + r.signals[static_cast<std::size_t>(row.signal)] + "`" : std::string("(not served)"); };
+  auto name = [&](const Row& row) {
+    return row.signal >= 0 ? "`" + r.signals[static_cast<std::size_t>(row.signal)] + "`" : std::string("(not served)");
+  };
   const int a_pred = predictor("A");
 
-  os << "## Per intersection (paper Table III layout)\n\nIntersections in the paper's numbering; *level* is the paper's row "
-        "colour (free, moderate, congested traffic). PASS accuracy with Algorithm A advising: *ours* is the paper's measure, "
-        "1 − mismatches / equipped crossings, mean ± 95 % CI over replications; *labels* the strict per-label accuracy.\n\n"
+  os << "## Per intersection (paper Table III layout)\n\nIntersections in the paper's numbering; *level* is the "
+        "paper's row "
+        "colour (free, moderate, congested traffic). PASS accuracy with Algorithm A advising: *ours* is the paper's "
+        "measure, "
+        "1 − mismatches / equipped crossings, mean ± 95 % CI over replications; *labels* the strict per-label "
+        "accuracy.\n\n"
         "| # | signal | level | acceleration |";
-  for (double p : pr.table3_penetration) os << " paper " << pct(p) << " | ours " << pct(p) << " | labels " << pct(p) << " |";
+  for (double p : pr.table3_penetration)
+    os << " paper " << pct(p) << " | ours " << pct(p) << " | labels " << pct(p) << " |";
   os << "\n|---|---|---|---|";
   for (std::size_t i = 0; i < pr.table3_penetration.size(); ++i) os << "---|---|---|";
   os << "\n";
@@ -373,11 +400,13 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
     for (std::size_t ai = 0; ai < pr.table3_acceleration.size(); ++ai) {
       const int acc = accel_index(pr.table3_acceleration[ai]);
       if (acc < 0) continue;
-      os << "| " << row.label << " | " << name(row) << " | " << (row.level.empty() ? "–" : row.level) << " | " << to_string(pr.table3_acceleration[ai]) << " |";
+      os << "| " << row.label << " | " << name(row) << " | " << (row.level.empty() ? "–" : row.level) << " | "
+         << to_string(pr.table3_acceleration[ai]) << " |";
       for (std::size_t pi = 0; pi < pr.table3_penetration.size(); ++pi) {
         const int c = cell_of(pen_index(pr.table3_penetration[pi]), acc, a_pred);
         const bool have_paper = row.paper >= 0 && static_cast<std::size_t>(row.paper) < pr.table3_pct.size();
-        const double paper = have_paper ? pr.table3_pct[static_cast<std::size_t>(row.paper)][ai][pi] : std::numeric_limits<double>::quiet_NaN();
+        const double paper = have_paper ? pr.table3_pct[static_cast<std::size_t>(row.paper)][ai][pi]
+                                        : std::numeric_limits<double>::quiet_NaN();
         os << ' ' << (have_paper ? fixed(paper, 1) : std::string("–")) << " |";
         if (c < 0 || row.signal < 0) {
           os << " – | – |";
@@ -400,18 +429,25 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
     for (double x : v) t += x;
     return v.empty() ? std::numeric_limits<double>::quiet_NaN() : t / static_cast<double>(v.size());
   };
-  auto worst = [](const std::vector<double>& v) { return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end()); };
-  os << "\nOver the paper's nine intersections and the cells above: ours worst " << num(worst(ours_all), 1) << " %, mean "
-     << num(mean(ours_all), 1) << " %; the paper worst " << num(worst(paper_all), 1) << " %, mean " << num(mean(paper_all), 1) << " %.";
+  auto worst = [](const std::vector<double>& v) {
+    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end());
+  };
+  os << "\nOver the paper's nine intersections and the cells above: ours worst " << num(worst(ours_all), 1)
+     << " %, mean " << num(mean(ours_all), 1) << " %; the paper worst " << num(worst(paper_all), 1) << " %, mean "
+     << num(mean(paper_all), 1) << " %.";
   for (const char* level : {"low", "medium", "high"})
     if (ours_level.count(level))
-      os << " " << level << " demand: ours " << num(mean(ours_level[level]), 1) << " %, paper " << num(mean(paper_level[level]), 1) << " %.";
+      os << " " << level << " demand: ours " << num(mean(ours_level[level]), 1) << " %, paper "
+         << num(mean(paper_level[level]), 1) << " %.";
   os << "\n\n";
 
   // Green-length errors: MAE per acceleration scenario at the highest penetration, and histograms.
   const int top = static_cast<int>(sp.penetration.size()) - 1;
-  os << "### Green-length error, Algorithm A against Algorithm B\n\nMean absolute error (s) of the predicted phase-0 green, "
-        "predicted minus actual, SAS " << pct(sp.penetration[static_cast<std::size_t>(top)]) << " with Algorithm A advising (B's "
+  os << "### Green-length error, Algorithm A against Algorithm B\n\nMean absolute error (s) of the predicted phase-0 "
+        "green, "
+        "predicted minus actual, SAS "
+     << pct(sp.penetration[static_cast<std::size_t>(top)])
+     << " with Algorithm A advising (B's "
         "predictions are made alongside in the same runs).\n\n| # | signal |";
   for (const AccelScenario a : sp.acceleration) os << " A " << to_string(a) << " | B η=0.8 | B η=0.1 |";
   os << "\n|---|---|";
@@ -432,7 +468,8 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
     os << "\n";
   }
   const std::vector<double> edges{-10, -6, -3, 3, 6, 10};
-  os << "\nError histograms (share of greens, %, all acceleration scenarios pooled, same cells): bins of predicted minus "
+  os << "\nError histograms (share of greens, %, all acceleration scenarios pooled, same cells): bins of predicted "
+        "minus "
         "actual in s.\n\n| # | method | ≤ −10 | (−10, −6] | (−6, −3] | (−3, 3) | [3, 6) | [6, 10) | ≥ 10 | greens |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& row : rows) {
@@ -463,8 +500,10 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
 
   // Fuel by demand level.
   os << "\n### Fuel savings by demand level, Algorithm A against Algorithm B\n\nEquipped vehicles that crossed the "
-        "intersection and finished in both twins, whole-trip HBEFA3 fuel, saving 100 (1 − SAS twin / no-SAS twin) %, mean ± "
-        "95 % CI over replications and acceleration scenarios. Trips cross several intersections, so the columns of one "
+        "intersection and finished in both twins, whole-trip HBEFA3 fuel, saving 100 (1 − SAS twin / no-SAS twin) %, "
+        "mean ± "
+        "95 % CI over replications and acceleration scenarios. Trips cross several intersections, so the columns of "
+        "one "
         "row share vehicles.\n\n| level | # | signal |";
   std::vector<int> preds;
   for (const char* n : {"A", "B0.8", "B0.1", "oracle"})
@@ -473,7 +512,9 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
   for (std::size_t p = 0; p < sp.penetration.size(); ++p)
     if (sp.penetration[p] > 0) pens.push_back(static_cast<int>(p));
   for (int p : pens)
-    for (int k : preds) os << ' ' << sp.predictor_names[static_cast<std::size_t>(k)] << ' ' << pct(sp.penetration[static_cast<std::size_t>(p)]) << " |";
+    for (int k : preds)
+      os << ' ' << sp.predictor_names[static_cast<std::size_t>(k)] << ' '
+         << pct(sp.penetration[static_cast<std::size_t>(p)]) << " |";
   os << "\n|---|---|---|";
   for (std::size_t i = 0; i < pens.size() * preds.size(); ++i) os << "---|";
   os << "\n";
@@ -504,8 +545,10 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
 
   // Termination and POG.
   const int fixed_acc = accel_index(AccelScenario::fixed) >= 0 ? accel_index(AccelScenario::fixed) : 0;
-  os << "\n### Phase termination and percent on green\n\nPhase 0 (the predicted green) of each intersection, acceleration `"
-     << to_string(sp.acceleration[static_cast<std::size_t>(fixed_acc)]) << "`, Algorithm A: termination shares and mean green "
+  os << "\n### Phase termination and percent on green\n\nPhase 0 (the predicted green) of each intersection, "
+        "acceleration `"
+     << to_string(sp.acceleration[static_cast<std::size_t>(fixed_acc)])
+     << "`, Algorithm A: termination shares and mean green "
         "without SAS; POG (ATSPM arrival on green: share of counted vehicles whose first stop on the approach, or else "
         "stop-line crossing, falls in the green; mean over cycles) by SAS penetration.\n\n"
         "| # | signal | omit % | gap-out % | max-out % | mean green s |";
@@ -518,11 +561,14 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
     const int c0 = cell_of(0, fixed_acc, a_pred);
     if (c0 < 0) continue;
     const Agg& a = aggs[static_cast<std::size_t>(c0)][static_cast<std::size_t>(row.signal)];
-    os << "| " << row.label << " | " << name(row) << " | " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap_off, 1) << " | "
-       << fixed(100 * a.max_off, 1) << " | " << fixed(a.green_off, 1) << " |";
+    os << "| " << row.label << " | " << name(row) << " | " << fixed(100 * a.omit_off, 1) << " | "
+       << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max_off, 1) << " | " << fixed(a.green_off, 1) << " |";
     for (std::size_t p = 0; p < sp.penetration.size(); ++p) {
       const int c = cell_of(static_cast<int>(p), fixed_acc, a_pred);
-      os << ' ' << (c < 0 ? std::string("–") : ci(aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)].pog, 1)) << " |";
+      os << ' '
+         << (c < 0 ? std::string("–")
+                   : ci(aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)].pog, 1))
+         << " |";
     }
     os << "\n";
   }
@@ -534,13 +580,20 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
 /// the accounting that comes closest to it.
 void write_fuel_accountings(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
   const StudySpec& sp = r.spec;
-  os << "\n## Fuel by accounting\n\nThe same twins counted six ways: fuel under SUMO 1.15's rule (*coasting*: zero only when "
-        "decelerating harder than a coasting car) and under the rule of SUMO 1.13 and earlier (*any decel.*: zero for any "
-        "negative acceleration; changed in SUMO 1.14.0), each over the whole trip, over the approach (counter to stop line) "
-        "and over the approach and the exit link (counter to the end of the link after the stop line). Advised vehicles "
-        "and, in mixed traffic, ordinary ones counted on a served approach; saving 100 (1 − SAS twin / no-SAS twin) %, mean ± "
-        "95 % CI over replications.\n\n| demand | SAS % | acceleration | predictor | group | trip, coasting | trip, any decel. "
-        "| approach, coasting | approach, any decel. | approach + exit, coasting | approach + exit, any decel. | paper |\n"
+  os << "\n## Fuel by accounting\n\nThe same twins counted six ways: fuel under SUMO 1.15's rule (*coasting*: zero "
+        "only when "
+        "decelerating harder than a coasting car) and under the rule of SUMO 1.13 and earlier (*any decel.*: zero for "
+        "any "
+        "negative acceleration; changed in SUMO 1.14.0), each over the whole trip, over the approach (counter to stop "
+        "line) "
+        "and over the approach and the exit link (counter to the end of the link after the stop line). Advised "
+        "vehicles "
+        "and, in mixed traffic, ordinary ones counted on a served approach; saving 100 (1 − SAS twin / no-SAS twin) %, "
+        "mean ± "
+        "95 % CI over replications.\n\n| demand | SAS % | acceleration | predictor | group | trip, coasting | trip, "
+        "any decel. "
+        "| approach, coasting | approach, any decel. | approach + exit, coasting | approach + exit, any decel. | paper "
+        "|\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto paper_for = [](int grp, double d) -> std::string {
     const bool low = std::abs(d - 0.025) < 1e-6, medium = std::abs(d - 0.1) < 1e-6, high = std::abs(d - 1.0 / 3) < 1e-4;
@@ -563,7 +616,8 @@ void write_fuel_accountings(std::ostream& os, const StudyResult& r, const std::v
           const MeanCi& m = a.fuel_seg[static_cast<std::size_t>(grp)][sg][rule];
           os << ' ' << ci(m, 1) << " |";
           const std::string paper = paper_for(grp, d);
-          if (paper != "–" && paper != "little" && std::isfinite(m.mean)) pooled[static_cast<std::size_t>(grp)][sg][rule].push_back(m.mean);
+          if (paper != "–" && paper != "little" && std::isfinite(m.mean))
+            pooled[static_cast<std::size_t>(grp)][sg][rule].push_back(m.mean);
         }
       os << ' ' << paper_for(grp, d) << " |\n";
     }
@@ -582,23 +636,28 @@ void write_fuel_accountings(std::ostream& os, const StudyResult& r, const std::v
         if (dist < best) best = dist, best_value = m, bs = sg, br = rule;
       }
     if (!std::isfinite(best)) continue;
-    os << "\n" << (grp == 0 ? "Advised vehicles at low and medium demand" : "Ordinary vehicles at medium and high demand")
-       << " (mean over those cells): the accounting closest to the paper's " << (grp == 0 ? "35–40 %" : "8–13.2 %") << " is fuel over "
-       << seg_name[bs] << " under " << rule_name[br] << ", " << fixed(best_value, 1) << " %"
-       << (best == 0 ? ", inside the paper's range." : ", " + fixed(best, 1) + " points outside the paper's range.") << "\n";
+    os << "\n"
+       << (grp == 0 ? "Advised vehicles at low and medium demand" : "Ordinary vehicles at medium and high demand")
+       << " (mean over those cells): the accounting closest to the paper's " << (grp == 0 ? "35–40 %" : "8–13.2 %")
+       << " is fuel over " << seg_name[bs] << " under " << rule_name[br] << ", " << fixed(best_value, 1) << " %"
+       << (best == 0 ? ", inside the paper's range." : ", " + fixed(best, 1) + " points outside the paper's range.")
+       << "\n";
   }
 }
 
 /// Error of the broadcast likelyTime against the actual green end, by time to that end.
 void write_spat_errors(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {
-  os << "\n## SPaT predictions: likelyTime error\n\nEvery step of every actuated green of the SAS twin, the predicted end "
+  os << "\n## SPaT predictions: likelyTime error\n\nEvery step of every actuated green of the SAS twin, the predicted "
+        "end "
         "as SAE J2735 SPaT broadcasts it (`predictions.csv` lists replication "
-     << r.spec.detail_replication << "); here the mean absolute error of likelyTime against the green's actual end, in s, "
+     << r.spec.detail_replication
+     << "); here the mean absolute error of likelyTime against the green's actual end, in s, "
         "pooled over replications and served signals, by the time then left to the green's end. Field studies of SPaT "
         "from actuated signals report an MAE of 1.1–1.5 s over a 20–30 s horizon.\n\n| demand | SAS % | acceleration | "
         "predictor | method |";
   for (std::size_t b = 0; b < 8; ++b)
-    os << ' ' << fixed(kSpatBin_s * static_cast<double>(b), 0) << (b < 7 ? "–" + fixed(kSpatBin_s * static_cast<double>(b + 1), 0) : std::string("+")) << " s |";
+    os << ' ' << fixed(kSpatBin_s * static_cast<double>(b), 0)
+       << (b < 7 ? "–" + fixed(kSpatBin_s * static_cast<double>(b + 1), 0) : std::string("+")) << " s |";
   os << " ≤ 30 s | 20–30 s (field: 1.1–1.5) |\n|---|---|---|---|---|";
   for (std::size_t b = 0; b < 10; ++b) os << "---|";
   os << "\n";
@@ -631,45 +690,51 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
      << "Network `" << r.network.name << "` (" << sp.network.filename().string() << "), " << sp.replications
      << " replications per cell (seed " << sp.seed << "), twin runs on common random numbers; served signals: ";
   for (std::size_t s = 0; s < r.signals.size(); ++s) os << (s ? ", " : "") << '`' << r.signals[s] << '`';
-  os << ".\n\nEvery figure is the mean over replications with the half-width of its 95 % confidence interval (Student t). "
+  os << ".\n\nEvery figure is the mean over replications with the half-width of its 95 % confidence interval (Student "
+        "t). "
         "Counts are per replication (one simulated "
-     << (sp.duration_s > 0 ? fixed(sp.duration_s / 3600.0, 2) : fixed(r.network.run.duration_s / 3600.0, 2)) << " h).\n\n";
+     << (sp.duration_s > 0 ? fixed(sp.duration_s / 3600.0, 2) : fixed(r.network.run.duration_s / 3600.0, 2))
+     << " h).\n\n";
   const bool per_intersection = !sp.paper.intersections.empty();
   if (per_intersection) write_intersections(os, r, aggs);
   // Table II layout: mismatches.
   if (!per_intersection) {
-  os << "## Mismatches (paper Table II)\n\nA mismatch: the SAS twin crosses in a later cycle than the no-SAS twin. "
-        "*cars*: equipped vehicles that crossed in both twins.\n\n";
-  for (std::size_t a = 0; a < sp.acceleration.size(); ++a)
-    for (std::size_t k = 0; k < sp.predictors.size(); ++k) {
-      os << "Acceleration `" << to_string(sp.acceleration[a]) << "`, predictor `" << sp.predictor_names[k] << "`:\n\n| demand | SAS % |";
-      for (std::size_t s = 0; s < r.signals.size(); ++s) os << " cars (" << r.signals[s] << ") | mismatches | false PASS |";
-      os << " paper cars | paper mismatches |\n|---|---|";
-      for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|---|---|";
-      os << "---|---|\n";
-      for (std::size_t c = 0; c < r.cells.size(); ++c) {
-        const Cell& cell = r.cells[c];
-        if (cell.accel != a || cell.predictor != k || sp.penetration[cell.penetration] == 0) continue;
-        const double d = demand_of(r, cell), p = sp.penetration[cell.penetration];
-        os << "| " << demand_name(d) << " | " << pct(p) << " |";
+    os << "## Mismatches (paper Table II)\n\nA mismatch: the SAS twin crosses in a later cycle than the no-SAS twin. "
+          "*cars*: equipped vehicles that crossed in both twins.\n\n";
+    for (std::size_t a = 0; a < sp.acceleration.size(); ++a)
+      for (std::size_t k = 0; k < sp.predictors.size(); ++k) {
+        os << "Acceleration `" << to_string(sp.acceleration[a]) << "`, predictor `" << sp.predictor_names[k]
+           << "`:\n\n| demand | SAS % |";
         for (std::size_t s = 0; s < r.signals.size(); ++s)
-          os << ' ' << ci(aggs[c][s].equipped, 1) << " | " << ci(aggs[c][s].mismatches, 2) << " | " << ci(aggs[c][s].false_pass, 2)
-             << " |";
-        const int pr = match(sp.paper.demand_per_s, d), pc = match(sp.paper.penetration, p);
-        auto paper = [&](const std::vector<std::vector<double>>& m) {
-          return pr >= 0 && pc >= 0 && static_cast<std::size_t>(pr) < m.size() && static_cast<std::size_t>(pc) < m[pr].size()
-                     ? fixed(m[pr][pc], 0)
-                     : std::string("–");
-        };
-        os << ' ' << paper(sp.paper.cars) << " | " << paper(sp.paper.mismatches) << " |\n";
+          os << " cars (" << r.signals[s] << ") | mismatches | false PASS |";
+        os << " paper cars | paper mismatches |\n|---|---|";
+        for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|---|---|";
+        os << "---|---|\n";
+        for (std::size_t c = 0; c < r.cells.size(); ++c) {
+          const Cell& cell = r.cells[c];
+          if (cell.accel != a || cell.predictor != k || sp.penetration[cell.penetration] == 0) continue;
+          const double d = demand_of(r, cell), p = sp.penetration[cell.penetration];
+          os << "| " << demand_name(d) << " | " << pct(p) << " |";
+          for (std::size_t s = 0; s < r.signals.size(); ++s)
+            os << ' ' << ci(aggs[c][s].equipped, 1) << " | " << ci(aggs[c][s].mismatches, 2) << " | "
+               << ci(aggs[c][s].false_pass, 2) << " |";
+          const int pr = match(sp.paper.demand_per_s, d), pc = match(sp.paper.penetration, p);
+          auto paper = [&](const std::vector<std::vector<double>>& m) {
+            return pr >= 0 && pc >= 0 && static_cast<std::size_t>(pr) < m.size() &&
+                           static_cast<std::size_t>(pc) < m[pr].size()
+                       ? fixed(m[pr][pc], 0)
+                       : std::string("–");
+          };
+          os << ' ' << paper(sp.paper.cars) << " | " << paper(sp.paper.mismatches) << " |\n";
+        }
+        os << "\n";
       }
-      os << "\n";
-    }
-  if (!sp.paper.note.empty()) os << sp.paper.note << "\n\n";
+    if (!sp.paper.note.empty()) os << sp.paper.note << "\n\n";
   }
   // Accuracy.
   os << "## PASS/WAIT accuracy\n\nTwo figures per served signal: *paper*, the paper's measure, 1 - mismatches / cars "
-        "(no advised vehicle was held to a later cycle than without advice); *labels*, the strict one: PASS is correct when the "
+        "(no advised vehicle was held to a later cycle than without advice); *labels*, the strict one: PASS is correct "
+        "when the "
         "vehicle crossed in the labelled green, WAIT when its no-SAS twin could not cross in it either (% of labelled "
         "vehicles).\n\n| demand | SAS % | acceleration | predictor |";
   for (const std::string& s : r.signals) os << ' ' << s << " paper | " << s << " labels |";
@@ -680,23 +745,29 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     os << cell_row_start(r, cell) << "";
-    for (std::size_t s = 0; s < r.signals.size(); ++s) os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].accuracy, 1) << " |";
+    for (std::size_t s = 0; s < r.signals.size(); ++s)
+      os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].accuracy, 1) << " |";
     os << "\n";
   }
   // Fuel.
-  os << "\n## Fuel savings\n\nHBEFA3 PC_G_EU4 fuel, summed over trips that finished in both twins. Equipped: SAS twin vs "
+  os << "\n## Fuel savings\n\nHBEFA3 PC_G_EU4 fuel, summed over trips that finished in both twins. Equipped: SAS twin "
+        "vs "
         "no-SAS twin; ordinary: the same vehicles in mixed traffic vs the run without SAS. Saving = 100 (1 - with / "
-        "without) %. *Advised*: the equipped vehicles that crossed a counter and so received advice; *equipped*: all of "
-        "them, including those on approaches without a counter.\n\n| demand | SAS % | acceleration | predictor | advised "
-        "saving % | equipped saving % | ordinary saving % | equipped travel time change s |\n|---|---|---|---|---|---|---|---|\n";
+        "without) %. *Advised*: the equipped vehicles that crossed a counter and so received advice; *equipped*: all "
+        "of "
+        "them, including those on approaches without a counter.\n\n| demand | SAS % | acceleration | predictor | "
+        "advised "
+        "saving % | equipped saving % | ordinary saving % | equipped travel time change s "
+        "|\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     const Agg& a = aggs[c][0];
-    os << cell_row_start(r, cell) << " " << ci(a.fuel_adv, 1)
-       << " | " << ci(a.fuel_e, 1) << " | " << (sp.penetration[cell.penetration] < 1 ? ci(a.fuel_o, 1) : "–") << " | " << ci(a.tt_e, 1) << " |\n";
+    os << cell_row_start(r, cell) << " " << ci(a.fuel_adv, 1) << " | " << ci(a.fuel_e, 1) << " | "
+       << (sp.penetration[cell.penetration] < 1 ? ci(a.fuel_o, 1) : "–") << " | " << ci(a.tt_e, 1) << " |\n";
   }
-  os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % (medium), "
+  os << "\nPaper: 35–40 % for SAS cars at low and medium demand, little at high demand; ordinary cars 8.3–12.5 % "
+        "(medium), "
         "8–13.2 % (high).\n";
   write_fuel_accountings(os, r, aggs);
   write_spat_errors(os, r, aggs);
@@ -704,47 +775,58 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   if (per_intersection) {
     os << "\nPer-cell green-length errors, termination shares and POG of every signal are in `cells.csv`.\n";
   } else {
-  // Green errors.
-  os << "\n## Green-length prediction error\n\nMean absolute error, predicted minus actual green, over completed actuated "
-        "greens of the SAS twin (errors under 3 s are what the paper calls insignificant).\n\n| demand | SAS % | acceleration | "
-        "predictor | signal | A s | B η=0.8 s | B η=0.1 s | oracle s |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t c = 0; c < r.cells.size(); ++c) {
-    const Cell& cell = r.cells[c];
-    for (std::size_t s = 0; s < r.signals.size(); ++s) {
-      const Agg& a = aggs[c][s];
-      os << cell_row_start(r, cell) << " " << r.signals[s] << " | "
-         << ci(a.mae_a, 2) << " | " << ci(a.mae_b08, 2) << " | " << ci(a.mae_b01, 2) << " | " << ci(a.mae_oracle, 2) << " |\n";
+    // Green errors.
+    os << "\n## Green-length prediction error\n\nMean absolute error, predicted minus actual green, over completed "
+          "actuated "
+          "greens of the SAS twin (errors under 3 s are what the paper calls insignificant).\n\n| demand | SAS % | "
+          "acceleration | "
+          "predictor | signal | A s | B η=0.8 s | B η=0.1 s | oracle s |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t c = 0; c < r.cells.size(); ++c) {
+      const Cell& cell = r.cells[c];
+      for (std::size_t s = 0; s < r.signals.size(); ++s) {
+        const Agg& a = aggs[c][s];
+        os << cell_row_start(r, cell) << " " << r.signals[s] << " | " << ci(a.mae_a, 2) << " | " << ci(a.mae_b08, 2)
+           << " | " << ci(a.mae_b01, 2) << " | " << ci(a.mae_oracle, 2) << " |\n";
+      }
     }
-  }
-  // Termination and POG.
-  os << "\n## Phase termination and percent on green\n\nShares of actuated greens (SAS twin / no-SAS twin). POG is ATSPM's "
-        "arrival on green: a vehicle counted on the approach arrives where it first stops (it joins the standing queue) or, "
-        "if it never stops, where it reaches the stop line, and is on green if the actuated green shows then; mean over "
-        "cycles. *Projected*: the earlier measure, the undelayed arrival counter time + distance / limit, which no advice "
-        "can move. The Purdue Coordination Diagrams among the figures plot the arrivals of replication "
-     << sp.detail_replication << ".\n\n| demand | SAS % | acceleration | predictor | signal | omit % | gap-out % | max-out % | mean green s | POG % "
-        "| POG without SAS % | cycles at 100 % | without SAS | projected POG % | projected POG without SAS % |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (std::size_t c = 0; c < r.cells.size(); ++c) {
-    const Cell& cell = r.cells[c];
-    for (std::size_t s = 0; s < r.signals.size(); ++s) {
-      const Agg& a = aggs[c][s];
-      os << cell_row_start(r, cell) << " " << r.signals[s] << " | "
-         << fixed(100 * a.omit, 1) << " / " << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap, 1) << " / "
-         << fixed(100 * a.gap_off, 1) << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | "
-         << fixed(a.green, 1) << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " | "
-         << ci(a.full_cycles, 1) << " | " << ci(a.full_cycles_off, 1) << " | " << ci(a.pog_proj, 1) << " | " << ci(a.pog_proj_off, 1)
-         << " |\n";
+    // Termination and POG.
+    os << "\n## Phase termination and percent on green\n\nShares of actuated greens (SAS twin / no-SAS twin). POG is "
+          "ATSPM's "
+          "arrival on green: a vehicle counted on the approach arrives where it first stops (it joins the standing "
+          "queue) or, "
+          "if it never stops, where it reaches the stop line, and is on green if the actuated green shows then; mean "
+          "over "
+          "cycles. *Projected*: the earlier measure, the undelayed arrival counter time + distance / limit, which no "
+          "advice "
+          "can move. The Purdue Coordination Diagrams among the figures plot the arrivals of replication "
+       << sp.detail_replication
+       << ".\n\n| demand | SAS % | acceleration | predictor | signal | omit % | gap-out % | max-out % | mean green s | "
+          "POG % "
+          "| POG without SAS % | cycles at 100 % | without SAS | projected POG % | projected POG without SAS % |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t c = 0; c < r.cells.size(); ++c) {
+      const Cell& cell = r.cells[c];
+      for (std::size_t s = 0; s < r.signals.size(); ++s) {
+        const Agg& a = aggs[c][s];
+        os << cell_row_start(r, cell) << " " << r.signals[s] << " | " << fixed(100 * a.omit, 1) << " / "
+           << fixed(100 * a.omit_off, 1) << " | " << fixed(100 * a.gap, 1) << " / " << fixed(100 * a.gap_off, 1)
+           << " | " << fixed(100 * a.max, 1) << " / " << fixed(100 * a.max_off, 1) << " | " << fixed(a.green, 1)
+           << " / " << fixed(a.green_off, 1) << " | " << ci(a.pog, 1) << " | " << ci(a.pog_off, 1) << " | "
+           << ci(a.full_cycles, 1) << " | " << ci(a.full_cycles_off, 1) << " | " << ci(a.pog_proj, 1) << " | "
+           << ci(a.pog_proj_off, 1) << " |\n";
+      }
     }
-  }
-  std::string pcds;
-  for (const std::string& f : figures)
-    if (f.rfind("pcd_", 0) == 0) pcds += (pcds.empty() ? "" : ", ") + std::string("[") + f + "](figures/" + f + ")";
-  os << "\n*Cycles at 100 %*: cycles per replication in which every counted arrival was on green. Paper (Fig. simPC, "
-        "one run each): POG reaches 100 % in several cycles at low demand with 20 % and 100 % SAS; at medium demand only "
-        "100 % SAS improves it (three cycles at 100 % against none without SAS; the abstract's \"20 % at peak\"); congested "
-        "traffic can hardly be improved.\n";
-  if (!pcds.empty()) os << "\nPurdue Coordination Diagrams (replication " << sp.detail_replication << "): " << pcds << ".\n";
+    std::string pcds;
+    for (const std::string& f : figures)
+      if (f.rfind("pcd_", 0) == 0) pcds += (pcds.empty() ? "" : ", ") + std::string("[") + f + "](figures/" + f + ")";
+    os << "\n*Cycles at 100 %*: cycles per replication in which every counted arrival was on green. Paper (Fig. simPC, "
+          "one run each): POG reaches 100 % in several cycles at low demand with 20 % and 100 % SAS; at medium demand "
+          "only "
+          "100 % SAS improves it (three cycles at 100 % against none without SAS; the abstract's \"20 % at peak\"); "
+          "congested "
+          "traffic can hardly be improved.\n";
+    if (!pcds.empty())
+      os << "\nPurdue Coordination Diagrams (replication " << sp.detail_replication << "): " << pcds << ".\n";
   }
   if (!figures.empty()) {
     os << "\n## Figures\n\n";
@@ -752,10 +834,13 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
   } else {
     os << "\n(Figures were not drawn: no Python 3 with matplotlib was found; install python3-matplotlib.)\n";
   }
-  os << "\n## Files\n\n`cells.csv` (one row per cell and signal: every figure above with its interval), `replications.csv` "
-        "(raw counts per replication), `green_errors.csv` (every green's prediction errors), `pog.csv` (per-cycle POG), "
+  os << "\n## Files\n\n`cells.csv` (one row per cell and signal: every figure above with its interval), "
+        "`replications.csv` "
+        "(raw counts per replication), `green_errors.csv` (every green's prediction errors), `pog.csv` (per-cycle "
+        "POG), "
         "`pcd.csv` and `pcd_cycles.csv` (Purdue Coordination Diagram arrivals and green/yellow bands of replication "
-     << sp.detail_replication << "), `predictions.csv` (that replication's SPaT broadcasts with the actual green ends), "
+     << sp.detail_replication
+     << "), `predictions.csv` (that replication's SPaT broadcasts with the actual green ends), "
         "`events/` (its ATSPM controller logs, one file per cell and twin), `summary.json`.\n";
 }
 
@@ -796,7 +881,8 @@ void write_study(const StudyResult& r, const std::filesystem::path& dir, const s
     sim::io::AtomicFileSet events(dir / "events");
     for (std::size_t c = 0; c < r.detail_events.size(); ++c)
       for (std::size_t twin = 0; twin < 2; ++twin)
-        sim::io::write_atspm_csv(events.open("cell" + std::to_string(c) + (twin == 0 ? "-sas.csv" : "-off.csv")), r.detail_events[c][twin]);
+        sim::io::write_atspm_csv(events.open("cell" + std::to_string(c) + (twin == 0 ? "-sas.csv" : "-off.csv")),
+                                 r.detail_events[c][twin]);
     events.commit();
   }
   // Figures are drawn from the tables just written; the report then links whatever was drawn.

@@ -19,8 +19,10 @@ namespace fs = std::filesystem;
 
 // The shard file carries every measure write_study reads. A member added to these structs must
 // be added to the field lists below as well, or a merged study would silently lose it.
-static_assert(sizeof(SignalMeasures) == 728, "SignalMeasures changed: add the new member to fields(SignalMeasures) in shard.cpp");
-static_assert(sizeof(TwinMeasures) == 368, "TwinMeasures changed: add the new member to fields(TwinMeasures) in shard.cpp");
+static_assert(sizeof(SignalMeasures) == 728,
+              "SignalMeasures changed: add the new member to fields(SignalMeasures) in shard.cpp");
+static_assert(sizeof(TwinMeasures) == 368,
+              "TwinMeasures changed: add the new member to fields(TwinMeasures) in shard.cpp");
 static_assert(sizeof(SpatRow) == 72, "SpatRow changed: check that it is still written whole in shard.cpp");
 static_assert(std::is_trivially_copyable_v<SpatRow> && std::is_trivially_copyable_v<FuelBySegment>,
               "written as raw bytes in shard.cpp");
@@ -28,7 +30,8 @@ static_assert(std::is_trivially_copyable_v<SpatRow> && std::is_trivially_copyabl
 template <class Io, class S>
 void fields(Io& io, S& s) {  // S: SignalMeasures or const SignalMeasures
   io(s.signal);
-  io(s.equipped_crossing), io(s.mismatches), io(s.earlier), io(s.labelled), io(s.correct), io(s.false_pass), io(s.false_wait);
+  io(s.equipped_crossing), io(s.mismatches), io(s.earlier), io(s.labelled), io(s.correct), io(s.false_pass),
+      io(s.false_wait);
   io(s.accuracy), io(s.mismatch_accuracy);
   io(s.err_a_s), io(s.err_b08_s), io(s.err_b01_s), io(s.err_oracle_s);
   io(s.omit), io(s.gap_out), io(s.max_out), io(s.greens);
@@ -221,7 +224,8 @@ struct Manifest {
 Manifest read_manifest(const fs::path& dir) {
   Manifest m;
   m.file = dir / kShardManifest;
-  if (!fs::exists(m.file)) fail(m.file, nullptr, "shard", "not a shard folder (no " + std::string(kShardManifest) + ")");
+  if (!fs::exists(m.file))
+    fail(m.file, nullptr, "shard", "not a shard folder (no " + std::string(kShardManifest) + ")");
   try {
     m.root = toml::parse_file(m.file.string());
   } catch (const toml::parse_error& e) {
@@ -243,7 +247,8 @@ Manifest read_manifest(const fs::path& dir) {
     if (!n || !n->is_integer()) fail(m.file, n ? n : t, std::string("shard.") + key, "expected an integer");
     return *n->value<std::int64_t>();
   };
-  if (integer("format") != kFormat) fail(m.file, t->get("format"), "shard.format", "written by another version of sasim");
+  if (integer("format") != kFormat)
+    fail(m.file, t->get("format"), "shard.format", "written by another version of sasim");
   m.study = str("study");
   m.study_file = str("study_file");
   m.study_hash = str("study_fnv1a");
@@ -256,10 +261,12 @@ Manifest read_manifest(const fs::path& dir) {
   m.count = integer("count");
   m.vehicle_steps = integer("vehicle_steps");
   const toml::node* duration = t->get("duration_s");
-  if (!duration || !duration->is_floating_point()) fail(m.file, duration ? duration : t, "shard.duration_s", "expected a number");
+  if (!duration || !duration->is_floating_point())
+    fail(m.file, duration ? duration : t, "shard.duration_s", "expected a number");
   m.duration_s = *duration->value<double>();
   if (const toml::node* n = t->get("wall_s")) m.wall_s = n->value_or(0.0);
-  if (m.count < 1 || m.index < 0 || m.index >= m.count) fail(m.file, t->get("index"), "shard.index", "must lie in [0, count)");
+  if (m.count < 1 || m.index < 0 || m.index >= m.count)
+    fail(m.file, t->get("index"), "shard.index", "must lie in [0, count)");
   const toml::array* items = t->get("items") ? t->get("items")->as_array() : nullptr;
   if (!items) fail(m.file, t, "shard.items", "expected an array of item indices");
   for (const toml::node& e : *items) {
@@ -284,7 +291,8 @@ ShardSlice parse_shard(const std::string& text) {
   s.index = number(text.substr(0, slash), "K");
   s.count = number(text.substr(slash + 1), "N");
   if (s.count < 1) throw std::invalid_argument("--shard " + text + ": N must be at least 1");
-  if (s.index >= s.count) throw std::invalid_argument("--shard " + text + ": K must be below N (slices are numbered 0 to N-1)");
+  if (s.index >= s.count)
+    throw std::invalid_argument("--shard " + text + ": K must be below N (slices are numbered 0 to N-1)");
   return s;
 }
 
@@ -348,33 +356,41 @@ StudyResult merge_shards(const std::vector<fs::path>& dirs, const std::optional<
     same(m.detail_replication == first.detail_replication, "detail_replication", "the detail replication");
     same(m.duration_s == first.duration_s, "duration_s", "the simulated duration");
     if (m.count != first.count)
-      fail(m.file, m.node("count"), "shard.count", "slices of " + std::to_string(m.count) + " and of " + std::to_string(first.count) +
-                                                       " (" + first.file.string() + ") cannot be merged");
-    if (m.byte_order != here) fail(m.file, m.node("byte_order"), "shard.byte_order", "written on a " + m.byte_order + "-endian machine");
+      fail(m.file, m.node("count"), "shard.count",
+           "slices of " + std::to_string(m.count) + " and of " + std::to_string(first.count) + " (" +
+               first.file.string() + ") cannot be merged");
+    if (m.byte_order != here)
+      fail(m.file, m.node("byte_order"), "shard.byte_order", "written on a " + m.byte_order + "-endian machine");
   }
   std::map<std::int64_t, const Manifest*> by_index;
   for (const Manifest& m : ms) {
     auto [it, fresh] = by_index.emplace(m.index, &m);
     if (!fresh)
       fail(m.file, m.node("index"), "shard.index",
-           "slice " + std::to_string(m.index) + "/" + std::to_string(m.count) + " is also in " + it->second->file.string());
+           "slice " + std::to_string(m.index) + "/" + std::to_string(m.count) + " is also in " +
+               it->second->file.string());
   }
   std::string missing;
   for (std::int64_t k = 0; k < first.count; ++k)
-    if (!by_index.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.count);
+    if (!by_index.count(k))
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.count);
   if (!missing.empty()) fail(first.file, first.node("count"), "shard.count", "missing slice(s) " + missing);
 
   const fs::path file = study_file.value_or(fs::path(first.study_file));
-  if (!fs::exists(file)) fail(first.file, first.node("study_file"), "shard.study_file", "no such file: " + file.string() + " (give it with --study)");
+  if (!fs::exists(file))
+    fail(first.file, first.node("study_file"), "shard.study_file",
+         "no such file: " + file.string() + " (give it with --study)");
   StudySpec spec = load_study(file);
   // What `sasim study` may override on its command line comes from the shards.
   spec.replications = static_cast<std::size_t>(first.replications);
   spec.duration_s = first.duration_s;
   spec.detail_replication = static_cast<std::size_t>(first.detail_replication);
   if (fingerprint(file) != first.study_hash)
-    fail(first.file, first.node("study_fnv1a"), "shard.study_fnv1a", file.string() + " is not the study file the shards ran (it changed)");
+    fail(first.file, first.node("study_fnv1a"), "shard.study_fnv1a",
+         file.string() + " is not the study file the shards ran (it changed)");
   if (fingerprint(spec.network) != first.network_hash)
-    fail(first.file, first.node("network_fnv1a"), "shard.network_fnv1a", spec.network.string() + " is not the network the shards ran (it changed)");
+    fail(first.file, first.node("network_fnv1a"), "shard.network_fnv1a",
+         spec.network.string() + " is not the network the shards ran (it changed)");
   if (static_cast<std::int64_t>(spec.seed) != first.seed)
     fail(first.file, first.node("seed"), "shard.seed", "the study file's seed differs from the shards'");
 
@@ -401,13 +417,17 @@ StudyResult merge_shards(const std::vector<fs::path>& dirs, const std::optional<
     for (std::size_t i : m.items) {
       std::int64_t id = -1;
       rd(id);
-      if (id != static_cast<std::int64_t>(i)) throw std::runtime_error(data.string() + ": item " + std::to_string(i) + " expected, found " + std::to_string(id));
+      if (id != static_cast<std::int64_t>(i))
+        throw std::runtime_error(data.string() + ": item " + std::to_string(i) + " expected, found " +
+                                 std::to_string(id));
       ++seen[i];
       for (std::size_t c = 0; c < res.cells.size(); ++c) {
         if (res.cells[c].demand != items[i].demand || res.cells[c].accel != items[i].accel) continue;
         std::int64_t cell = -1;
         rd(cell);
-        if (cell != static_cast<std::int64_t>(c)) throw std::runtime_error(data.string() + ": cell " + std::to_string(c) + " expected, found " + std::to_string(cell));
+        if (cell != static_cast<std::int64_t>(c))
+          throw std::runtime_error(data.string() + ": cell " + std::to_string(c) + " expected, found " +
+                                   std::to_string(cell));
         twin_fields(rd, res.measures[c][items[i].rep]);
         auto& fuel = res.crossing_fuel_g[c][items[i].rep];
         rd.count(fuel);
@@ -415,14 +435,17 @@ StudyResult merge_shards(const std::vector<fs::path>& dirs, const std::optional<
         if (items[i].rep == spec.detail_replication) detail_fields(rd, res.detail_spat[c], res.detail_events[c]);
       }
     }
-    if (rd.at != bytes.size()) throw std::runtime_error(data.string() + ": " + std::to_string(bytes.size() - rd.at) + " bytes after the last item");
+    if (rd.at != bytes.size())
+      throw std::runtime_error(data.string() + ": " + std::to_string(bytes.size() - rd.at) +
+                               " bytes after the last item");
     res.vehicle_steps += m.vehicle_steps;
     res.wall_s += m.wall_s;
   }
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (seen[i] != 1) {
       const Manifest& m = *by_index.at(static_cast<std::int64_t>(i % static_cast<std::size_t>(first.count)));
-      fail(m.file, m.node("items"), "shard.items", "item " + std::to_string(i) + (seen[i] ? " appears more than once" : " is missing"));
+      fail(m.file, m.node("items"), "shard.items",
+           "item " + std::to_string(i) + (seen[i] ? " appears more than once" : " is missing"));
     }
     res.items.push_back(i);
   }

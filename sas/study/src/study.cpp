@@ -64,7 +64,8 @@ std::vector<std::vector<double>> matrix(const std::string& file, const toml::tab
   return matrix_of(file, t.get(key), std::string("paper.") + key);
 }
 
-std::vector<std::string> strings(const std::string& file, const toml::table& t, const char* key, const std::string& path) {
+std::vector<std::string> strings(const std::string& file, const toml::table& t, const char* key,
+                                 const std::string& path) {
   std::vector<std::string> out;
   const toml::node* n = t.get(key);
   if (!n) return out;
@@ -85,7 +86,8 @@ AccelScenario accel_scenario(const std::string& file, const toml::node* at, cons
   fail(file, at, "acceleration", "must be fixed, random_known or random_unknown; got '" + v + "'");
 }
 
-void only(const std::string& file, const toml::table& t, const std::string& path, std::initializer_list<const char*> known) {
+void only(const std::string& file, const toml::table& t, const std::string& path,
+          std::initializer_list<const char*> known) {
   for (const auto& [k, v] : t) {
     bool ok = false;
     for (const char* name : known) ok = ok || k.str() == name;
@@ -95,9 +97,9 @@ void only(const std::string& file, const toml::table& t, const std::string& path
 
 double t975(std::size_t dof) {
   // Student-t 97.5 % quantiles; beyond 30 degrees of freedom the normal value is close enough.
-  static const double q[] = {0, 12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
-                             2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052,
-                             2.048, 2.045, 2.042};
+  static const double q[] = {0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201, 2.179,  2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080,
+                             2.074, 2.069,  2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   return dof <= 30 ? q[dof] : 1.96;
 }
 
@@ -148,13 +150,16 @@ StudySpec load_study(const fs::path& file) {
   // Without a served signal there is nothing to advise on or predict: refuse before simulating.
   if (served_signals(sim::io::load_scenario_file(s.network)).empty())
     fail(f, net, "study.network",
-         s.network.string() + " serves no signal. A served signal is a time_gap signal with an actuated phase whose actuators "
-         "(detectors of role \"actuator\", signal = its id) have counters (role \"counter\") upstream on their approaches; "
-         "`sasim import-sumo --time-gap ID` makes such a signal from a SUMO tlLogic");
+         s.network.string() +
+             " serves no signal. A served signal is a time_gap signal with an actuated phase whose actuators "
+             "(detectors of role \"actuator\", signal = its id) have counters (role \"counter\") upstream on their "
+             "approaches; "
+             "`sasim import-sumo --time-gap ID` makes such a signal from a SUMO tlLogic");
   if (const toml::node* n = st->get("replications")) {
     // Only integers: toml++ would convert a float such as 1e20 with undefined behaviour.
     auto v = n->is_integer() ? n->value<std::int64_t>() : std::nullopt;
-    if (!v || *v < 1 || *v > 1'000'000) fail(f, n, "study.replications", "expected a positive integer (at most 1000000)");
+    if (!v || *v < 1 || *v > 1'000'000)
+      fail(f, n, "study.replications", "expected a positive integer (at most 1000000)");
     s.replications = static_cast<std::size_t>(*v);
   }
   if (const toml::node* n = st->get("seed")) {
@@ -171,14 +176,16 @@ StudySpec load_study(const fs::path& file) {
   }
   if (const toml::node* n = st->get("duration_s")) {
     auto v = n->value<double>();
-    if (!v || !(*v > 0 && *v <= sim::kMaxTime_s)) fail(f, n, "study.duration_s", "expected a positive number of seconds, at most 1e7");
+    if (!v || !(*v > 0 && *v <= sim::kMaxTime_s))
+      fail(f, n, "study.duration_s", "expected a positive number of seconds, at most 1e7");
     s.duration_s = *v;
   }
   if (const toml::table* g = root["grid"].as_table()) {
     only(f, *g, "grid", {"demand_per_s", "penetration", "acceleration", "predictor"});
     s.demand_per_s = numbers(f, *g, "demand_per_s", "grid");
     for (double d : s.demand_per_s)
-      if (!(d >= 0 && d <= 1)) fail(f, g->get("demand_per_s"), "grid.demand_per_s", "probabilities per second must lie in [0, 1]");
+      if (!(d >= 0 && d <= 1))
+        fail(f, g->get("demand_per_s"), "grid.demand_per_s", "probabilities per second must lie in [0, 1]");
     if (g->contains("penetration")) s.penetration = numbers(f, *g, "penetration", "grid");
     for (double p : s.penetration)
       if (!(p >= 0 && p <= 1)) fail(f, g->get("penetration"), "grid.penetration", "shares must lie in [0, 1]");
@@ -188,10 +195,14 @@ StudySpec load_study(const fs::path& file) {
       if (!a) fail(f, n, "grid.acceleration", "expected an array of names");
       for (const toml::node& e : *a) {
         const std::string v = e.value_or(std::string());
-        if (v == "fixed") s.acceleration.push_back(AccelScenario::fixed);
-        else if (v == "random_known") s.acceleration.push_back(AccelScenario::random_known);
-        else if (v == "random_unknown") s.acceleration.push_back(AccelScenario::random_unknown);
-        else fail(f, &e, "grid.acceleration", "must be fixed, random_known or random_unknown; got '" + v + "'");
+        if (v == "fixed")
+          s.acceleration.push_back(AccelScenario::fixed);
+        else if (v == "random_known")
+          s.acceleration.push_back(AccelScenario::random_known);
+        else if (v == "random_unknown")
+          s.acceleration.push_back(AccelScenario::random_unknown);
+        else
+          fail(f, &e, "grid.acceleration", "must be fixed, random_known or random_unknown; got '" + v + "'");
       }
     }
     if (const toml::node* n = g->get("predictor")) {
@@ -245,7 +256,8 @@ StudySpec load_study(const fs::path& file) {
     only(f, *p, "prior", {"demand_per_s", "greens_s"});
     if (const toml::node* n = p->get("demand_per_s")) {
       s.prior_demand_per_s = n->value_or(0.1);
-      if (!(s.prior_demand_per_s >= 0 && s.prior_demand_per_s <= 1)) fail(f, n, "prior.demand_per_s", "probabilities per second must lie in [0, 1]");
+      if (!(s.prior_demand_per_s >= 0 && s.prior_demand_per_s <= 1))
+        fail(f, n, "prior.demand_per_s", "probabilities per second must lie in [0, 1]");
     }
     s.prior_green_s = numbers(f, *p, "greens_s", "prior");
   }
@@ -253,9 +265,12 @@ StudySpec load_study(const fs::path& file) {
     only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps", "shape_choice"});
     if (const toml::node* n = p->get("shape_choice")) {
       const std::string v = n->value_or(std::string());
-      if (v == "paper_order") s.sas.shape_choice = sas::ShapeChoice::paper_order;
-      else if (v == "least_fuel") s.sas.shape_choice = sas::ShapeChoice::least_fuel;
-      else fail(f, n, "sas.shape_choice", "must be paper_order or least_fuel");
+      if (v == "paper_order")
+        s.sas.shape_choice = sas::ShapeChoice::paper_order;
+      else if (v == "least_fuel")
+        s.sas.shape_choice = sas::ShapeChoice::least_fuel;
+      else
+        fail(f, n, "sas.shape_choice", "must be paper_order or least_fuel");
     }
     if (const toml::node* n = p->get("glide_decel_mps2")) s.sas.glide_decel_mps2 = n->value_or(0.15);
     if (const toml::node* n = p->get("arrival_margin_s")) s.sas.arrival_margin_s = n->value_or(0.0);
@@ -266,8 +281,9 @@ StudySpec load_study(const fs::path& file) {
     if (!problems.empty()) fail(f, p, "sas", problems.front());
   }
   if (const toml::table* p = root["paper"].as_table()) {
-    only(f, *p, "paper", {"demand_per_s", "penetration", "cars", "mismatches", "accuracy_pct", "note", "intersections", "demand_level",
-                          "table3_penetration", "table3_acceleration", "table3_pct"});
+    only(f, *p, "paper",
+         {"demand_per_s", "penetration", "cars", "mismatches", "accuracy_pct", "note", "intersections", "demand_level",
+          "table3_penetration", "table3_acceleration", "table3_pct"});
     s.paper.demand_per_s = numbers(f, *p, "demand_per_s", "paper");
     s.paper.penetration = numbers(f, *p, "penetration", "paper");
     s.paper.cars = matrix(f, *p, "cars");
@@ -277,21 +293,26 @@ StudySpec load_study(const fs::path& file) {
     s.paper.intersections = strings(f, *p, "intersections", "paper");
     s.paper.demand_level = strings(f, *p, "demand_level", "paper");
     for (const std::string& d : s.paper.demand_level)
-      if (d != "low" && d != "medium" && d != "high") fail(f, p->get("demand_level"), "paper.demand_level", "must be low, medium or high; got '" + d + "'");
+      if (d != "low" && d != "medium" && d != "high")
+        fail(f, p->get("demand_level"), "paper.demand_level", "must be low, medium or high; got '" + d + "'");
     if (!s.paper.demand_level.empty() && s.paper.demand_level.size() != s.paper.intersections.size())
       fail(f, p->get("demand_level"), "paper.demand_level", "needs one level per intersection");
     s.paper.table3_penetration = numbers(f, *p, "table3_penetration", "paper");
-    for (const std::string& a : strings(f, *p, "table3_acceleration", "paper")) s.paper.table3_acceleration.push_back(accel_scenario(f, p->get("table3_acceleration"), a));
+    for (const std::string& a : strings(f, *p, "table3_acceleration", "paper"))
+      s.paper.table3_acceleration.push_back(accel_scenario(f, p->get("table3_acceleration"), a));
     if (const toml::node* n = p->get("table3_pct")) {
       const toml::array* a = n->as_array();
       if (!a) fail(f, n, "paper.table3_pct", "expected one array of rows per intersection");
       for (const toml::node& m : *a) s.paper.table3_pct.push_back(matrix_of(f, &m, "paper.table3_pct"));
       if (s.paper.table3_pct.size() != s.paper.intersections.size())
-        fail(f, n, "paper.table3_pct", "needs one block per intersection (" + std::to_string(s.paper.intersections.size()) + ")");
+        fail(f, n, "paper.table3_pct",
+             "needs one block per intersection (" + std::to_string(s.paper.intersections.size()) + ")");
       for (const auto& block : s.paper.table3_pct) {
-        if (block.size() != s.paper.table3_acceleration.size()) fail(f, n, "paper.table3_pct", "needs one row per table3_acceleration");
+        if (block.size() != s.paper.table3_acceleration.size())
+          fail(f, n, "paper.table3_pct", "needs one row per table3_acceleration");
         for (const auto& row : block)
-          if (row.size() != s.paper.table3_penetration.size()) fail(f, n, "paper.table3_pct", "needs one value per table3_penetration");
+          if (row.size() != s.paper.table3_penetration.size())
+            fail(f, n, "paper.table3_pct", "needs one value per table3_penetration");
       }
     }
   }
@@ -350,7 +371,8 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
   return run_study(spec, jobs, progress, run_once, shard);
 }
 
-StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run, const ShardSlice& shard) {
+StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& progress, const RunOnce& run,
+                      const ShardSlice& shard) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyResult res;
   res.spec = spec;
@@ -379,7 +401,9 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
       if (it == off_trip.end() || it->second->arrival_s < 0) continue;
       std::vector<bool> seen(res.signals.size(), false);
       for (const sim::SignalCrossing& x : t.crossings) {
-        const int k = x.signal >= 0 && static_cast<std::size_t>(x.signal) < served_of.size() ? served_of[static_cast<std::size_t>(x.signal)] : -1;
+        const int k = x.signal >= 0 && static_cast<std::size_t>(x.signal) < served_of.size()
+                          ? served_of[static_cast<std::size_t>(x.signal)]
+                          : -1;
         if (k < 0 || seen[static_cast<std::size_t>(k)]) continue;
         seen[static_cast<std::size_t>(k)] = true;
         out[static_cast<std::size_t>(k)][0] += t.fuel_mg / 1000.0;
@@ -400,7 +424,8 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
   for (std::size_t i : res.items) {
     double runs = 1.0;
     for (const Cell& cell : res.cells)
-      if (cell.demand == items[i].demand && cell.accel == items[i].accel && spec.penetration[cell.penetration] > 0) runs += 1.0;
+      if (cell.demand == items[i].demand && cell.accel == items[i].accel && spec.penetration[cell.penetration] > 0)
+        runs += 1.0;
     cost[i] = runs * (demands[items[i].demand] < 0 ? 1.0 : demands[items[i].demand]);
   }
   std::vector<std::size_t> order = res.items;

@@ -15,9 +15,12 @@ namespace sasim::study {
 
 const char* to_string(AccelScenario a) {
   switch (a) {
-    case AccelScenario::fixed: return "fixed";
-    case AccelScenario::random_known: return "random_known";
-    case AccelScenario::random_unknown: return "random_unknown";
+    case AccelScenario::fixed:
+      return "fixed";
+    case AccelScenario::random_known:
+      return "random_known";
+    case AccelScenario::random_unknown:
+      return "random_unknown";
   }
   return "?";
 }
@@ -71,7 +74,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         const std::size_t before = feeds.size();
         for (std::size_t d = 0; d < dets.size() && feeds.size() == before; ++d) {
           const sim::DetectorInfo& c = dets[d];
-          if (c.role == sim::DetectorRole::counter && c.signal == act.signal && c.lane == act.lane && c.pos_m < act.pos_m)
+          if (c.role == sim::DetectorRole::counter && c.signal == act.signal && c.lane == act.lane &&
+              c.pos_m < act.pos_m)
             feeds.push_back({static_cast<int>(d), a, act.pos_m - c.pos_m});
         }
         if (feeds.size() == before) {
@@ -79,7 +83,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
             for (std::size_t d = 0; d < dets.size(); ++d) {
               const sim::DetectorInfo& c = dets[d];
               if (c.role != sim::DetectorRole::counter || c.signal != act.signal || c.lane != f) continue;
-              feeds.push_back({static_cast<int>(d), a, lanes[static_cast<std::size_t>(f)].length_m - c.pos_m + act.pos_m});
+              feeds.push_back(
+                  {static_cast<int>(d), a, lanes[static_cast<std::size_t>(f)].length_m - c.pos_m + act.pos_m});
               break;
             }
           }
@@ -87,7 +92,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         if (feeds.size() > before) fed_actuators.push_back(a);
       }
       // Approaches: the connected groups of counters and actuators, in the order of their first actuator.
-      std::unordered_map<int, int> group;  // detector -> approach
+      std::unordered_map<int, int> group;             // detector -> approach
       std::vector<std::vector<std::size_t>> members;  // approach -> feeds
       for (int a : fed_actuators) {
         if (group.count(a)) continue;
@@ -112,7 +117,8 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         const Feed* nearest = nullptr;
         for (std::size_t k : members[g]) {
           const Feed& fd = feeds[k];
-          if (std::find(ap.counters.begin(), ap.counters.end(), fd.counter) == ap.counters.end()) ap.counters.push_back(fd.counter);
+          if (std::find(ap.counters.begin(), ap.counters.end(), fd.counter) == ap.counters.end())
+            ap.counters.push_back(fd.counter);
           if (!nearest || fd.to_actuator_m < nearest->to_actuator_m) nearest = &fd;
         }
         std::sort(ap.counters.begin(), ap.counters.end());
@@ -128,13 +134,17 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
           actuator_lanes.push_back(act.lane);
           int bar = -1;
           for (std::size_t d = 0; d < dets.size(); ++d)
-            if (dets[d].role == sim::DetectorRole::stop_bar && dets[d].lane == act.lane && dets[d].pos_m > act.pos_m) bar = static_cast<int>(d);
-          if (bar >= 0) ap.stop_bars.push_back(bar);
-          else counts_queue = false;
+            if (dets[d].role == sim::DetectorRole::stop_bar && dets[d].lane == act.lane && dets[d].pos_m > act.pos_m)
+              bar = static_cast<int>(d);
+          if (bar >= 0)
+            ap.stop_bars.push_back(bar);
+          else
+            counts_queue = false;
         }
         for (int c : ap.counters) {
           const int from = dets[static_cast<std::size_t>(c)].lane;
-          if (std::find(actuator_lanes.begin(), actuator_lanes.end(), from) != actuator_lanes.end()) continue;  // on the actuator's lane
+          if (std::find(actuator_lanes.begin(), actuator_lanes.end(), from) != actuator_lanes.end())
+            continue;  // on the actuator's lane
           for (std::size_t l = 0; l < lanes.size(); ++l) {
             const auto& fs = lanes[l].in;
             if (std::find(fs.begin(), fs.end(), from) != fs.end() &&
@@ -172,8 +182,9 @@ std::vector<double> oracle_for(const std::vector<double>& packed, std::size_t i)
   std::size_t at = 0;
   for (std::size_t k = 0; at < packed.size(); ++k) {
     const auto n = static_cast<std::size_t>(packed[at]);
-    if (k == i) return std::vector<double>(packed.begin() + static_cast<std::ptrdiff_t>(at + 1),
-                                           packed.begin() + static_cast<std::ptrdiff_t>(at + 1 + n));
+    if (k == i)
+      return std::vector<double>(packed.begin() + static_cast<std::ptrdiff_t>(at + 1),
+                                 packed.begin() + static_cast<std::ptrdiff_t>(at + 1 + n));
     at += 1 + n;
   }
   return {};
@@ -188,9 +199,10 @@ std::vector<sas::SignalSetup> advisory_setups(const std::vector<Served>& served,
     sas::SignalSetup st = s.setup;
     // A signal's own past greens where known: pooling signals of other programs would make
     // Algorithm B predict another signal's greens.
-    st.prior_green_s = out.size() < cfg.prior_green_by_signal_s.size() && !cfg.prior_green_by_signal_s[out.size()].empty()
-                           ? cfg.prior_green_by_signal_s[out.size()]
-                           : cfg.prior_green_s;
+    st.prior_green_s =
+        out.size() < cfg.prior_green_by_signal_s.size() && !cfg.prior_green_by_signal_s[out.size()].empty()
+            ? cfg.prior_green_by_signal_s[out.size()]
+            : cfg.prior_green_s;
     st.oracle_green_s = oracle_for(packed_oracle, out.size());
     out.push_back(std::move(st));
   }
@@ -199,9 +211,12 @@ std::vector<sas::SignalSetup> advisory_setups(const std::vector<Served>& served,
 
 double assumed_accel_mps2(const TwinConfig& cfg, double true_mps2) {
   switch (cfg.accel) {
-    case AccelScenario::fixed: return true_mps2;
-    case AccelScenario::random_known: return true_mps2;
-    case AccelScenario::random_unknown: return cfg.accel_settings.assumed_mps2;
+    case AccelScenario::fixed:
+      return true_mps2;
+    case AccelScenario::random_known:
+      return true_mps2;
+    case AccelScenario::random_unknown:
+      return cfg.accel_settings.assumed_mps2;
   }
   return true_mps2;
 }
@@ -235,11 +250,13 @@ class NativeHook final : public sim::StepHook {
     // map here allocated a node per vehicle whenever a counter fired).
     traits_.clear();
     if (driver_.needs_traits(events)) {
-      for (const sim::VehicleView& v : sim.vehicles()) traits_.push_back({v.key, {{v.equipped, v.max_accel_mps2}, v.fuel_mg}});
+      for (const sim::VehicleView& v : sim.vehicles())
+        traits_.push_back({v.key, {{v.equipped, v.max_accel_mps2}, v.fuel_mg}});
       std::sort(traits_.begin(), traits_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     }
     driver_.on_events(events, [&](std::uint64_t key) -> std::optional<CountedVehicle> {
-      auto it = std::lower_bound(traits_.begin(), traits_.end(), key, [](const auto& e, std::uint64_t k) { return e.first < k; });
+      auto it = std::lower_bound(traits_.begin(), traits_.end(), key,
+                                 [](const auto& e, std::uint64_t k) { return e.first < k; });
       if (it == traits_.end() || it->first != key) return std::nullopt;
       return it->second;
     });
@@ -266,7 +283,9 @@ sim::RunOptions run_options(const TwinConfig& cfg) {
   ro.equipped_share = cfg.penetration;
   ro.duration_s = cfg.duration_s;
   switch (cfg.accel) {
-    case AccelScenario::fixed: ro.accel_override = {cfg.accel_settings.fixed_mps2, cfg.accel_settings.fixed_mps2}; break;
+    case AccelScenario::fixed:
+      ro.accel_override = {cfg.accel_settings.fixed_mps2, cfg.accel_settings.fixed_mps2};
+      break;
     case AccelScenario::random_known:
     case AccelScenario::random_unknown:
       ro.accel_override = {cfg.accel_settings.random_min_mps2, cfg.accel_settings.random_max_mps2};
@@ -281,7 +300,8 @@ std::vector<std::string> served_signals(const sim::Scenario& sc) {
   return names;
 }
 
-RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s) {
+RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise,
+                   const std::vector<double>& oracle_green_s) {
   sim::Simulation sim(sc, run_options(cfg));
   if (!cfg.record_events) return run_with_advisory(sim, sc, cfg, advise, oracle_green_s, nullptr);
   struct PhaseHook final : sim::StepHook {
@@ -325,14 +345,16 @@ void write_predictions(std::ostream& os, const std::vector<SpatRow>& rows, const
   auto mark = [](double t) { return std::to_string(((std::llround(t * 10.0) % 36000) + 36000) % 36000); };
   auto num = [](double x, int d) { return std::isfinite(x) ? sim::io::fixed(x, d) : std::string(); };
   if (header)
-    os << lead_header << "signal,time_s,green_start_s,predictor,min_end_s,max_end_s,likely_end_s,confidence,"
+    os << lead_header
+       << "signal,time_s,green_start_s,predictor,min_end_s,max_end_s,likely_end_s,confidence,"
           "min_end_time_mark,max_end_time_mark,likely_time_mark,actual_end_s,time_to_end_s,likely_error_s\n";
   for (const SpatRow& r : rows) {
-    os << lead_value << names.at(r.signal) << ',' << sim::io::fixed(r.time_s, 1) << ',' << sim::io::fixed(r.green_start_s, 1) << ','
-       << r.predictor << ',' << sim::io::fixed(r.end.min_end_s, 1) << ',' << sim::io::fixed(r.end.max_end_s, 1) << ','
-       << sim::io::fixed(r.end.likely_end_s, 1) << ',' << num(r.end.confidence, 3) << ',' << mark(r.end.min_end_s) << ','
-       << mark(r.end.max_end_s) << ',' << mark(r.end.likely_end_s) << ',' << num(r.actual_end_s, 1) << ','
-       << num(r.actual_end_s - r.time_s, 1) << ',' << num(r.end.likely_end_s - r.actual_end_s, 1) << '\n';
+    os << lead_value << names.at(r.signal) << ',' << sim::io::fixed(r.time_s, 1) << ','
+       << sim::io::fixed(r.green_start_s, 1) << ',' << r.predictor << ',' << sim::io::fixed(r.end.min_end_s, 1) << ','
+       << sim::io::fixed(r.end.max_end_s, 1) << ',' << sim::io::fixed(r.end.likely_end_s, 1) << ','
+       << num(r.end.confidence, 3) << ',' << mark(r.end.min_end_s) << ',' << mark(r.end.max_end_s) << ','
+       << mark(r.end.likely_end_s) << ',' << num(r.actual_end_s, 1) << ',' << num(r.actual_end_s - r.time_s, 1) << ','
+       << num(r.end.likely_end_s - r.actual_end_s, 1) << '\n';
   }
 }
 
@@ -363,10 +385,12 @@ namespace {
 
 /// Percent on green per cycle: arrivals inside each green over the arrivals of its cycle (from
 /// one green's start to the next; the last recorded cycle may be incomplete and is left out).
-std::vector<double> pog_per_cycle(const std::vector<const sim::GreenRecord*>& gs, const std::vector<double>& arrivals_s) {
+std::vector<double> pog_per_cycle(const std::vector<const sim::GreenRecord*>& gs,
+                                  const std::vector<double>& arrivals_s) {
   std::vector<std::int64_t> total(gs.size(), 0), on_green(gs.size(), 0);
   for (double t : arrivals_s) {
-    auto it = std::upper_bound(gs.begin(), gs.end(), t, [](double x, const sim::GreenRecord* g) { return x < g->start_s; });
+    auto it =
+        std::upper_bound(gs.begin(), gs.end(), t, [](double x, const sim::GreenRecord* g) { return x < g->start_s; });
     if (it == gs.begin()) continue;
     const std::size_t c = static_cast<std::size_t>(it - gs.begin()) - 1;
     if (c + 1 == gs.size()) continue;
@@ -388,8 +412,8 @@ const sim::SignalCrossing* crossing_of(const sim::TripRecord& t, int signal) {
 
 }  // namespace
 
-TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off, const std::vector<std::string>& names,
-                     bool detail) {
+TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off,
+                     const std::vector<std::string>& names, bool detail) {
   TwinMeasures m;
   m.replans = on.replans;
   m.vehicle_steps = on.vehicle_steps + off.vehicle_steps;
@@ -427,14 +451,18 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     }
     const auto& ph = r.phases[i];
     for (const sim::GreenRecord* g : gs) {
-      if (g->cycle < 0 || static_cast<std::size_t>(g->cycle) >= starts.size() || !std::isfinite(starts[static_cast<std::size_t>(g->cycle)])) continue;
+      if (g->cycle < 0 || static_cast<std::size_t>(g->cycle) >= starts.size() ||
+          !std::isfinite(starts[static_cast<std::size_t>(g->cycle)]))
+        continue;
       const double c0 = starts[static_cast<std::size_t>(g->cycle)];
       double yellow_end = g->end_s;
       for (std::size_t k = 0; k + 1 < ph.size(); ++k) {
         if (ph[k].first != g->start_s) continue;
         const std::string& next = spec.phases[static_cast<std::size_t>(ph[k + 1].second)].state;
         if (next.find('y') != std::string::npos)
-          yellow_end = k + 2 < ph.size() ? ph[k + 2].first : ph[k + 1].first + spec.phases[static_cast<std::size_t>(ph[k + 1].second)].duration_s;
+          yellow_end = k + 2 < ph.size()
+                           ? ph[k + 2].first
+                           : ph[k + 1].first + spec.phases[static_cast<std::size_t>(ph[k + 1].second)].duration_s;
         break;
       }
       sm.pcd_cycles[static_cast<std::size_t>(twin)].push_back({c0, g->start_s - c0, g->end_s - c0, yellow_end - c0});
@@ -511,12 +539,17 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     SignalMeasures& sm = m.signals[l.signal];
     ++sm.labelled;
     if (l.label == predictor::Label::pass) {
-      if (ca == l.cycle) ++sm.correct;
-      else if (ca > l.cycle) ++sm.false_pass;
-      else ++sm.correct;  // crossed even earlier than labelled (cannot happen with cycle-locked greens)
+      if (ca == l.cycle)
+        ++sm.correct;
+      else if (ca > l.cycle)
+        ++sm.false_pass;
+      else
+        ++sm.correct;  // crossed even earlier than labelled (cannot happen with cycle-locked greens)
     } else {
-      if (cb > l.cycle) ++sm.correct;
-      else ++sm.false_wait;
+      if (cb > l.cycle)
+        ++sm.correct;
+      else
+        ++sm.false_wait;
     }
   }
   std::unordered_map<std::uint64_t, bool> advised;
@@ -572,8 +605,9 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     ++m.signals[row.signal].spat_n[p][bin];
   }
   for (SignalMeasures& sm : m.signals) {
-    sm.mismatch_accuracy = sm.equipped_crossing ? 1.0 - static_cast<double>(sm.mismatches) / static_cast<double>(sm.equipped_crossing)
-                                                : std::numeric_limits<double>::quiet_NaN();
+    sm.mismatch_accuracy = sm.equipped_crossing
+                               ? 1.0 - static_cast<double>(sm.mismatches) / static_cast<double>(sm.equipped_crossing)
+                               : std::numeric_limits<double>::quiet_NaN();
   }
   for (SignalMeasures& sm : m.signals)
     sm.accuracy = sm.labelled ? static_cast<double>(sm.correct) / static_cast<double>(sm.labelled)

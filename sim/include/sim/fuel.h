@@ -99,11 +99,13 @@ class Hbefa3Model {
     return out;
   }
 
-  double fuel_mgps(double speed_mps, double accel_mps2) const { return rate_mgps(Pollutant::fuel, speed_mps, accel_mps2); }
+  double fuel_mgps(double speed_mps, double accel_mps2) const {
+    return rate_mgps(Pollutant::fuel, speed_mps, accel_mps2);
+  }
 
  private:
   static constexpr double kPiQuarter = std::numbers::pi / 4.0;
-  static constexpr double kZeroSpeedAccuracy_mps = 0.5;           // below this the car counts as standing
+  static constexpr double kZeroSpeedAccuracy_mps = 0.5;  // below this the car counts as standing
   static constexpr double kSpeedDcelMin_mps = 10.0 / 3.6;
   // f0..f5 of PC_G_EU4 for E = f0 + f1*a*v + f2*a*a*v + f3*v + f4*v*v + f5*v*v*v (units: per
   // hour, divided by 3.6 to mg/s), read from SUMO 1.15's HelpersHBEFA3 table.

@@ -79,7 +79,8 @@ struct SpeedBounds {
 
 /// MSCFModel::finalizeSpeed without the dawdle draw: `safe_mps` is the safe speed from planning,
 /// `lane_max_mps` the vehicle's limit on its lane (lane limit times speed factor, capped).
-SpeedBounds speed_bounds(const KraussParams& p, double old_speed_mps, double safe_mps, double lane_max_mps, double dt_s);
+SpeedBounds speed_bounds(const KraussParams& p, double old_speed_mps, double safe_mps, double lane_max_mps,
+                         double dt_s);
 
 /// The next speed: bounds, then dawdling, then the lower bound again.
 double finalize_speed_mps(const KraussParams& p, double old_speed_mps, double safe_mps, double lane_max_mps,

@@ -17,12 +17,12 @@ namespace sasim::sim {
 /// LC2013 parameters of one vehicle type (SUMO's vType attributes lc*, 1.15 defaults). The factors
 /// are dimensionless.
 struct LaneChangeParams {
-  double strategic = 1.0;         ///< lcStrategic: scales the look-ahead; 0 = only at the lane end; < 0 = never strategic
-  double cooperative = 1.0;       ///< lcCooperative: inconvenience threshold for cooperative changes
-  double speed_gain = 1.0;        ///< lcSpeedGain: thresholds are 0.2 / lcSpeedGain; <= 0 disables speed gain
-  double keep_right = 1.0;        ///< lcKeepRight: weight of the keep-right accumulator
-  double assertive = 1.0;         ///< lcAssertive: required safety gaps are divided by it
-  double lookahead_left = 2.0;    ///< lcLookaheadLeft: look-ahead factor for changes to the left
+  double strategic = 1.0;       ///< lcStrategic: scales the look-ahead; 0 = only at the lane end; < 0 = never strategic
+  double cooperative = 1.0;     ///< lcCooperative: inconvenience threshold for cooperative changes
+  double speed_gain = 1.0;      ///< lcSpeedGain: thresholds are 0.2 / lcSpeedGain; <= 0 disables speed gain
+  double keep_right = 1.0;      ///< lcKeepRight: weight of the keep-right accumulator
+  double assertive = 1.0;       ///< lcAssertive: required safety gaps are divided by it
+  double lookahead_left = 2.0;  ///< lcLookaheadLeft: look-ahead factor for changes to the left
   double speed_gain_right = 0.1;  ///< lcSpeedGainRight: the right threshold is (0.2 / this) / lcSpeedGain
   double overtake_right = 0.0;    ///< lcOvertakeRight: chance to ignore the no-overtake-right rule (only 0 here)
   double keep_right_acceptance_time_s = -1.0;  ///< lcKeepRightAcceptanceTime; -1 = legacy 7 s scaled by speed
@@ -36,21 +36,21 @@ std::vector<std::string> validate(const LaneChangeParams& p);
 
 /// LC2013's internal constants (MSLCM_LC2013.cpp).
 namespace lc2013 {
-inline constexpr double kLookForward = 10.0;             ///< LOOK_FORWARD: seconds of look-ahead speed
-inline constexpr double kJamFactor = 1.0;                ///< JAM_FACTOR: weight of queued vehicle length
-inline constexpr double kLookAheadSpeedMemory = 0.9;     ///< LOOK_AHEAD_SPEED_MEMORY
-inline constexpr double kHelpDecelFactor = 1.0;          ///< HELP_DECEL_FACTOR
-inline constexpr double kHelpOvertake_mps = 10.0 / 3.6;  ///< HELP_OVERTAKE
-inline constexpr double kMinFallBehind_mps = 7.0 / 3.6;  ///< MIN_FALLBEHIND
+inline constexpr double kLookForward = 10.0;                       ///< LOOK_FORWARD: seconds of look-ahead speed
+inline constexpr double kJamFactor = 1.0;                          ///< JAM_FACTOR: weight of queued vehicle length
+inline constexpr double kLookAheadSpeedMemory = 0.9;               ///< LOOK_AHEAD_SPEED_MEMORY
+inline constexpr double kHelpDecelFactor = 1.0;                    ///< HELP_DECEL_FACTOR
+inline constexpr double kHelpOvertake_mps = 10.0 / 3.6;            ///< HELP_OVERTAKE
+inline constexpr double kMinFallBehind_mps = 7.0 / 3.6;            ///< MIN_FALLBEHIND
 inline constexpr double kRelGainNormalizationMinSpeed_mps = 10.0;  ///< RELGAIN_NORMALIZATION_MIN_SPEED
-inline constexpr double kUrgency = 2.0;                  ///< URGENCY
-inline constexpr double kKeepRightTime_s = 5.0;          ///< KEEP_RIGHT_TIME
-inline constexpr double kTurnLaneDist_m = 200.0;         ///< TURN_LANE_DIST
-inline constexpr double kCutInLeftSpeedThreshold_mps = 27.0;  ///< CUT_IN_LEFT_SPEED_THRESHOLD
-inline constexpr double kMaxOnrampLength_m = 200.0;      ///< MAX_ONRAMP_LENGTH
-inline constexpr double kRightImpatience_s = -1.0;       ///< LCA_RIGHT_IMPATIENCE
-inline constexpr double kReactToStoppedDistance_m = 100.0;  ///< REACT_TO_STOPPED_DISTANCE
-inline constexpr double kSpeedGainMinRunTime_s = 20.0;   ///< speed gain needs the target lane to last this long
+inline constexpr double kUrgency = 2.0;                            ///< URGENCY
+inline constexpr double kKeepRightTime_s = 5.0;                    ///< KEEP_RIGHT_TIME
+inline constexpr double kTurnLaneDist_m = 200.0;                   ///< TURN_LANE_DIST
+inline constexpr double kCutInLeftSpeedThreshold_mps = 27.0;       ///< CUT_IN_LEFT_SPEED_THRESHOLD
+inline constexpr double kMaxOnrampLength_m = 200.0;                ///< MAX_ONRAMP_LENGTH
+inline constexpr double kRightImpatience_s = -1.0;                 ///< LCA_RIGHT_IMPATIENCE
+inline constexpr double kReactToStoppedDistance_m = 100.0;         ///< REACT_TO_STOPPED_DISTANCE
+inline constexpr double kSpeedGainMinRunTime_s = 20.0;  ///< speed gain needs the target lane to last this long
 /// MSVehicle::congested(): below this speed, or on lanes slower than kCongestedLaneLimit_mps, a
 /// vehicle may overtake on the right.
 inline constexpr double kCongestedSpeed_mps = 60.0 / 3.6;
@@ -100,13 +100,13 @@ std::string lane_change_reason(int state);
 
 /// One lane of one edge as bestLanes needs it (MSLane / MSLink data along the route).
 struct RouteLane {
-  bool allowed = true;               ///< the vehicle's class may use the lane
-  bool may_change_left = true;       ///< changeLeft permission of the lane for the class
-  bool may_change_right = true;      ///< changeRight permission of the lane for the class
-  double brutto_occupancy_m = 0.0;   ///< sum of length + minGap of the vehicles on it (getBruttoVehLenSum)
-  std::vector<int> next_lanes;       ///< lanes of the next route edge this lane has a link to
-  std::vector<bool> next_priority;   ///< per next lane: is that link a priority link (MSLink::havePriority)
-  bool has_links = false;            ///< the lane has any outgoing link, route or not (dead ends have none)
+  bool allowed = true;              ///< the vehicle's class may use the lane
+  bool may_change_left = true;      ///< changeLeft permission of the lane for the class
+  bool may_change_right = true;     ///< changeRight permission of the lane for the class
+  double brutto_occupancy_m = 0.0;  ///< sum of length + minGap of the vehicles on it (getBruttoVehLenSum)
+  std::vector<int> next_lanes;      ///< lanes of the next route edge this lane has a link to
+  std::vector<bool> next_priority;  ///< per next lane: is that link a priority link (MSLink::havePriority)
+  bool has_links = false;           ///< the lane has any outgoing link, route or not (dead ends have none)
 };
 
 /// One edge of the route from the vehicle's current edge on.
@@ -117,13 +117,13 @@ struct RouteEdge {
 
 /// SUMO's MSVehicle::LaneQ for one lane of the current edge.
 struct BestLane {
-  double length_m = 0.0;            ///< distance from this lane's start the route can be followed without changing
-  double current_length_m = 0.0;    ///< the edge's length (0 if the lane is not allowed)
-  double occupation_m = 0.0;        ///< dens + next_occupation_m (set by adapt_best_lanes_occupation)
-  double next_occupation_m = 0.0;   ///< brutto occupancy of the continuation lanes after this edge
-  int best_lane_offset = 0;         ///< signed lane count to the nearest best lane (0 = this is one)
-  bool allows_continuation = true;  ///< the lane leads on along the route
-  int continuation_count = 1;       ///< lanes in bestContinuations, this one included
+  double length_m = 0.0;                ///< distance from this lane's start the route can be followed without changing
+  double current_length_m = 0.0;        ///< the edge's length (0 if the lane is not allowed)
+  double occupation_m = 0.0;            ///< dens + next_occupation_m (set by adapt_best_lanes_occupation)
+  double next_occupation_m = 0.0;       ///< brutto occupancy of the continuation lanes after this edge
+  int best_lane_offset = 0;             ///< signed lane count to the nearest best lane (0 = this is one)
+  bool allows_continuation = true;      ///< the lane leads on along the route
+  int continuation_count = 1;           ///< lanes in bestContinuations, this one included
   bool continuation_has_links = false;  ///< the last continuation lane has outgoing links (leads somewhere)
 };
 
@@ -144,17 +144,17 @@ inline void adapt_best_lanes_occupation(BestLane& q, double dens_m) { q.occupati
 
 /// A vehicle as the lane-change model sees it after the movement of the step.
 struct LcVehicle {
-  int id = -1;                    ///< caller's vehicle id (used only to tell vehicles apart)
-  double pos_m = 0.0;             ///< front position on its lane
+  int id = -1;         ///< caller's vehicle id (used only to tell vehicles apart)
+  double pos_m = 0.0;  ///< front position on its lane
   double speed_mps = 0.0;
-  double accel_mps2 = 0.0;        ///< acceleration of the last step (getAcceleration)
+  double accel_mps2 = 0.0;  ///< acceleration of the last step (getAcceleration)
   double length_m = 5.0;
   double min_gap_m = 2.5;
   KraussParams cf;
-  double lane_length_m = 0.0;     ///< length of the lane it is on
-  double lane_max_speed_mps = 0.0;    ///< its speed limit on its lane (getVehicleMaxSpeed: limit x speed factor, capped)
+  double lane_length_m = 0.0;       ///< length of the lane it is on
+  double lane_max_speed_mps = 0.0;  ///< its speed limit on its lane (getVehicleMaxSpeed: limit x speed factor, capped)
   double lane_speed_limit_mps = 0.0;  ///< the lane's posted limit
-  bool stopped = false;           ///< stopped at a stop (vehicles stopped in traffic are not)
+  bool stopped = false;               ///< stopped at a stop (vehicles stopped in traffic are not)
 };
 
 /// A neighbour with the net gap to it (minGap already subtracted, as SUMO's pairs carry it).
@@ -162,9 +162,9 @@ struct LcNeighbour {
   bool present = false;
   LcVehicle v;
   double gap_m = 0.0;
-  bool divergent_route = false;   ///< MSLCHelper::divergentRoute: routes part before the two could conflict
-  int lc_state = 0;               ///< its LaneChangeState::own_state now (counter-change reservations read it)
-  double lc_left_space_m = 0.0;   ///< its LaneChangeState::left_space_m now
+  bool divergent_route = false;  ///< MSLCHelper::divergentRoute: routes part before the two could conflict
+  int lc_state = 0;              ///< its LaneChangeState::own_state now (counter-change reservations read it)
+  double lc_left_space_m = 0.0;  ///< its LaneChangeState::left_space_m now
 };
 
 /// MSVehicle::congested(): slow or on a slow lane, so overtaking on the right is allowed.
@@ -201,14 +201,14 @@ int critical_leader_blocked(int lane_offset, const LcVehicle& ego, const LaneCha
 
 /// A vehicle's LC2013 memory between steps (the MSLCM_LC2013 members).
 struct LaneChangeState {
-  int own_state = 0;                      ///< myOwnState
-  double speed_gain_probability = 0.0;    ///< mySpeedGainProbability: > 0 towards left, < 0 towards right
-  double keep_right_probability = 0.0;    ///< myKeepRightProbability (<= 0)
-  double look_ahead_speed_mps = 0.0;      ///< myLookAheadSpeed
-  double left_space_m = 0.0;              ///< myLeftSpace: room left before an urgent change must be done
-  double leading_blocker_length_m = 0.0;  ///< myLeadingBlockerLength: room reserved for a counter-changing leader
-  std::vector<double> accel_advices_mps2; ///< myLCAccelerationAdvices, applied by patch_speed next step
-  bool dont_brake = false;                ///< myDontBrake
+  int own_state = 0;                       ///< myOwnState
+  double speed_gain_probability = 0.0;     ///< mySpeedGainProbability: > 0 towards left, < 0 towards right
+  double keep_right_probability = 0.0;     ///< myKeepRightProbability (<= 0)
+  double look_ahead_speed_mps = 0.0;       ///< myLookAheadSpeed
+  double left_space_m = 0.0;               ///< myLeftSpace: room left before an urgent change must be done
+  double leading_blocker_length_m = 0.0;   ///< myLeadingBlockerLength: room reserved for a counter-changing leader
+  std::vector<double> accel_advices_mps2;  ///< myLCAccelerationAdvices, applied by patch_speed next step
+  bool dont_brake = false;                 ///< myDontBrake
 };
 
 /// MSLCM_LC2013::prepareStep, run at the end of each vehicle's move: keeps only a strategic wish,
@@ -238,26 +238,26 @@ void receive_message(LaneChangeState& receiver, double receiver_speed_mps, const
 
 /// Everything _wantsChange reads for one direction.
 struct LcSituation {
-  int lane_offset = 0;                 ///< -1 right, +1 left
+  int lane_offset = 0;  ///< -1 right, +1 left
   LcVehicle ego;
-  LcNeighbour leader;                  ///< on the current lane
-  LcNeighbour follower;                ///< on the current lane
-  LcNeighbour neigh_leader;            ///< on the target lane
-  LcNeighbour neigh_follower;          ///< on the target lane
-  const std::vector<BestLane>* best = nullptr;  ///< LaneQ per lane of the current edge, occupation set
-  int lane_index = 0;                  ///< ego's lane index on the edge
-  double neigh_lane_max_speed_mps = 0.0;  ///< ego's speed limit on the target lane
+  LcNeighbour leader;                            ///< on the current lane
+  LcNeighbour follower;                          ///< on the current lane
+  LcNeighbour neigh_leader;                      ///< on the target lane
+  LcNeighbour neigh_follower;                    ///< on the target lane
+  const std::vector<BestLane>* best = nullptr;   ///< LaneQ per lane of the current edge, occupation set
+  int lane_index = 0;                            ///< ego's lane index on the edge
+  double neigh_lane_max_speed_mps = 0.0;         ///< ego's speed limit on the target lane
   double neigh_leader_lane_max_speed_mps = 0.0;  ///< the target-lane leader's limit on the target lane
   double leader_lane_max_speed_mps = 0.0;        ///< the current-lane leader's limit on its lane
-  int blocked = 0;                     ///< bits from change_blocked (and critical_leader_blocked)
-  LcNeighbour last_blocked;            ///< ahead on ego's lane: last vehicle that wanted in here urgently and was blocked
-  LcNeighbour first_blocked;           ///< ... the first one this step (gaps unused: recomputed from positions)
+  int blocked = 0;                               ///< bits from change_blocked (and critical_leader_blocked)
+  LcNeighbour last_blocked;   ///< ahead on ego's lane: last vehicle that wanted in here urgently and was blocked
+  LcNeighbour first_blocked;  ///< ... the first one this step (gaps unused: recomputed from positions)
 };
 
 /// What _wantsChange decided.
 struct LcDecision {
-  int state = 0;                       ///< LCA bits (direction, reason, urgent, stay, kept message bits)
-  std::vector<LcMessage> messages;     ///< to deliver to neighbours with receive_message
+  int state = 0;                    ///< LCA bits (direction, reason, urgent, stay, kept message bits)
+  std::vector<LcMessage> messages;  ///< to deliver to neighbours with receive_message
 };
 
 /// MSLCM_LC2013::_wantsChange for one direction (the caller ORs `sit.blocked` into the result, as

@@ -19,10 +19,10 @@ struct LaneInfo {
   int index = 0;  ///< within its link
   double length_m = 0.0;
   double speed_mps = 0.0;
-  std::string id;              ///< link id + "_" + lane index (SUMO's lane id)
-  std::vector<int> out;        ///< connections leaving this lane, in scenario order
-  std::vector<int> in;         ///< lanes with a connection into this one, in scenario order
-  int sumo_index = 0;          ///< position in netconvert's lane order (edges sorted by id)
+  std::string id;        ///< link id + "_" + lane index (SUMO's lane id)
+  std::vector<int> out;  ///< connections leaving this lane, in scenario order
+  std::vector<int> in;   ///< lanes with a connection into this one, in scenario order
+  int sumo_index = 0;    ///< position in netconvert's lane order (edges sorted by id)
 };
 
 struct LinkInfo {
@@ -36,8 +36,8 @@ struct LinkInfo {
 struct ConnectionInfo {
   int from_lane = -1;
   int to_lane = -1;
-  int signal = -1;       ///< controlling signal, -1 uncontrolled
-  int signal_index = -1; ///< position of the movement in the signal's state string
+  int signal = -1;               ///< controlling signal, -1 uncontrolled
+  int signal_index = -1;         ///< position of the movement in the signal's state string
   std::vector<int> yields_to;    ///< priority movements a permissive one must find a gap in
   std::vector<int> merge_peers;  ///< other connections from another lane into the same lane
 };

@@ -46,7 +46,9 @@ constexpr std::uint64_t keyed_prefix(const StreamKey& k) {
 }
 
 /// The `counter`-th 64-bit word of a keyed stream.
-constexpr std::uint64_t keyed_bits(const StreamKey& k, std::uint64_t counter) { return mix64(keyed_prefix(k) ^ counter); }
+constexpr std::uint64_t keyed_bits(const StreamKey& k, std::uint64_t counter) {
+  return mix64(keyed_prefix(k) ^ counter);
+}
 
 /// Uniform in [0, 1) from a precomputed stream prefix (same value as keyed_uniform).
 constexpr double keyed_uniform_from_prefix(std::uint64_t prefix, std::uint64_t counter) {

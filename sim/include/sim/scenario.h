@@ -43,9 +43,9 @@ struct ConnectionSpec {
   int from_lane = 0;
   std::string to_link;
   int to_lane = 0;
-  std::string signal;    ///< controlling signal id; empty for an uncontrolled movement
-  int signal_index = -1; ///< position of this movement in the signal's state string
-  char direction = 's';  ///< r, s, l or t (turn-around); informational
+  std::string signal;          ///< controlling signal id; empty for an uncontrolled movement
+  int signal_index = -1;       ///< position of this movement in the signal's state string
+  char direction = 's';        ///< r, s, l or t (turn-around); informational
   std::vector<int> yields_to;  ///< indices (into Scenario::connections) of the priority movements this one yields to
   SourceLocation where;
 };
@@ -85,7 +85,7 @@ struct SumoActuatedParams {
 struct SignalSpec {
   std::string id;
   ControllerKind kind = ControllerKind::fixed_time;
-  double cycle_s = 0.0;   ///< 0: the sum of phase durations
+  double cycle_s = 0.0;  ///< 0: the sum of phase durations
   double offset_s = 0.0;
   std::vector<PhaseSpec> phases;
   double min_gap_s = 3.0;  ///< time_gap: largest gap between actuations
@@ -151,13 +151,13 @@ enum class FlowMode : std::uint8_t { period, probability };
 struct FlowSpec {
   std::string id;
   std::string type;
-  std::string from_link;            ///< entry link (first link of every route of the flow)
+  std::string from_link;  ///< entry link (first link of every route of the flow)
   FlowMode mode = FlowMode::probability;
-  double period_s = 0.0;            ///< period mode: headway between departures
-  double probability_per_s = 0.0;   ///< probability mode: chance of a departure each second
+  double period_s = 0.0;           ///< period mode: headway between departures
+  double probability_per_s = 0.0;  ///< probability mode: chance of a departure each second
   double begin_s = 0.0;
   double end_s = std::numeric_limits<double>::infinity();
-  std::optional<std::int64_t> number;  ///< period mode: stop after this many vehicles
+  std::optional<std::int64_t> number;                  ///< period mode: stop after this many vehicles
   std::vector<std::pair<std::string, double>> routes;  ///< (route id, weight); empty: draw by turning fractions
   SourceLocation where;
 };
@@ -168,9 +168,9 @@ struct VehicleSpec {
   std::string type;
   std::string route;
   double depart_s = 0.0;
-  double depart_pos_m = -1.0;      ///< front position at insertion; < 0: length + 0.1 ("base")
-  double depart_speed_mps = 0.0;   ///< speed at insertion
-  bool depart_speed_max = false;   ///< insert at the highest safe speed up to the lane's limit
+  double depart_pos_m = -1.0;     ///< front position at insertion; < 0: length + 0.1 ("base")
+  double depart_speed_mps = 0.0;  ///< speed at insertion
+  bool depart_speed_max = false;  ///< insert at the highest safe speed up to the lane's limit
   SourceLocation where;
 };
 
@@ -206,9 +206,9 @@ struct ScenarioIssue {
 
 /// Bounds of the numbers a scenario may hold. Beyond them the model means nothing, and times in
 /// integer milliseconds or positions in doubles would overflow or lose their resolution.
-inline constexpr double kMaxTime_s = 1e7;          ///< durations, times and offsets (about 115 days)
-inline constexpr double kMaxLength_m = 1e6;        ///< link lengths
-inline constexpr double kMaxSpeed_mps = 1000.0;    ///< speed limits and top speeds
+inline constexpr double kMaxTime_s = 1e7;        ///< durations, times and offsets (about 115 days)
+inline constexpr double kMaxLength_m = 1e6;      ///< link lengths
+inline constexpr double kMaxSpeed_mps = 1000.0;  ///< speed limits and top speeds
 inline constexpr int kMaxLanes = 64;
 
 /// Whether normal(mean, dev) draws fall into [min, max] often enough (at least 1e-4 of them)

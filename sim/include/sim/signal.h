@@ -16,11 +16,11 @@ namespace sasim::sim {
 
 /// Something a loop saw during the last movement step.
 struct LoopEvent {
-  int detector = 0;            ///< index into the host's detector list
-  std::uint64_t vehicle = 0;   ///< vehicle key
-  double time_s = 0.0;         ///< interpolated time of the crossing
-  double speed_mps = 0.0;      ///< vehicle speed over the step
-  bool entered = true;         ///< true: the front reached the loop; false: the back left it
+  int detector = 0;           ///< index into the host's detector list
+  std::uint64_t vehicle = 0;  ///< vehicle key
+  double time_s = 0.0;        ///< interpolated time of the crossing
+  double speed_mps = 0.0;     ///< vehicle speed over the step
+  bool entered = true;        ///< true: the front reached the loop; false: the back left it
 };
 
 /// What a loop shows now.
@@ -38,7 +38,7 @@ struct DetectorInput {
 
 /// One green interval of one phase.
 struct GreenRecord {
-  std::int64_t cycle = 0;       ///< cycle index (0 = the first cycle)
+  std::int64_t cycle = 0;  ///< cycle index (0 = the first cycle)
   int phase = 0;
   double start_s = 0.0;
   double end_s = 0.0;

@@ -19,7 +19,9 @@ struct VehicleKey {
   static constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kIndexBits) - 1;
   static constexpr std::uint64_t kListedFlow = (std::uint64_t{1} << 24) - 1;
 
-  static constexpr std::uint64_t of_flow(std::uint64_t flow, std::uint64_t index) { return (flow << kIndexBits) | index; }
+  static constexpr std::uint64_t of_flow(std::uint64_t flow, std::uint64_t index) {
+    return (flow << kIndexBits) | index;
+  }
   static constexpr std::uint64_t of_listed(std::uint64_t index) { return of_flow(kListedFlow, index); }
   static constexpr std::uint64_t flow(std::uint64_t key) { return key >> kIndexBits; }
   static constexpr std::uint64_t index(std::uint64_t key) { return key & kIndexMask; }

@@ -72,17 +72,17 @@ struct TrajectoryRow {
 /// What a host or an advisory layer may read of a live vehicle.
 struct VehicleView {
   std::uint64_t key = 0;
-  int slot = 0;            ///< handle for commands this step
+  int slot = 0;  ///< handle for commands this step
   int lane = 0;
   int link = 0;
-  double pos_m = 0.0;      ///< front position on its lane
+  double pos_m = 0.0;  ///< front position on its lane
   double speed_mps = 0.0;
-  double lane_max_mps = 0.0;  ///< lane limit times speed factor, capped by the type's top speed
+  double lane_max_mps = 0.0;    ///< lane limit times speed factor, capped by the type's top speed
   double max_accel_mps2 = 0.0;  ///< the vehicle's maximum acceleration
   double decel_mps2 = 0.0;
   bool equipped = false;
-  int route_index = 0;     ///< index of the current link in the route
-  FuelSoFar fuel_mg{};     ///< burnt since departure, up to the end of the last step
+  int route_index = 0;  ///< index of the current link in the route
+  FuelSoFar fuel_mg{};  ///< burnt since departure, up to the end of the last step
 };
 
 /// Called by the simulator during each step, for the predictor and advisory layers.

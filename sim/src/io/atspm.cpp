@@ -65,8 +65,7 @@ int integer_field(const std::string& text, const std::string& file, int line, co
     std::size_t used = 0;
     const int v = std::stoi(text, &used);
     if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
+  } catch (const std::exception&) {}
   bad_row(file, line, field, "expected an integer, got '" + text + "'");
 }
 
@@ -79,7 +78,8 @@ void PhaseLog::observe(const Simulation& sim) {
   for (int s = 0; s < sim.signal_count(); ++s) {
     const SignalController& c = sim.signal(s);
     auto& ch = changes_[static_cast<std::size_t>(s)];
-    if (ch.empty() || ch.back().second != c.phase() || ch.back().first != c.phase_start_s()) ch.emplace_back(c.phase_start_s(), c.phase());
+    if (ch.empty() || ch.back().second != c.phase() || ch.back().first != c.phase_start_s())
+      ch.emplace_back(c.phase_start_s(), c.phase());
   }
 }
 
@@ -113,8 +113,10 @@ std::vector<AtspmEvent> atspm_events(const Scenario& sc, const Simulation& sim, 
         if (g)
           for (double a : g->actuations_s) out.push_back({c.id(), atspm_time_ds(start_s + a), kPhaseCall, param});
         if (!ends || !g) continue;  // still green when the run ended: no termination
-        if (g->actuated) out.push_back({c.id(), t_end, g->termination == Termination::max_out ? kMaxOut : kGapOut, param});
-        else if (spec.kind != ControllerKind::sumo_actuated) out.push_back({c.id(), t_end, kForceOff, param});
+        if (g->actuated)
+          out.push_back({c.id(), t_end, g->termination == Termination::max_out ? kMaxOut : kGapOut, param});
+        else if (spec.kind != ControllerKind::sumo_actuated)
+          out.push_back({c.id(), t_end, kForceOff, param});
         out.push_back({c.id(), t_end, kGreenTermination, param});
       } else if (has_yellow(state) && last_green > 0) {
         out.push_back({c.id(), t, kBeginYellow, last_green});
@@ -132,7 +134,8 @@ std::vector<AtspmEvent> atspm_events(const Scenario& sc, const Simulation& sim, 
     out.push_back({sim.signal(d.signal).id(), atspm_time_ds(e.time_s), e.entered ? kDetectorOn : kDetectorOff,
                    ch[static_cast<std::size_t>(e.detector)]});
   }
-  std::stable_sort(out.begin(), out.end(), [](const AtspmEvent& a, const AtspmEvent& b) { return a.time_ds < b.time_ds; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const AtspmEvent& a, const AtspmEvent& b) { return a.time_ds < b.time_ds; });
   return out;
 }
 
@@ -147,7 +150,8 @@ void write_atspm_csv(std::ostream& os, const std::vector<AtspmEvent>& events) {
     unsigned m = 0, d = 0;
     civil_from_days(kEpochDays + days, y, m, d);
     std::snprintf(buf, sizeof buf, "%04d-%02u-%02u %02d:%02d:%02d.%d", y, m, d, static_cast<int>(in_day / 36000),
-                  static_cast<int>(in_day / 600 % 60), static_cast<int>(in_day / 10 % 60), static_cast<int>(in_day % 10));
+                  static_cast<int>(in_day / 600 % 60), static_cast<int>(in_day / 10 % 60),
+                  static_cast<int>(in_day % 10));
     os << e.signal << ',' << buf << ',' << e.code << ',' << e.param << '\n';
   }
 }
@@ -168,8 +172,8 @@ std::vector<AtspmEvent> read_atspm_csv(std::istream& is, const std::string& file
     if (f.size() != 4) bad_row(file, n, "row", "expected 4 fields, got " + std::to_string(f.size()));
     int y = 0, mo = 0, d = 0, hh = 0, mm = 0, sec = 0, tenth = 0;
     char tail = 0;
-    if (std::sscanf(f[1].c_str(), "%4d-%2d-%2d %2d:%2d:%2d.%1d%c", &y, &mo, &d, &hh, &mm, &sec, &tenth, &tail) != 7 || mo < 1 ||
-        mo > 12 || d < 1 || d > 31 || hh > 23 || mm > 59 || sec > 59)
+    if (std::sscanf(f[1].c_str(), "%4d-%2d-%2d %2d:%2d:%2d.%1d%c", &y, &mo, &d, &hh, &mm, &sec, &tenth, &tail) != 7 ||
+        mo < 1 || mo > 12 || d < 1 || d > 31 || hh > 23 || mm > 59 || sec > 59)
       bad_row(file, n, "Timestamp", "expected YYYY-MM-DD hh:mm:ss.f, got '" + f[1] + "'");
     AtspmEvent e;
     e.signal = f[0];
@@ -229,7 +233,7 @@ AtspmRebuilt rebuild_from_atspm(const Scenario& sc, const Simulation& sim, const
         if (!o.green) break;
         o.g.end_s = t;
         // An actuated green that ended without any counted actuation was omitted.
-        o.g.termination = o.gap_code == kMaxOut ? Termination::max_out
+        o.g.termination = o.gap_code == kMaxOut      ? Termination::max_out
                           : o.g.actuations_s.empty() ? Termination::omit
                                                      : Termination::gap_out;
         if (!o.g.actuated) o.g.termination = Termination::omit;
@@ -242,7 +246,8 @@ AtspmRebuilt rebuild_from_atspm(const Scenario& sc, const Simulation& sim, const
         if (d != detector.end()) r.detections.push_back({d->second, e.time_ds, e.code == kDetectorOn});
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   for (auto& g : greens)

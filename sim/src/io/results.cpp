@@ -110,10 +110,14 @@ namespace {
 
 const char* role_name(DetectorRole r) {
   switch (r) {
-    case DetectorRole::loop: return "loop";
-    case DetectorRole::stop_bar: return "stop_bar";
-    case DetectorRole::actuator: return "actuator";
-    case DetectorRole::counter: return "counter";
+    case DetectorRole::loop:
+      return "loop";
+    case DetectorRole::stop_bar:
+      return "stop_bar";
+    case DetectorRole::actuator:
+      return "actuator";
+    case DetectorRole::counter:
+      return "counter";
   }
   return "?";
 }
@@ -134,8 +138,8 @@ void write_crossings(std::ostream& os, const std::vector<TripRecord>& trips, con
   os << "id,signal,time_s,cycle,phase,state\n";
   for (const TripRecord& t : trips)
     for (const SignalCrossing& x : t.crossings)
-      os << t.id << ',' << sim.signal(x.signal).id() << ',' << fixed(x.time_s, 4) << ',' << x.cycle << ',' << x.phase << ','
-         << x.state << '\n';
+      os << t.id << ',' << sim.signal(x.signal).id() << ',' << fixed(x.time_s, 4) << ',' << x.cycle << ',' << x.phase
+         << ',' << x.state << '\n';
 }
 
 void write_greens(std::ostream& os, const Simulation& sim) {
@@ -143,9 +147,9 @@ void write_greens(std::ostream& os, const Simulation& sim) {
   for (int s = 0; s < sim.signal_count(); ++s) {
     const SignalController& sig = sim.signal(s);
     for (const GreenRecord& g : sig.greens()) {
-      os << sig.id() << ',' << g.cycle << ',' << g.phase << ',' << fixed(g.start_s, 2) << ',' << fixed(g.end_s, 2) << ','
-         << fixed(g.end_s - g.start_s, 2) << ',' << (g.actuated ? 1 : 0) << ',' << (g.actuated ? to_string(g.termination) : "")
-         << ',';
+      os << sig.id() << ',' << g.cycle << ',' << g.phase << ',' << fixed(g.start_s, 2) << ',' << fixed(g.end_s, 2)
+         << ',' << fixed(g.end_s - g.start_s, 2) << ',' << (g.actuated ? 1 : 0) << ','
+         << (g.actuated ? to_string(g.termination) : "") << ',';
       for (std::size_t i = 0; i < g.actuations_s.size(); ++i) os << (i ? ";" : "") << fixed(g.actuations_s[i], 4);
       os << '\n';
     }
@@ -166,35 +170,39 @@ void write_fcd(std::ostream& os, const Scenario& s, const Simulation& sim) {
   os << "time_s,vehicle,lane,pos_m,speed_mps,accel_mps2,fuel_mgps\n";
   const auto& lanes = sim.lanes();
   for (const TrajectoryRow& r : sim.trajectories())
-    os << r.step << ',' << vehicle_id(s, r.key) << ',' << lanes[static_cast<std::size_t>(r.lane)].id << ',' << fixed(r.pos_m, 6)
-       << ',' << fixed(r.speed_mps, 6) << ',' << fixed(r.accel_mps2, 6) << ',' << fixed(r.fuel_rate_mgps, 6) << '\n';
+    os << r.step << ',' << vehicle_id(s, r.key) << ',' << lanes[static_cast<std::size_t>(r.lane)].id << ','
+       << fixed(r.pos_m, 6) << ',' << fixed(r.speed_mps, 6) << ',' << fixed(r.accel_mps2, 6) << ','
+       << fixed(r.fuel_rate_mgps, 6) << '\n';
 }
 
 void write_tripinfo_xml(std::ostream& os, const std::vector<TripRecord>& trips) {
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
   for (const TripRecord& t : trips) {
     os << "    <tripinfo id=\"" << t.id << "\" depart=\"" << fixed(t.depart_s, 2) << "\" departDelay=\""
-       << fixed(t.depart_delay_s, 2) << "\" arrival=\"" << fixed(t.arrival_s, 2) << "\" duration=\"" << fixed(t.travel_time_s, 2)
-       << "\" routeLength=\"" << fixed(t.route_length_m, 2) << "\" waitingTime=\"" << fixed(t.waiting_time_s, 2)
-       << "\" waitingCount=\"" << t.waiting_count << "\" timeLoss=\"" << fixed(t.time_loss_s, 2) << "\" vType=\"" << t.type
-       << "\" speedFactor=\"" << fixed(t.speed_factor, 2) << "\">\n        <emissions fuel_abs=\"" << fixed(t.fuel_mg, 6)
-       << "\"/>\n    </tripinfo>\n";
+       << fixed(t.depart_delay_s, 2) << "\" arrival=\"" << fixed(t.arrival_s, 2) << "\" duration=\""
+       << fixed(t.travel_time_s, 2) << "\" routeLength=\"" << fixed(t.route_length_m, 2) << "\" waitingTime=\""
+       << fixed(t.waiting_time_s, 2) << "\" waitingCount=\"" << t.waiting_count << "\" timeLoss=\""
+       << fixed(t.time_loss_s, 2) << "\" vType=\"" << t.type << "\" speedFactor=\"" << fixed(t.speed_factor, 2)
+       << "\">\n        <emissions fuel_abs=\"" << fixed(t.fuel_mg, 6) << "\"/>\n    </tripinfo>\n";
   }
   os << "</tripinfos>\n";
 }
 
 void write_summary(std::ostream& os, const Scenario& s, const Simulation& sim) {
   const RunSummary r = summarize(sim);
-  os << "{\n  \"scenario\": \"" << s.name << "\",\n  \"steps\": " << sim.next_step() << ",\n  \"vehicles\": {\"generated\": "
-     << r.generated << ", \"inserted\": " << r.inserted << ", \"arrived\": " << r.arrived << ", \"running\": " << r.running
-     << ", \"waiting_to_enter\": " << r.waiting_to_enter << "},\n  \"mean_travel_time_s\": " << fixed(r.mean_travel_time_s, 4)
-     << ",\n  \"mean_waiting_time_s\": " << fixed(r.mean_waiting_time_s, 4) << ",\n  \"mean_time_loss_s\": "
-     << fixed(r.mean_time_loss_s, 4) << ",\n  \"total_fuel_g\": " << fixed(r.total_fuel_g, 4) << ",\n  \"signals\": [";
+  os << "{\n  \"scenario\": \"" << s.name << "\",\n  \"steps\": " << sim.next_step()
+     << ",\n  \"vehicles\": {\"generated\": " << r.generated << ", \"inserted\": " << r.inserted
+     << ", \"arrived\": " << r.arrived << ", \"running\": " << r.running
+     << ", \"waiting_to_enter\": " << r.waiting_to_enter
+     << "},\n  \"mean_travel_time_s\": " << fixed(r.mean_travel_time_s, 4)
+     << ",\n  \"mean_waiting_time_s\": " << fixed(r.mean_waiting_time_s, 4)
+     << ",\n  \"mean_time_loss_s\": " << fixed(r.mean_time_loss_s, 4)
+     << ",\n  \"total_fuel_g\": " << fixed(r.total_fuel_g, 4) << ",\n  \"signals\": [";
   for (std::size_t i = 0; i < r.signals.size(); ++i) {
     const auto& g = r.signals[i];
-    os << (i ? "," : "") << "\n    {\"id\": \"" << g.id << "\", \"greens\": " << g.greens << ", \"mean_green_s\": "
-       << fixed(g.mean_green_s, 4) << ", \"omit\": " << g.omit << ", \"gap_out\": " << g.gap_out << ", \"max_out\": " << g.max_out
-       << "}";
+    os << (i ? "," : "") << "\n    {\"id\": \"" << g.id << "\", \"greens\": " << g.greens
+       << ", \"mean_green_s\": " << fixed(g.mean_green_s, 4) << ", \"omit\": " << g.omit
+       << ", \"gap_out\": " << g.gap_out << ", \"max_out\": " << g.max_out << "}";
   }
   os << "\n  ]\n}\n";
 }

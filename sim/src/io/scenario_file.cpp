@@ -11,7 +11,8 @@
 namespace sasim::sim::io {
 namespace {
 
-std::vector<ScenarioIssue> one_issue(const std::string& file, int line, const std::string& field, const std::string& msg) {
+std::vector<ScenarioIssue> one_issue(const std::string& file, int line, const std::string& field,
+                                     const std::string& msg) {
   ScenarioIssue i;
   i.where.file = file;
   i.where.line = line;
@@ -37,7 +38,9 @@ class Reader {
 
   SourceLocation at(const toml::node& n) const { return {file_, static_cast<int>(n.source().begin.line)}; }
 
-  void issue(const toml::node& n, const std::string& field, const std::string& msg) { issues_.push_back({at(n), field, msg}); }
+  void issue(const toml::node& n, const std::string& field, const std::string& msg) {
+    issues_.push_back({at(n), field, msg});
+  }
 
   /// Flags keys of `t` not in `known`: a misspelt field would otherwise be silently ignored.
   void only(const toml::table& t, const std::string& path, std::initializer_list<const char*> known) {
@@ -77,7 +80,8 @@ class Reader {
     return static_cast<int>(v);
   }
 
-  std::string str(const toml::table& t, const std::string& path, const char* key, const std::string& def, bool required = false) {
+  std::string str(const toml::table& t, const std::string& path, const char* key, const std::string& def,
+                  bool required = false) {
     const toml::node* n = t.get(key);
     if (!n) {
       if (required) issues_.push_back({at(t), path + "." + key, "is required"});
@@ -147,10 +151,12 @@ Scenario parse(const toml::table& root, const std::string& file) {
   std::vector<std::pair<std::size_t, double>> by_distance;  // detector index, distance to the stop line
   Scenario s;
   s.source_file = file;
-  r.only(root, "", {"scenario", "run", "nodes", "links", "connections", "signals", "detectors", "vehicle_types", "routes",
-                    "turns", "flows", "vehicles"});
+  r.only(root, "",
+         {"scenario", "run", "nodes", "links", "connections", "signals", "detectors", "vehicle_types", "routes",
+          "turns", "flows", "vehicles"});
   for (const char* key : {"scenario", "run"})
-    if (const toml::node* n = root.get(key); n && !n->is_table()) r.issue(*n, key, "expected a table ([" + std::string(key) + "])");
+    if (const toml::node* n = root.get(key); n && !n->is_table())
+      r.issue(*n, key, "expected a table ([" + std::string(key) + "])");
   if (const toml::table* t = root["scenario"].as_table()) {
     r.only(*t, "scenario", {"name", "description", "origin", "licence"});
     s.name = r.str(*t, "scenario", "name", "");
@@ -200,7 +206,8 @@ Scenario parse(const toml::table& root, const std::string& file) {
     c.signal = r.str(t, p, "signal", "");
     c.signal_index = r.index(t, p, "link_index", -1);
     const std::string dir = r.str(t, p, "dir", "s");
-    if (dir.size() != 1 || std::string("srlt").find(dir[0]) == std::string::npos) r.issue(t, p + ".dir", "must be one of s, r, l, t");
+    if (dir.size() != 1 || std::string("srlt").find(dir[0]) == std::string::npos)
+      r.issue(t, p + ".dir", "must be one of s, r, l, t");
     c.direction = dir.empty() ? 's' : dir[0];
     c.where = r.at(t);
     if (const toml::node* y = t.get("yields_to"))
@@ -227,7 +234,8 @@ Scenario parse(const toml::table& root, const std::string& file) {
         const auto gt = ref.rfind('>');
         std::string from, to;
         int from_lane = 0, to_lane = 0;
-        if (gt == std::string::npos || !split_lane(ref.substr(0, gt), from, from_lane) || !split_lane(ref.substr(gt + 1), to, to_lane)) {
+        if (gt == std::string::npos || !split_lane(ref.substr(0, gt), from, from_lane) ||
+            !split_lane(ref.substr(gt + 1), to, to_lane)) {
           r.issue(*y.at, y.path, "'" + ref + "' is not a movement <from link>_<lane>><to link>_<lane>");
           continue;
         }
@@ -255,33 +263,46 @@ Scenario parse(const toml::table& root, const std::string& file) {
       by_distance.emplace_back(s.detectors.size(), r.num(t, p, "distance_to_stopline_m", 0));
     }
     const std::string role = r.str(t, p, "role", "loop");
-    if (role == "loop") d.role = DetectorRole::loop;
-    else if (role == "stop_bar") d.role = DetectorRole::stop_bar;
-    else if (role == "actuator") d.role = DetectorRole::actuator;
-    else if (role == "counter") d.role = DetectorRole::counter;
-    else r.issue(t, p + ".role", "must be one of loop, stop_bar, actuator, counter; got '" + role + "'");
+    if (role == "loop")
+      d.role = DetectorRole::loop;
+    else if (role == "stop_bar")
+      d.role = DetectorRole::stop_bar;
+    else if (role == "actuator")
+      d.role = DetectorRole::actuator;
+    else if (role == "counter")
+      d.role = DetectorRole::counter;
+    else
+      r.issue(t, p + ".role", "must be one of loop, stop_bar, actuator, counter; got '" + role + "'");
     d.signal = r.str(t, p, "signal", "");
     d.note = r.str(t, p, "note", "");
     s.detectors.push_back(d);
   });
   r.each(root, "signals", [&](const toml::table& t, const std::string& p) {
-    r.only(t, p, {"id", "controller", "cycle_s", "offset_s", "min_gap_s", "green_end_rule", "max_gap_s", "detector_gap_s",
-                  "passing_time_s", "coordinated", "phases"});
+    r.only(t, p,
+           {"id", "controller", "cycle_s", "offset_s", "min_gap_s", "green_end_rule", "max_gap_s", "detector_gap_s",
+            "passing_time_s", "coordinated", "phases"});
     SignalSpec sg;
     sg.id = r.str(t, p, "id", "", true);
     sg.where = r.at(t);
     const std::string kind = r.str(t, p, "controller", "fixed_time");
-    if (kind == "fixed_time") sg.kind = ControllerKind::fixed_time;
-    else if (kind == "time_gap") sg.kind = ControllerKind::time_gap;
-    else if (kind == "sumo_actuated") sg.kind = ControllerKind::sumo_actuated;
-    else r.issue(t, p + ".controller", "must be one of fixed_time, time_gap, sumo_actuated; got '" + kind + "'");
+    if (kind == "fixed_time")
+      sg.kind = ControllerKind::fixed_time;
+    else if (kind == "time_gap")
+      sg.kind = ControllerKind::time_gap;
+    else if (kind == "sumo_actuated")
+      sg.kind = ControllerKind::sumo_actuated;
+    else
+      r.issue(t, p + ".controller", "must be one of fixed_time, time_gap, sumo_actuated; got '" + kind + "'");
     sg.cycle_s = r.num(t, p, "cycle_s", 0);
     sg.offset_s = r.num(t, p, "offset_s", 0);
     sg.min_gap_s = r.num(t, p, "min_gap_s", 3.0);
     const std::string rule = r.str(t, p, "green_end_rule", "last_vehicle_clears");
-    if (rule == "last_vehicle_clears") sg.green_end_rule = GreenEndRule::last_vehicle_clears;
-    else if (rule == "gap_timer") sg.green_end_rule = GreenEndRule::gap_timer;
-    else r.issue(t, p + ".green_end_rule", "must be last_vehicle_clears or gap_timer");
+    if (rule == "last_vehicle_clears")
+      sg.green_end_rule = GreenEndRule::last_vehicle_clears;
+    else if (rule == "gap_timer")
+      sg.green_end_rule = GreenEndRule::gap_timer;
+    else
+      r.issue(t, p + ".green_end_rule", "must be last_vehicle_clears or gap_timer");
     sg.sumo.max_gap_s = r.num(t, p, "max_gap_s", 3.0);
     sg.sumo.detector_gap_s = r.num(t, p, "detector_gap_s", 2.0);
     sg.sumo.passing_time_s = r.num(t, p, "passing_time_s", 1.9);
@@ -297,10 +318,14 @@ Scenario parse(const toml::table& root, const std::string& file) {
       ph.max_dur_s = r.num(pt, pp, "max_s", ph.duration_s);
       const bool ranged = pt.contains("min_s") || pt.contains("max_s");
       const std::string role = r.str(pt, pp, "role", ranged ? "actuated" : "fixed");
-      if (role == "fixed") ph.role = PhaseRole::fixed;
-      else if (role == "actuated") ph.role = PhaseRole::actuated;
-      else if (role == "coordinated") ph.role = PhaseRole::coordinated;
-      else r.issue(pt, pp + ".role", "must be fixed, actuated or coordinated; got '" + role + "'");
+      if (role == "fixed")
+        ph.role = PhaseRole::fixed;
+      else if (role == "actuated")
+        ph.role = PhaseRole::actuated;
+      else if (role == "coordinated")
+        ph.role = PhaseRole::coordinated;
+      else
+        r.issue(pt, pp + ".role", "must be fixed, actuated or coordinated; got '" + role + "'");
       if (ph.role != PhaseRole::fixed && ph.duration_s == 0) ph.duration_s = ph.min_dur_s;
       ph.actuators = r.strings(pt, pp, "actuators");
       ph.earliest_end_s = r.num(pt, pp, "earliest_end_s", -1);
@@ -310,9 +335,10 @@ Scenario parse(const toml::table& root, const std::string& file) {
     s.signals.push_back(sg);
   });
   r.each(root, "vehicle_types", [&](const toml::table& t, const std::string& p) {
-    r.only(t, p, {"id", "accel_mps2", "decel_mps2", "emergency_decel_mps2", "apparent_decel_mps2", "sigma", "tau_s",
-                  "max_speed_mps", "length_m", "min_gap_m", "speed_factor_mean", "speed_factor_dev", "speed_factor_min",
-                  "speed_factor_max", "mass_kg", "width_m", "height_m"});
+    r.only(t, p,
+           {"id", "accel_mps2", "decel_mps2", "emergency_decel_mps2", "apparent_decel_mps2", "sigma", "tau_s",
+            "max_speed_mps", "length_m", "min_gap_m", "speed_factor_mean", "speed_factor_dev", "speed_factor_min",
+            "speed_factor_max", "mass_kg", "width_m", "height_m"});
     VehicleTypeSpec v;
     v.id = r.str(t, p, "id", "", true);
     v.where = r.at(t);
@@ -355,8 +381,10 @@ Scenario parse(const toml::table& root, const std::string& file) {
     ts.where = r.at(t);
     if (const toml::table* to = t["to"].as_table()) {
       for (const auto& [k, v] : *to) {
-        if (auto f = v.value<double>()) ts.to.emplace_back(std::string(k.str()), *f);
-        else r.issue(v, p + ".to." + std::string(k.str()), "expected a number");
+        if (auto f = v.value<double>())
+          ts.to.emplace_back(std::string(k.str()), *f);
+        else
+          r.issue(v, p + ".to." + std::string(k.str()), "expected a number");
       }
     } else {
       r.issue(t, p + ".to", "expected a table of link = fraction");
@@ -364,7 +392,9 @@ Scenario parse(const toml::table& root, const std::string& file) {
     s.turns.push_back(ts);
   });
   r.each(root, "flows", [&](const toml::table& t, const std::string& p) {
-    r.only(t, p, {"id", "type", "from", "probability_per_s", "period_s", "vehs_per_hour", "begin_s", "end_s", "number", "routes"});
+    r.only(t, p,
+           {"id", "type", "from", "probability_per_s", "period_s", "vehs_per_hour", "begin_s", "end_s", "number",
+            "routes"});
     FlowSpec f;
     f.id = r.str(t, p, "id", "", true);
     f.type = r.str(t, p, "type", "", true);
@@ -391,8 +421,10 @@ Scenario parse(const toml::table& root, const std::string& file) {
     if (const toml::node* rn = t.get("routes")) {
       if (const toml::table* rt = rn->as_table()) {
         for (const auto& [k, v] : *rt) {
-          if (auto w = v.value<double>()) f.routes.emplace_back(std::string(k.str()), *w);
-          else r.issue(v, p + ".routes." + std::string(k.str()), "expected a weight");
+          if (auto w = v.value<double>())
+            f.routes.emplace_back(std::string(k.str()), *w);
+          else
+            r.issue(v, p + ".routes." + std::string(k.str()), "expected a weight");
         }
       } else if (rn->is_string()) {
         f.routes.emplace_back(*rn->value<std::string>(), 1.0);
@@ -411,8 +443,10 @@ Scenario parse(const toml::table& root, const std::string& file) {
     v.depart_s = r.num(t, p, "depart_s", 0);
     v.depart_pos_m = r.num(t, p, "depart_pos_m", -1);
     if (const toml::node* n = t.get("depart_speed_mps"); n && n->is_string()) {
-      if (*n->value<std::string>() == "max") v.depart_speed_max = true;
-      else r.issue(*n, p + ".depart_speed_mps", "expected a number or \"max\"");
+      if (*n->value<std::string>() == "max")
+        v.depart_speed_max = true;
+      else
+        r.issue(*n, p + ".depart_speed_mps", "expected a number or \"max\"");
     } else {
       v.depart_speed_mps = r.num(t, p, "depart_speed_mps", 0);
     }
@@ -437,7 +471,8 @@ Scenario parse_text(const std::string& text, const std::string& name) {
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw ScenarioError(one_issue(name, static_cast<int>(e.source().begin.line), "syntax", std::string(e.description())));
+    throw ScenarioError(
+        one_issue(name, static_cast<int>(e.source().begin.line), "syntax", std::string(e.description())));
   }
   return parse(root, name);
 }

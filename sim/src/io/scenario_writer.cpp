@@ -31,11 +31,21 @@ std::string quoted(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20 || c == 0x7f) {
           char esc[8];
@@ -92,28 +102,38 @@ class Inline {
 
 const char* role_name(PhaseRole r) {
   switch (r) {
-    case PhaseRole::fixed: return "fixed";
-    case PhaseRole::actuated: return "actuated";
-    case PhaseRole::coordinated: return "coordinated";
+    case PhaseRole::fixed:
+      return "fixed";
+    case PhaseRole::actuated:
+      return "actuated";
+    case PhaseRole::coordinated:
+      return "coordinated";
   }
   return "fixed";
 }
 
 const char* detector_role_name(DetectorRole r) {
   switch (r) {
-    case DetectorRole::loop: return "loop";
-    case DetectorRole::stop_bar: return "stop_bar";
-    case DetectorRole::actuator: return "actuator";
-    case DetectorRole::counter: return "counter";
+    case DetectorRole::loop:
+      return "loop";
+    case DetectorRole::stop_bar:
+      return "stop_bar";
+    case DetectorRole::actuator:
+      return "actuator";
+    case DetectorRole::counter:
+      return "counter";
   }
   return "loop";
 }
 
 const char* controller_name(ControllerKind k) {
   switch (k) {
-    case ControllerKind::fixed_time: return "fixed_time";
-    case ControllerKind::time_gap: return "time_gap";
-    case ControllerKind::sumo_actuated: return "sumo_actuated";
+    case ControllerKind::fixed_time:
+      return "fixed_time";
+    case ControllerKind::time_gap:
+      return "time_gap";
+    case ControllerKind::sumo_actuated:
+      return "sumo_actuated";
   }
   return "fixed_time";
 }
@@ -178,12 +198,24 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   if (!o.origin.empty()) sc.str("origin", o.origin);
   if (!o.licence.empty()) sc.str("licence", o.licence);
   os << "scenario = " << sc.text() << '\n';
-  os << "run = " << Inline().num("duration_s", s.run.duration_s).integer("seed", static_cast<std::int64_t>(s.run.seed)).num("step_s", s.run.step_s).text()
+  os << "run = "
+     << Inline()
+            .num("duration_s", s.run.duration_s)
+            .integer("seed", static_cast<std::int64_t>(s.run.seed))
+            .num("step_s", s.run.step_s)
+            .text()
      << '\n';
 
-  array(os, "nodes", s.nodes, [](const NodeSpec& n) { return Inline().str("id", n.id).num("x_m", n.x_m).num("y_m", n.y_m); });
+  array(os, "nodes", s.nodes,
+        [](const NodeSpec& n) { return Inline().str("id", n.id).num("x_m", n.x_m).num("y_m", n.y_m); });
   array(os, "links", s.links, [](const LinkSpec& l) {
-    return Inline().str("id", l.id).str("from", l.from_node).str("to", l.to_node).num("length_m", l.length_m).num("speed_mps", l.speed_limit_mps).integer("lanes", l.lanes);
+    return Inline()
+        .str("id", l.id)
+        .str("from", l.from_node)
+        .str("to", l.to_node)
+        .num("length_m", l.length_m)
+        .num("speed_mps", l.speed_limit_mps)
+        .integer("lanes", l.lanes);
   });
   array(os, "connections", s.connections, [&](const ConnectionSpec& c) {
     Inline t;
@@ -193,7 +225,8 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     if (!c.yields_to.empty()) {
       std::vector<std::string> names;
       for (int j : c.yields_to) {
-        if (j < 0 || j >= static_cast<int>(s.connections.size())) throw std::invalid_argument("yields_to refers to no connection");
+        if (j < 0 || j >= static_cast<int>(s.connections.size()))
+          throw std::invalid_argument("yields_to refers to no connection");
         names.push_back(movement_name(s.connections[static_cast<std::size_t>(j)]));
       }
       t.strings("yields_to", names);
@@ -202,7 +235,11 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   });
   array(os, "detectors", s.detectors, [](const DetectorSpec& d) {
     Inline t;
-    t.str("id", d.id).str("link", d.link).integer("lane", d.lane).num("pos_m", d.pos_m).str("role", detector_role_name(d.role));
+    t.str("id", d.id)
+        .str("link", d.link)
+        .integer("lane", d.lane)
+        .num("pos_m", d.pos_m)
+        .str("role", detector_role_name(d.role));
     if (!d.signal.empty()) t.str("signal", d.signal);
     if (!d.note.empty()) t.str("note", d.note);
     return t;
@@ -210,8 +247,12 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   array(os, "vehicle_types", s.vehicle_types, [](const VehicleTypeSpec& v) {
     Inline t;
     t.str("id", v.id);
-    if (v.accel.is_fixed()) t.num("accel_mps2", v.accel.min_mps2);
-    else t.raw("accel_mps2", std::string("[").append(number(v.accel.min_mps2)).append(", ").append(number(v.accel.max_mps2)).append("]"));
+    if (v.accel.is_fixed())
+      t.num("accel_mps2", v.accel.min_mps2);
+    else
+      t.raw(
+          "accel_mps2",
+          std::string("[").append(number(v.accel.min_mps2)).append(", ").append(number(v.accel.max_mps2)).append("]"));
     t.num("decel_mps2", v.krauss.decel_mps2)
         .num("emergency_decel_mps2", v.krauss.emergency_decel_mps2)
         .num("apparent_decel_mps2", v.krauss.apparent_decel_mps2)
@@ -234,39 +275,49 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   array(os, "flows", s.flows, [](const FlowSpec& f) {
     Inline t;
     t.str("id", f.id).str("type", f.type).str("from", f.from_link);
-    if (f.mode == FlowMode::probability) t.num("probability_per_s", f.probability_per_s);
-    else t.num("period_s", f.period_s);
+    if (f.mode == FlowMode::probability)
+      t.num("probability_per_s", f.probability_per_s);
+    else
+      t.num("period_s", f.period_s);
     t.num("begin_s", f.begin_s);
     if (std::isfinite(f.end_s)) t.num("end_s", f.end_s);
     if (f.number) t.integer("number", *f.number);
-    if (f.routes.size() == 1 && f.routes.front().second == 1.0) t.str("routes", f.routes.front().first);
-    else if (!f.routes.empty()) t.weights("routes", f.routes);
+    if (f.routes.size() == 1 && f.routes.front().second == 1.0)
+      t.str("routes", f.routes.front().first);
+    else if (!f.routes.empty())
+      t.weights("routes", f.routes);
     return t;
   });
   array(os, "vehicles", s.vehicles, [](const VehicleSpec& v) {
     Inline t;
     t.str("id", v.id).str("type", v.type).str("route", v.route).num("depart_s", v.depart_s);
     if (v.depart_pos_m != -1.0) t.num("depart_pos_m", v.depart_pos_m);
-    if (v.depart_speed_max) t.str("depart_speed_mps", "max");
-    else if (v.depart_speed_mps != 0.0) t.num("depart_speed_mps", v.depart_speed_mps);
+    if (v.depart_speed_max)
+      t.str("depart_speed_mps", "max");
+    else if (v.depart_speed_mps != 0.0)
+      t.num("depart_speed_mps", v.depart_speed_mps);
     return t;
   });
 
   for (const SignalSpec& sg : s.signals) {
     os << '\n';
     if (auto it = o.signal_comments.find(sg.id); it != o.signal_comments.end()) comment(os, it->second);
-    os << "[[signals]]\nid = " << quoted(sg.id) << "\ncontroller = " << quoted(controller_name(sg.kind)) << "\ncycle_s = " << number(sg.cycle_s)
-       << "\noffset_s = " << number(sg.offset_s) << '\n';
+    os << "[[signals]]\nid = " << quoted(sg.id) << "\ncontroller = " << quoted(controller_name(sg.kind))
+       << "\ncycle_s = " << number(sg.cycle_s) << "\noffset_s = " << number(sg.offset_s) << '\n';
     // Keys of the other controllers only when they differ from their defaults, so nothing is lost.
     const SignalSpec defaults;
     const bool time_gap = sg.kind == ControllerKind::time_gap, sumo = sg.kind == ControllerKind::sumo_actuated;
     if (time_gap || sg.min_gap_s != defaults.min_gap_s) os << "min_gap_s = " << number(sg.min_gap_s) << '\n';
     if (time_gap || sg.green_end_rule != defaults.green_end_rule)
-      os << "green_end_rule = " << quoted(sg.green_end_rule == GreenEndRule::gap_timer ? "gap_timer" : "last_vehicle_clears") << '\n';
+      os << "green_end_rule = "
+         << quoted(sg.green_end_rule == GreenEndRule::gap_timer ? "gap_timer" : "last_vehicle_clears") << '\n';
     if (sumo || sg.sumo.max_gap_s != defaults.sumo.max_gap_s) os << "max_gap_s = " << number(sg.sumo.max_gap_s) << '\n';
-    if (sumo || sg.sumo.detector_gap_s != defaults.sumo.detector_gap_s) os << "detector_gap_s = " << number(sg.sumo.detector_gap_s) << '\n';
-    if (sumo || sg.sumo.passing_time_s != defaults.sumo.passing_time_s) os << "passing_time_s = " << number(sg.sumo.passing_time_s) << '\n';
-    if (sumo || sg.sumo.coordinated != defaults.sumo.coordinated) os << "coordinated = " << (sg.sumo.coordinated ? "true" : "false") << '\n';
+    if (sumo || sg.sumo.detector_gap_s != defaults.sumo.detector_gap_s)
+      os << "detector_gap_s = " << number(sg.sumo.detector_gap_s) << '\n';
+    if (sumo || sg.sumo.passing_time_s != defaults.sumo.passing_time_s)
+      os << "passing_time_s = " << number(sg.sumo.passing_time_s) << '\n';
+    if (sumo || sg.sumo.coordinated != defaults.sumo.coordinated)
+      os << "coordinated = " << (sg.sumo.coordinated ? "true" : "false") << '\n';
     os << "phases = [\n";
     for (const PhaseSpec& p : sg.phases) {
       Inline t;

@@ -41,18 +41,29 @@ std::string xml_escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
 /// `name="value"` with the value escaped.
-std::string attr(const std::string& name, const std::string& value) { return " " + name + "=\"" + xml_escape(value) + "\""; }
+std::string attr(const std::string& name, const std::string& value) {
+  return " " + name + "=\"" + xml_escape(value) + "\"";
+}
 std::string attr(const std::string& name, double value) { return attr(name, num(value)); }
 
 std::string lane_id(const std::string& link, int lane) { return link + "_" + std::to_string(lane); }
@@ -124,7 +135,8 @@ class Exporter {
   void warn(std::string w) { out_.warnings.push_back(std::move(w)); }
 
   bool has_actuated() const {
-    return std::any_of(s_.signals.begin(), s_.signals.end(), [](const SignalSpec& g) { return g.kind == ControllerKind::sumo_actuated; });
+    return std::any_of(s_.signals.begin(), s_.signals.end(),
+                       [](const SignalSpec& g) { return g.kind == ControllerKind::sumo_actuated; });
   }
 
   /// A SUMO traffic light sits on the nodes where its movements meet; a node serves one light.
@@ -134,15 +146,16 @@ class Exporter {
       const std::string& node = link_.at(c.from_link)->to_node;
       auto [it, fresh] = node_signal_.emplace(node, c.signal);
       if (!fresh && it->second != c.signal)
-        throw std::invalid_argument("node '" + node + "' has movements of signals '" + it->second + "' and '" + c.signal +
-                                    "'; a SUMO junction is controlled by one traffic light");
+        throw std::invalid_argument("node '" + node + "' has movements of signals '" + it->second + "' and '" +
+                                    c.signal + "'; a SUMO junction is controlled by one traffic light");
       signal_nodes_[c.signal].insert(node);
     }
     for (const ConnectionSpec& c : s_.connections) {
       const std::string& node = link_.at(c.from_link)->to_node;
       if (c.signal.empty() && node_signal_.count(node))
-        throw std::invalid_argument("movement " + lane_id(c.from_link, c.from_lane) + " -> " + lane_id(c.to_link, c.to_lane) +
-                                    " at signalised node '" + node + "' has no signal; SUMO controls every movement of a traffic-light junction");
+        throw std::invalid_argument("movement " + lane_id(c.from_link, c.from_lane) + " -> " +
+                                    lane_id(c.to_link, c.to_lane) + " at signalised node '" + node +
+                                    "' has no signal; SUMO controls every movement of a traffic-light junction");
     }
     for (const SignalSpec& g : s_.signals)
       if (!signal_nodes_.count(g.id)) warn("signal '" + g.id + "' controls no movement and is not exported");
@@ -163,7 +176,9 @@ class Exporter {
       } else if (yielding.count(n.id)) {
         // sasim's yield relations have no plain-XML form; netconvert derives SUMO's own.
         os << attr("type", "priority");
-        warn("node '" + n.id + "': yielding movements are exported as a SUMO priority junction; its right of way comes from netconvert, not from yields_to");
+        warn("node '" + n.id +
+             "': yielding movements are exported as a SUMO priority junction; its right of way comes from netconvert, "
+             "not from yields_to");
       } else if (junctions.count(n.id)) {
         // sasim lets every uncontrolled movement go without yielding: SUMO's unregulated junction.
         os << attr("type", "unregulated");
@@ -181,11 +196,13 @@ class Exporter {
       const NodeSpec* a = node_.at(l.from_node);
       const NodeSpec* b = node_.at(l.to_node);
       if (a->x_m == b->x_m && a->y_m == b->y_m)
-        throw std::invalid_argument("link '" + l.id + "': nodes '" + a->id + "' and '" + b->id +
-                                    "' have the same coordinates; netconvert needs distinct positions (the length is exported separately)");
+        throw std::invalid_argument(
+            "link '" + l.id + "': nodes '" + a->id + "' and '" + b->id +
+            "' have the same coordinates; netconvert needs distinct positions (the length is exported separately)");
       // The length is given explicitly: the corridor model's lengths, not the drawn geometry.
       os << "    <edge" << attr("id", l.id) << attr("from", l.from_node) << attr("to", l.to_node)
-         << attr("numLanes", std::to_string(l.lanes)) << attr("speed", l.speed_limit_mps) << attr("length", l.length_m) << "/>\n";
+         << attr("numLanes", std::to_string(l.lanes)) << attr("speed", l.speed_limit_mps) << attr("length", l.length_m)
+         << "/>\n";
     }
     os << "</edges>\n";
     return os.str();
@@ -195,14 +212,15 @@ class Exporter {
     std::ostringstream os;
     os << "<connections>\n";
     for (const ConnectionSpec& c : s_.connections)
-      os << "    <connection" << attr("from", c.from_link) << attr("to", c.to_link) << attr("fromLane", std::to_string(c.from_lane))
-         << attr("toLane", std::to_string(c.to_lane)) << "/>\n";
+      os << "    <connection" << attr("from", c.from_link) << attr("to", c.to_link)
+         << attr("fromLane", std::to_string(c.from_lane)) << attr("toLane", std::to_string(c.to_lane)) << "/>\n";
     // A sink link has no movements in sasim; without these netconvert would invent some.
     std::map<std::string, std::vector<std::string>> leaving;
     for (const LinkSpec& l : s_.links) leaving[l.from_node].push_back(l.id);
     for (const LinkSpec& l : s_.links) {
       if (successors_.count(l.id)) continue;
-      for (const std::string& next : leaving[l.to_node]) os << "    <delete" << attr("from", l.id) << attr("to", next) << "/>\n";
+      for (const std::string& next : leaving[l.to_node])
+        os << "    <delete" << attr("from", l.id) << attr("to", next) << "/>\n";
     }
     os << "</connections>\n";
     return os.str();
@@ -230,16 +248,16 @@ class Exporter {
     for (const SignalSpec& g : s_.signals) {
       if (!signal_nodes_.count(g.id)) continue;
       const bool actuated = g.kind == ControllerKind::sumo_actuated;
-      os << "    <tlLogic" << attr("id", g.id) << attr("type", actuated ? "actuated" : "static") << attr("programID", "0")
-         << attr("offset", g.offset_s) << ">\n";
+      os << "    <tlLogic" << attr("id", g.id) << attr("type", actuated ? "actuated" : "static")
+         << attr("programID", "0") << attr("offset", g.offset_s) << ">\n";
       std::vector<double> durations;
       for (const PhaseSpec& p : g.phases) durations.push_back(p.duration_s);
       if (g.kind == ControllerKind::time_gap) {
         durations = time_gap_static_durations(g);
         std::string list;
         for (double d : durations) list += (list.empty() ? "" : "/") + num(d);
-        warn("signal '" + g.id + "': the time_gap controller has no SUMO equivalent; exported as a static program (" + list +
-             " s, actuated greens at their minimum) for a host that sets the state every step");
+        warn("signal '" + g.id + "': the time_gap controller has no SUMO equivalent; exported as a static program (" +
+             list + " s, actuated greens at their minimum) for a host that sets the state every step");
       }
       if (actuated) {
         os << "        <param key=\"max-gap\"" << attr("value", g.sumo.max_gap_s) << "/>\n";
@@ -262,9 +280,9 @@ class Exporter {
     }
     for (const ConnectionSpec& c : s_.connections) {
       if (c.signal.empty()) continue;
-      os << "    <connection" << attr("from", c.from_link) << attr("to", c.to_link) << attr("fromLane", std::to_string(c.from_lane))
-         << attr("toLane", std::to_string(c.to_lane)) << attr("tl", c.signal) << attr("linkIndex", std::to_string(c.signal_index))
-         << "/>\n";
+      os << "    <connection" << attr("from", c.from_link) << attr("to", c.to_link)
+         << attr("fromLane", std::to_string(c.from_lane)) << attr("toLane", std::to_string(c.to_lane))
+         << attr("tl", c.signal) << attr("linkIndex", std::to_string(c.signal_index)) << "/>\n";
     }
     os << "</tlLogics>\n";
     return os.str();
@@ -280,10 +298,12 @@ class Exporter {
       out.emplace_back(path, share);
     } else {
       if (path.size() > s_.links.size())
-        throw std::invalid_argument("turning fractions from '" + path.front() + "' form a loop; give the flow explicit routes");
+        throw std::invalid_argument("turning fractions from '" + path.front() +
+                                    "' form a loop; give the flow explicit routes");
       for (const auto& [next, fraction] : t->second->to)
         if (fraction > 0) turn_paths(next, path, share * fraction, out);
-      if (out.size() > 100000) throw std::invalid_argument("turning fractions from '" + path.front() + "' give too many routes to export");
+      if (out.size() > 100000)
+        throw std::invalid_argument("turning fractions from '" + path.front() + "' give too many routes to export");
     }
     path.pop_back();
   }
@@ -302,22 +322,26 @@ class Exporter {
       double accel = t.accel.min_mps2;
       if (!t.accel.is_fixed()) {
         accel = 0.5 * (t.accel.min_mps2 + t.accel.max_mps2);
-        warn("vehicle type '" + t.id + "': SUMO has no per-vehicle acceleration range; exported with the midpoint " + num(accel) + " m/s^2");
+        warn("vehicle type '" + t.id + "': SUMO has no per-vehicle acceleration range; exported with the midpoint " +
+             num(accel) + " m/s^2");
       }
       os << "    <vType" << attr("id", t.id) << attr("accel", accel) << attr("decel", k.decel_mps2)
-         << attr("emergencyDecel", k.emergency_decel_mps2) << attr("apparentDecel", k.apparent_decel_mps2) << attr("sigma", k.sigma)
-         << attr("tau", k.tau_s) << attr("length", t.length_m) << attr("minGap", t.min_gap_m) << attr("maxSpeed", k.max_speed_mps)
-         << attr("speedFactor", "normc(" + num(t.speed_factor_mean) + "," + num(t.speed_factor_dev) + "," + num(t.speed_factor_min) +
-                                    "," + num(t.speed_factor_max) + ")")
-         << attr("carFollowModel", "Krauss") << attr("emissionClass", "HBEFA3/PC_G_EU4") << attr("width", t.body.width_m)
-         << attr("height", t.body.height_m);
+         << attr("emergencyDecel", k.emergency_decel_mps2) << attr("apparentDecel", k.apparent_decel_mps2)
+         << attr("sigma", k.sigma) << attr("tau", k.tau_s) << attr("length", t.length_m) << attr("minGap", t.min_gap_m)
+         << attr("maxSpeed", k.max_speed_mps)
+         << attr("speedFactor", "normc(" + num(t.speed_factor_mean) + "," + num(t.speed_factor_dev) + "," +
+                                    num(t.speed_factor_min) + "," + num(t.speed_factor_max) + ")")
+         << attr("carFollowModel", "Krauss") << attr("emissionClass", "HBEFA3/PC_G_EU4")
+         << attr("width", t.body.width_m) << attr("height", t.body.height_m);
       if (t.body.mass_kg != BodyParams{}.mass_kg) {
         os << attr("mass", t.body.mass_kg);
-        warn("vehicle type '" + t.id + "': SUMO 1.15 accepts the vType mass, but its effect on the HBEFA3 coasting cut-off is not verified");
+        warn("vehicle type '" + t.id +
+             "': SUMO 1.15 accepts the vType mass, but its effect on the HBEFA3 coasting cut-off is not verified");
       }
       os << "/>\n";
     }
-    for (const RouteSpec& r : s_.routes) os << "    <route" << attr("id", r.id) << attr("edges", edge_list(r.links)) << "/>\n";
+    for (const RouteSpec& r : s_.routes)
+      os << "    <route" << attr("id", r.id) << attr("edges", edge_list(r.links)) << "/>\n";
     std::set<std::string> route_ids;
     for (const RouteSpec& r : s_.routes) route_ids.insert(r.id);
 
@@ -346,7 +370,8 @@ class Exporter {
     for (std::size_t i = 0; i < s_.flows.size(); ++i) {
       if (o_.route_choice != SumoRouteChoice::route_distribution || flow_routes[i].size() < 2) continue;
       os << "    <routeDistribution" << attr("id", s_.flows[i].id + "_routes") << ">\n";
-      for (const FlowRoute& r : flow_routes[i]) os << "        <route" << attr("refId", r.id) << attr("probability", r.share) << "/>\n";
+      for (const FlowRoute& r : flow_routes[i])
+        os << "        <route" << attr("refId", r.id) << attr("probability", r.share) << "/>\n";
       os << "    </routeDistribution>\n";
     }
 
@@ -367,8 +392,10 @@ class Exporter {
         break;
       }
     if (!s_.flows.empty() && !s_.vehicles.empty())
-      warn("listed vehicles draw their speed factors when SUMO parses them, flow vehicles when they are created; with both, "
-           "--rng sumo runs do not reproduce SUMO's speed factors");
+      warn(
+          "listed vehicles draw their speed factors when SUMO parses them, flow vehicles when they are created; with "
+          "both, "
+          "--rng sumo runs do not reproduce SUMO's speed factors");
     for (const Item& it : items) {
       if (it.vehicle) {
         vehicle(os, s_.vehicles[it.index]);
@@ -405,12 +432,14 @@ class Exporter {
       std::int64_t n_before_end = 0;
       if (std::isfinite(end_s) && period_ms > 0) {
         const double span_ms = end_s * 1000.0 - static_cast<double>(begin_ms);
-        n_before_end = span_ms <= 0 ? 0 : static_cast<std::int64_t>(std::ceil(span_ms / static_cast<double>(period_ms)));
+        n_before_end =
+            span_ms <= 0 ? 0 : static_cast<std::int64_t>(std::ceil(span_ms / static_cast<double>(period_ms)));
       }
       if (f.number && (!std::isfinite(end_s) || *f.number <= n_before_end) && share == 1.0) {
         os << attr("number", std::to_string(*f.number));
       } else {
-        if (f.number && share != 1.0) warn("flow '" + f.id + "': number is not split among its routes; the routes' flows run to the end");
+        if (f.number && share != 1.0)
+          warn("flow '" + f.id + "': number is not split among its routes; the routes' flows run to the end");
         os << attr("end", end_s);
       }
       os << attr("period", period_s);
@@ -437,10 +466,13 @@ class Exporter {
     std::string first_link;
     for (const RouteSpec& r : s_.routes)
       if (r.id == v.route && !r.links.empty()) first_link = r.links.front();
-    os << "    <vehicle" << attr("id", v.id) << attr("type", v.type) << attr("route", v.route) << attr("depart", v.depart_s);
+    os << "    <vehicle" << attr("id", v.id) << attr("type", v.type) << attr("route", v.route)
+       << attr("depart", v.depart_s);
     if (v.depart_pos_m >= 0) os << attr("departPos", v.depart_pos_m);
-    if (v.depart_speed_max) os << attr("departSpeed", "max");
-    else if (v.depart_speed_mps > 0) os << attr("departSpeed", v.depart_speed_mps);
+    if (v.depart_speed_max)
+      os << attr("departSpeed", "max");
+    else if (v.depart_speed_mps > 0)
+      os << attr("departSpeed", v.depart_speed_mps);
     if (!first_link.empty()) os << depart_lane(first_link, "vehicle '" + v.id + "'");
     os << "/>\n";
   }
@@ -450,8 +482,8 @@ class Exporter {
     os << "<additional>\n";
     const bool instant = o_.loops == SumoLoopKind::instant;
     for (const DetectorSpec& d : s_.detectors) {
-      os << "    <" << (instant ? "instantInductionLoop" : "inductionLoop") << attr("id", d.id) << attr("lane", lane_id(d.link, d.lane))
-         << attr("pos", d.pos_m);
+      os << "    <" << (instant ? "instantInductionLoop" : "inductionLoop") << attr("id", d.id)
+         << attr("lane", lane_id(d.link, d.lane)) << attr("pos", d.pos_m);
       if (!instant) os << attr("period", o_.loop_period_s);
       os << attr("file", out_.loops_file) << "/>\n";
     }
@@ -460,15 +492,18 @@ class Exporter {
       const Simulation probe(s_, RunOptions{});
       for (const DetectorInfo& d : probe.detectors()) {
         if (!d.automatic) continue;
-        os << "    <instantInductionLoop" << attr("id", d.id) << attr("lane", probe.lanes()[static_cast<std::size_t>(d.lane)].id)
-           << attr("pos", d.pos_m) << attr("file", out_.loops_file) << "/>\n";
+        os << "    <instantInductionLoop" << attr("id", d.id)
+           << attr("lane", probe.lanes()[static_cast<std::size_t>(d.lane)].id) << attr("pos", d.pos_m)
+           << attr("file", out_.loops_file) << "/>\n";
       }
     }
     if (!out_.tls_switches_file.empty()) {
       for (const SignalSpec& g : s_.signals) {
         if (!signal_nodes_.count(g.id)) continue;
-        os << "    <timedEvent type=\"SaveTLSSwitchTimes\"" << attr("source", g.id) << attr("dest", out_.tls_switches_file) << "/>\n";
-        os << "    <timedEvent type=\"SaveTLSSwitchStates\"" << attr("source", g.id) << attr("dest", out_.tls_states_file) << "/>\n";
+        os << "    <timedEvent type=\"SaveTLSSwitchTimes\"" << attr("source", g.id)
+           << attr("dest", out_.tls_switches_file) << "/>\n";
+        os << "    <timedEvent type=\"SaveTLSSwitchStates\"" << attr("source", g.id)
+           << attr("dest", out_.tls_states_file) << "/>\n";
       }
     }
     os << "</additional>\n";
@@ -485,14 +520,16 @@ class Exporter {
        << "        <tllogic-files" << attr("value", b + ".tll.xml") << "/>\n"
        << "    </input>\n    <output>\n"
        << "        <output-file" << attr("value", out_.net_file) << "/>\n";
-    if (const int p = net_precision(s_); p != 2) os << "        <precision" << attr("value", std::to_string(p)) << "/>\n";
+    if (const int p = net_precision(s_); p != 2)
+      os << "        <precision" << attr("value", std::to_string(p)) << "/>\n";
     os << "    </output>\n    <processing>\n"
        << "        <offset.disable-normalization value=\"true\"/>\n"
        << "    </processing>\n    <junctions>\n"
        << "        <no-internal-links" << attr("value", o_.internal_links ? "false" : "true") << "/>\n"
        << "        <no-turnarounds value=\"true\"/>\n"
        << "    </junctions>\n</configuration>\n";
-    if (o_.internal_links) warn("internal links requested: junction lanes add length and turning speeds that sasim does not model");
+    if (o_.internal_links)
+      warn("internal links requested: junction lanes add length and turning speeds that sasim does not model");
     return os.str();
   }
 
@@ -510,7 +547,8 @@ class Exporter {
     if (o_.time_to_teleport_s || !o_.collision_action.empty()) {
       os << "    <processing>\n";
       if (o_.time_to_teleport_s) os << "        <time-to-teleport" << attr("value", *o_.time_to_teleport_s) << "/>\n";
-      if (!o_.collision_action.empty()) os << "        <collision.action" << attr("value", o_.collision_action) << "/>\n";
+      if (!o_.collision_action.empty())
+        os << "        <collision.action" << attr("value", o_.collision_action) << "/>\n";
       os << "    </processing>\n";
     }
     os << "    <random_number>\n        <seed" << attr("value", std::to_string(seed_)) << "/>\n    </random_number>\n"
@@ -568,7 +606,8 @@ class TempDir {
  public:
   TempDir() {
     std::string tmpl = (fs::temp_directory_path() / "sasim-sumo-XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("cannot create a temporary folder: " + std::string(std::strerror(errno)));
+    if (!::mkdtemp(tmpl.data()))
+      throw std::runtime_error("cannot create a temporary folder: " + std::string(std::strerror(errno)));
     path_ = tmpl;
   }
   ~TempDir() {
@@ -634,7 +673,8 @@ ProgramRun run_program(const std::vector<std::string>& argv) {
   const fs::path log = tmp.path() / "output";
   std::vector<std::string> env_store;
   for (char** e = environ; *e; ++e) env_store.emplace_back(*e);
-  const bool has_home = std::any_of(env_store.begin(), env_store.end(), [](const std::string& v) { return v.rfind("SUMO_HOME=", 0) == 0; });
+  const bool has_home = std::any_of(env_store.begin(), env_store.end(),
+                                    [](const std::string& v) { return v.rfind("SUMO_HOME=", 0) == 0; });
   if (!has_home && fs::is_directory("/usr/share/sumo")) env_store.emplace_back("SUMO_HOME=/usr/share/sumo");
   std::vector<char*> envp;
   for (std::string& v : env_store) envp.push_back(v.data());

@@ -41,12 +41,14 @@ struct XmlFile {
     line_starts.push_back(0);
     for (std::size_t i = 0; i < text.size(); ++i)
       if (text[i] == '\n') line_starts.push_back(static_cast<std::ptrdiff_t>(i + 1));
-    const pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_comments);
+    const pugi::xml_parse_result r =
+        doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_comments);
     if (!r) throw std::runtime_error(path + ":" + std::to_string(line_at(r.offset)) + ": XML: " + r.description());
   }
   /// 1-based line of a byte offset.
   int line_at(std::ptrdiff_t off) const {
-    return static_cast<int>(std::upper_bound(line_starts.begin(), line_starts.end(), std::max<std::ptrdiff_t>(off, 0)) - line_starts.begin());
+    return static_cast<int>(std::upper_bound(line_starts.begin(), line_starts.end(), std::max<std::ptrdiff_t>(off, 0)) -
+                            line_starts.begin());
   }
   /// 1-based line of a node (pugixml keeps byte offsets only).
   int line(const pugi::xml_node& n) const {
@@ -113,7 +115,8 @@ bool permits_passenger(const std::string& allow, const std::string& disallow) {
 /// Signal state of movement `index` in a phase; 0 when the index lies outside the state string
 /// (a broken file: validation reports it).
 char state_at(const PhaseSpec& ph, int index) {
-  return index >= 0 && static_cast<std::size_t>(index) < ph.state.size() ? ph.state[static_cast<std::size_t>(index)] : '\0';
+  return index >= 0 && static_cast<std::size_t>(index) < ph.state.size() ? ph.state[static_cast<std::size_t>(index)]
+                                                                         : '\0';
 }
 
 bool is_transition(const std::string& state) { return state.find_first_of("yYu") != std::string::npos; }
@@ -187,7 +190,8 @@ class Importer {
     if (files.signals) read_signal_settings(*files.signals);
     for (const std::string& id : opt_.time_gap_signals)
       if (id != "all" && !signals_.count(id))
-        throw std::runtime_error(files.net.string() + ":0: --time-gap: '" + id + "' is not a signal (tlLogic id) of the network");
+        throw std::runtime_error(files.net.string() + ":0: --time-gap: '" + id +
+                                 "' is not a signal (tlLogic id) of the network");
     const bool actuate = files.signals || !opt_.time_gap_signals.empty();
     if (actuate) actuate_all(files.signals.has_value());
     for (auto& [id, sig] : signals_) out_.scenario.signals.push_back(sig);
@@ -279,7 +283,8 @@ class Importer {
             l.length_m = len;
             l.speed_limit_mps = sp;
           } else {
-            if (std::abs(len - len0) > 0.01) warn(l.id + ": lanes differ in length (" + fmt(len) + " vs " + fmt(len0) + " m); using the first lane's");
+            if (std::abs(len - len0) > 0.01)
+              warn(l.id + ": lanes differ in length (" + fmt(len) + " vs " + fmt(len0) + " m); using the first lane's");
             if (sp != l.speed_limit_mps) warn(l.id + ": lanes differ in speed limit; using the first lane's");
           }
           ++lanes;
@@ -295,7 +300,8 @@ class Importer {
         const std::string from = n.attribute("from").as_string();
         if (!from.empty() && from[0] == ':') {
           // Internal lane to the next part of the movement: kept to map movements to requests.
-          if (n.attribute("via")) internal_next_[from + "_" + n.attribute("fromLane").as_string()] = n.attribute("via").as_string();
+          if (n.attribute("via"))
+            internal_next_[from + "_" + n.attribute("fromLane").as_string()] = n.attribute("via").as_string();
           continue;
         }
         ConnectionSpec c;
@@ -304,8 +310,8 @@ class Importer {
         const int fl = sasim_lane(c.from_link, n.attribute("fromLane").as_int());
         const int tl = sasim_lane(c.to_link, n.attribute("toLane").as_int());
         if (fl < 0 || tl < 0) {
-          dropped_connections_.push_back(c.from_link + "_" + n.attribute("fromLane").as_string() + ">" + c.to_link + "_" +
-                                         n.attribute("toLane").as_string());
+          dropped_connections_.push_back(c.from_link + "_" + n.attribute("fromLane").as_string() + ">" + c.to_link +
+                                         "_" + n.attribute("toLane").as_string());
           continue;
         }
         c.from_lane = fl;
@@ -313,7 +319,11 @@ class Importer {
         c.signal = n.attribute("tl").as_string();
         c.signal_index = n.attribute("linkIndex").as_int(-1);
         const std::string dir = n.attribute("dir").as_string("s");
-        c.direction = dir.empty() ? 's' : (dir == "L" || dir == "l" ? 'l' : dir == "R" || dir == "r" ? 'r' : dir == "t" ? 't' : 's');
+        c.direction = dir.empty() ? 's'
+                                  : (dir == "L" || dir == "l"   ? 'l'
+                                     : dir == "R" || dir == "r" ? 'r'
+                                     : dir == "t"               ? 't'
+                                                                : 's');
         c.where = f.at(n);
         if (!c.signal.empty() && c.signal_index < 0) c.signal.clear();
         const std::string st = n.attribute("state").as_string();
@@ -329,18 +339,29 @@ class Importer {
       }
     }
     if (internal_edges_)
-      warn(std::to_string(internal_edges_) + " internal edges dropped: junctions are crossed without internal lanes, each movement is a direct lane-to-lane connection");
-    if (!restricted.empty()) warn(std::to_string(restricted.size()) + " lanes closed to passenger cars dropped (lanes renumbered): " + listing(restricted));
-    if (!dropped_edges.empty()) warn(std::to_string(dropped_edges.size()) + " edges without a lane for passenger cars dropped: " + listing(dropped_edges));
-    if (!other_functions.empty()) warn(std::to_string(other_functions.size()) + " edges of special function dropped: " + listing(other_functions));
+      warn(std::to_string(internal_edges_) +
+           " internal edges dropped: junctions are crossed without internal lanes, each movement is a direct "
+           "lane-to-lane connection");
+    if (!restricted.empty())
+      warn(std::to_string(restricted.size()) +
+           " lanes closed to passenger cars dropped (lanes renumbered): " + listing(restricted));
+    if (!dropped_edges.empty())
+      warn(std::to_string(dropped_edges.size()) +
+           " edges without a lane for passenger cars dropped: " + listing(dropped_edges));
+    if (!other_functions.empty())
+      warn(std::to_string(other_functions.size()) + " edges of special function dropped: " + listing(other_functions));
     if (!dropped_connections_.empty())
-      warn(std::to_string(dropped_connections_.size()) + " connections from or to dropped lanes dropped: " + listing(dropped_connections_));
+      warn(std::to_string(dropped_connections_.size()) +
+           " connections from or to dropped lanes dropped: " + listing(dropped_connections_));
     if (minor_uncontrolled)
-      note(std::to_string(minor_uncontrolled) + " unsignalised minor connections (SUMO states m, =, s, w): their priority movements are listed in yields_to");
+      note(
+          std::to_string(minor_uncontrolled) +
+          " unsignalised minor connections (SUMO states m, =, s, w): their priority movements are listed in yields_to");
     warn_not_represented(f.path, skipped);
     for (std::size_t i = 0; i < out_.scenario.connections.size(); ++i) {
       const ConnectionSpec& c = out_.scenario.connections[i];
-      if (!link(c.from_link) || !link(c.to_link)) throw std::runtime_error(where_of(c.where) + "connection to an unknown edge");
+      if (!link(c.from_link) || !link(c.to_link))
+        throw std::runtime_error(where_of(c.where) + "connection to an unknown edge");
     }
   }
 
@@ -383,12 +404,18 @@ class Importer {
     for (const pugi::xml_node& p : n.children("param")) {
       const std::string k = p.attribute("key").as_string();
       const double v = p.attribute("value").as_double();
-      if (k == "max-gap") s.sumo.max_gap_s = v;
-      else if (k == "detector-gap") s.sumo.detector_gap_s = v;
-      else if (k == "passing-time") s.sumo.passing_time_s = v;
-      else if (k == "coordinated") s.sumo.coordinated = std::string(p.attribute("value").as_string()) == "true";
-      else if (k == "cycleTime") s.cycle_s = v;
-      else warn(s.id + ": tlLogic param '" + k + "' is ignored");
+      if (k == "max-gap")
+        s.sumo.max_gap_s = v;
+      else if (k == "detector-gap")
+        s.sumo.detector_gap_s = v;
+      else if (k == "passing-time")
+        s.sumo.passing_time_s = v;
+      else if (k == "coordinated")
+        s.sumo.coordinated = std::string(p.attribute("value").as_string()) == "true";
+      else if (k == "cycleTime")
+        s.cycle_s = v;
+      else
+        warn(s.id + ": tlLogic param '" + k + "' is ignored");
     }
     for (const pugi::xml_node& p : n.children("phase")) {
       PhaseSpec ph;
@@ -399,7 +426,8 @@ class Importer {
       ph.max_dur_s = attr_d(p, "maxDur", ph.duration_s);
       ph.earliest_end_s = attr_d(p, "earliestEnd", -1);
       ph.latest_end_s = attr_d(p, "latestEnd", -1);
-      ph.role = (s.kind == ControllerKind::sumo_actuated && ph.min_dur_s != ph.max_dur_s) ? PhaseRole::actuated : PhaseRole::fixed;
+      ph.role = (s.kind == ControllerKind::sumo_actuated && ph.min_dur_s != ph.max_dur_s) ? PhaseRole::actuated
+                                                                                          : PhaseRole::fixed;
       if (ph.role == PhaseRole::fixed) ph.min_dur_s = ph.max_dur_s = ph.duration_s;
       if (p.attribute("next")) warn(s.id + ": phase 'next' attribute ignored (phases run in order)");
       s.phases.push_back(ph);
@@ -428,7 +456,8 @@ class Importer {
         d.pos_m = attr_d(n, "pos", 0);
         const LinkSpec* l = link(d.link);
         if (!l || d.lane < 0) {
-          warn(f.where(n) + ": loop " + d.id + " on lane '" + n.attribute("lane").as_string() + "', which sasim does not have: dropped");
+          warn(f.where(n) + ": loop " + d.id + " on lane '" + n.attribute("lane").as_string() +
+               "', which sasim does not have: dropped");
           continue;
         }
         d.pos_m = loop_pos(d.id, d.pos_m, *l);
@@ -572,7 +601,8 @@ class Importer {
         ++skipped["<" + tag + ">"];
       }
     }
-    if (depart_lane_notes) warn(std::to_string(depart_lane_notes) + " vehicles' departLane replaced by sasim's lane choice");
+    if (depart_lane_notes)
+      warn(std::to_string(depart_lane_notes) + " vehicles' departLane replaced by sasim's lane choice");
     warn_not_represented(f.path, skipped);
   }
 
@@ -619,8 +649,10 @@ class Importer {
         fl.type = ensure_type(n.attribute("type").as_string());
         fl.from_link = n.attribute("from").as_string();
         if (fl.from_link.empty()) throw std::runtime_error(f.where(n) + ": has no 'from' edge");
-        if (!link(fl.from_link)) throw std::runtime_error(f.where(n) + ": starts on unknown edge '" + fl.from_link + "'");
-        if (n.attribute("to") || n.attribute("via")) warn("flow " + fl.id + ": 'to'/'via' ignored (routes come from the turn ratios)");
+        if (!link(fl.from_link))
+          throw std::runtime_error(f.where(n) + ": starts on unknown edge '" + fl.from_link + "'");
+        if (n.attribute("to") || n.attribute("via"))
+          warn("flow " + fl.id + ": 'to'/'via' ignored (routes come from the turn ratios)");
         flow_rate(f, n, fl);
         for (const char* a : {"departLane", "departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
           if (n.attribute(a)) warn("flow " + fl.id + ": " + a + " ignored (sasim departs at 5.1 m with speed 0)");
@@ -662,7 +694,8 @@ class Importer {
     }
     if (intervals > 1) warn(f.path + ": only the first of " + std::to_string(intervals) + " intervals is used");
     for (const pugi::xml_node& n : root.children())
-      if (n.type() == pugi::node_element && std::string(n.name()) != "interval") warn(f.path + ": <" + std::string(n.name()) + "> not represented");
+      if (n.type() == pugi::node_element && std::string(n.name()) != "interval")
+        warn(f.path + ": <" + std::string(n.name()) + "> not represented");
 
     // Walk from every flow's start through the links vehicles can reach.
     std::vector<std::string> todo;
@@ -690,12 +723,15 @@ class Importer {
         // jtrrouter without (usable) ratios: the defaults for right, straight, left spread over
         // the followers in the order SUMO lists them (its connection order), each follower
         // taking the share of the default slots that fall on it.
-        if (d != defs.end()) zero_sum.push_back(at);
-        else if (succ.size() > 1) defaulted.push_back(at);
+        if (d != defs.end())
+          zero_sum.push_back(at);
+        else if (succ.size() > 1)
+          defaulted.push_back(at);
         const std::size_t n = succ.size(), m = 3;
         for (std::size_t i = 0; i < n; ++i) {
           double share = 0;
-          for (std::size_t k = i * m; k < (i + 1) * m; ++k) share += opt_.jtr_turn_defaults_pct[k / n] / 100.0 / static_cast<double>(n);
+          for (std::size_t k = i * m; k < (i + 1) * m; ++k)
+            share += opt_.jtr_turn_defaults_pct[k / n] / 100.0 / static_cast<double>(n);
           t.to.emplace_back(succ[i], share);
         }
       }
@@ -710,13 +746,18 @@ class Importer {
     // In link order so the file does not depend on the walk.
     for (const LinkSpec& l : out_.scenario.links)
       if (auto it = turns.find(l.id); it != turns.end()) out_.scenario.turns.push_back(it->second);
-    if (!not_successor.empty()) warn(f.path + ": ratios towards edges that do not follow dropped: " + listing(not_successor));
+    if (!not_successor.empty())
+      warn(f.path + ": ratios towards edges that do not follow dropped: " + listing(not_successor));
     if (!normalised.empty()) warn(f.path + ": ratios not summing to 1 scaled to 1: " + listing(normalised));
-    if (!zero_sum.empty()) note("ratios summing to 0 replaced by jtrrouter's turn defaults, as jtrrouter does: " + listing(zero_sum));
+    if (!zero_sum.empty())
+      note("ratios summing to 0 replaced by jtrrouter's turn defaults, as jtrrouter does: " + listing(zero_sum));
     if (!defaulted.empty())
-      note(std::to_string(defaulted.size()) + " links reached without ratios get jtrrouter's turn defaults (" + fmt(opt_.jtr_turn_defaults_pct[0]) + "/" +
-           fmt(opt_.jtr_turn_defaults_pct[1]) + "/" + fmt(opt_.jtr_turn_defaults_pct[2]) + " over the followers in SUMO's order): " + listing(defaulted));
-    warn("jtrrouter's loop avoidance (--allow-loops false, --remove-loops) is not reproduced: each vehicle's route is a memoryless walk of the turn ratios");
+      note(std::to_string(defaulted.size()) + " links reached without ratios get jtrrouter's turn defaults (" +
+           fmt(opt_.jtr_turn_defaults_pct[0]) + "/" + fmt(opt_.jtr_turn_defaults_pct[1]) + "/" +
+           fmt(opt_.jtr_turn_defaults_pct[2]) + " over the followers in SUMO's order): " + listing(defaulted));
+    warn(
+        "jtrrouter's loop avoidance (--allow-loops false, --remove-loops) is not reproduced: each vehicle's route is a "
+        "memoryless walk of the turn ratios");
   }
 
   // ------------------------------------------------------------------ actuation settings
@@ -733,7 +774,8 @@ class Importer {
       c.extension_s = attr_d(n, "extension", 0);
       c.gap_s = attr_d(n, "gap", 3);
       c.where = f.at(n);
-      if (!signals_.count(c.id)) throw std::runtime_error(f.where(n) + ": intersection '" + c.id + "' is not a signal of the network");
+      if (!signals_.count(c.id))
+        throw std::runtime_error(f.where(n) + ": intersection '" + c.id + "' is not a signal of the network");
       for (const pugi::xml_node& ph : n.children("phase")) {
         CfgPhase cp;
         cp.state = ph.attribute("state").as_string();
@@ -775,7 +817,8 @@ class Importer {
   void actuate_all(bool every_signal) {
     for (auto& [id, sig] : signals_) {
       if (!every_signal && !chosen(id)) continue;
-      if (sig.phases.empty() && !settings_.count(id)) throw std::runtime_error(where_of(sig.where) + "has no phases, so it cannot be actuated");
+      if (sig.phases.empty() && !settings_.count(id))
+        throw std::runtime_error(where_of(sig.where) + "has no phases, so it cannot be actuated");
       const std::vector<PhaseSpec> program = sig.phases;
       std::ostringstream how;
       auto cfg = settings_.find(id);
@@ -804,21 +847,25 @@ class Importer {
           sig.phases.push_back(ph);
         }
         if (program.size() != c.phases.size()) {
-          warn(id + ": the settings have " + std::to_string(c.phases.size()) + " phases, the network's program " + std::to_string(program.size()) +
-               "; the settings are used");
+          warn(id + ": the settings have " + std::to_string(c.phases.size()) + " phases, the network's program " +
+               std::to_string(program.size()) + "; the settings are used");
         } else {
           std::vector<std::string> differ;
           for (std::size_t p = 0; p < program.size(); ++p)
             if (program[p].state != c.phases[p].state) differ.push_back(std::to_string(p));
-          if (!differ.empty()) warn(id + ": phase states " + listing(differ) + " differ from the network's program; the settings' states are used");
+          if (!differ.empty())
+            warn(id + ": phase states " + listing(differ) +
+                 " differ from the network's program; the settings' states are used");
         }
-        how << "settings intersection no=" << c.no << ": cycle " << fmt(c.cycle_s) << " s, offset " << fmt(c.offset_s) << " s, gap "
-            << fmt(c.gap_s) << " s (extension " << fmt(c.extension_s) << " s not used by the time-gap rule)";
+        how << "settings intersection no=" << c.no << ": cycle " << fmt(c.cycle_s) << " s, offset " << fmt(c.offset_s)
+            << " s, gap " << fmt(c.gap_s) << " s (extension " << fmt(c.extension_s)
+            << " s not used by the time-gap rule)";
         if (!program.empty()) {
           double prog_cycle = 0;
           for (const PhaseSpec& ph : program) prog_cycle += ph.duration_s;
           if (std::abs(prog_cycle - c.cycle_s) > 1e-9 || std::abs(sig_offset_of(id) - c.offset_s) > 1e-9)
-            how << "; the network's fixed program: cycle " << fmt(prog_cycle) << " s, offset " << fmt(sig_offset_of(id)) << " s";
+            how << "; the network's fixed program: cycle " << fmt(prog_cycle) << " s, offset " << fmt(sig_offset_of(id))
+                << " s";
         }
       } else {
         // No settings: greens become actuated between a share of their programmed duration
@@ -835,22 +882,25 @@ class Importer {
             const double share = main ? opt_.derived.main_min_share : opt_.derived.side_min_share;
             ph.role = PhaseRole::actuated;
             ph.max_dur_s = ph.duration_s;
-            ph.min_dur_s = std::min(ph.duration_s, std::max(opt_.derived.min_green_s, std::round(share * ph.duration_s)));
+            ph.min_dur_s =
+                std::min(ph.duration_s, std::max(opt_.derived.min_green_s, std::round(share * ph.duration_s)));
             if (ph.min_dur_s == ph.max_dur_s) ph.role = PhaseRole::fixed;
           }
         }
         if (sig.cycle_s <= 0) sig.cycle_s = cycle;
         sig.min_gap_s = opt_.derived.min_gap_s;
-        how << "no settings: min/max derived from the fixed program (cycle " << fmt(sig.cycle_s) << " s, offset " << fmt(sig.offset_s)
-            << " s): max = programmed green, min = " << fmt(opt_.derived.main_min_share) << " x it for phase 0, "
-            << fmt(opt_.derived.side_min_share) << " x it (at least " << fmt(opt_.derived.min_green_s) << " s) for the others; gap "
-            << fmt(sig.min_gap_s) << " s";
+        how << "no settings: min/max derived from the fixed program (cycle " << fmt(sig.cycle_s) << " s, offset "
+            << fmt(sig.offset_s) << " s): max = programmed green, min = " << fmt(opt_.derived.main_min_share)
+            << " x it for phase 0, " << fmt(opt_.derived.side_min_share) << " x it (at least "
+            << fmt(opt_.derived.min_green_s) << " s) for the others; gap " << fmt(sig.min_gap_s) << " s";
       }
       if (sig.phases.front().role == PhaseRole::fixed)
-        throw std::runtime_error(where_of(sig.phases.front().where.line ? sig.phases.front().where : sig.where) +
-                                 "phase 0 is not actuated (its min and max green are equal), so the signal has no predicted axis");
+        throw std::runtime_error(
+            where_of(sig.phases.front().where.line ? sig.phases.front().where : sig.where) +
+            "phase 0 is not actuated (its min and max green are equal), so the signal has no predicted axis");
       const int coord = last_green(sig.phases);
-      if (coord <= 0) throw std::runtime_error(where_of(sig.where) + "no green phase after phase 0 can absorb the cycle's remainder");
+      if (coord <= 0)
+        throw std::runtime_error(where_of(sig.where) + "no green phase after phase 0 can absorb the cycle's remainder");
       sig.phases[static_cast<std::size_t>(coord)].role = PhaseRole::coordinated;
       how << ". Phase 0 (main-street green, starts each cycle): actuated, predicted, paper detectors. Phase " << coord
           << " (last green): coordinated, absorbs the remainder.";
@@ -865,8 +915,11 @@ class Importer {
         } else {
           ph.actuators = side_loops(sig, static_cast<int>(p));
         }
-        if (ph.actuators.empty()) warn(id + ": phase " + std::to_string(p) + " is actuated but has no loop, so it always ends at its minimum");
-        side.push_back(std::to_string(p) + (cfg != settings_.end() ? " (settings' loops)" : " (loops " + fmt(opt_.placement.side_loop_m) + " m before the line)"));
+        if (ph.actuators.empty())
+          warn(id + ": phase " + std::to_string(p) + " is actuated but has no loop, so it always ends at its minimum");
+        side.push_back(std::to_string(p) +
+                       (cfg != settings_.end() ? " (settings' loops)"
+                                               : " (loops " + fmt(opt_.placement.side_loop_m) + " m before the line)"));
       }
       if (!side.empty()) how << " Actuated side phases: " << listing(side, 20) << ".";
       out_.signal_notes[id] = how.str();
@@ -892,7 +945,9 @@ class Importer {
       d.pos_m = loop_pos(lid, l.pos, *lk);
       d.role = DetectorRole::loop;
       d.signal = loop_signal(lid);
-      d.note = "settings loop of phase 0 or of the coordinated phase; the predicted phase uses the paper's detectors, so it only measures";
+      d.note =
+          "settings loop of phase 0 or of the coordinated phase; the predicted phase uses the paper's detectors, so it "
+          "only measures";
       d.where = l.where;
       out_.scenario.detectors.push_back(d);
     }
@@ -964,7 +1019,8 @@ class Importer {
         d.pos_m = std::max(0.0, l.length_m - opt_.placement.side_loop_m);
         d.role = DetectorRole::actuator;
         d.signal = sig.id;
-        d.note = "side-phase loop, " + fmt_m(l.length_m - d.pos_m) + " m before the stop line (signal without settings)";
+        d.note =
+            "side-phase loop, " + fmt_m(l.length_m - d.pos_m) + " m before the stop line (signal without settings)";
         d.where = l.where;
         out_.scenario.detectors.push_back(d);
       }
@@ -1029,10 +1085,16 @@ class Importer {
       std::sort(cs.yields_to.begin(), cs.yields_to.end());
       with_yields += !cs.yields_to.empty();
     }
-    if (unmapped) warn(std::to_string(unmapped) + " movements could not be matched to their junction's requests: no yields_to for them");
-    if (no_internal) note(std::to_string(no_internal) + " movements without internal lanes (network built without them): no yields_to derived");
+    if (unmapped)
+      warn(std::to_string(unmapped) +
+           " movements could not be matched to their junction's requests: no yields_to for them");
+    if (no_internal)
+      note(std::to_string(no_internal) +
+           " movements without internal lanes (network built without them): no yields_to derived");
     if (with_yields)
-      note(std::to_string(with_yields) + " permissive movements (signalised 'g', or unsignalised minor) get yields_to from SUMO's junction response matrices");
+      note(std::to_string(with_yields) +
+           " permissive movements (signalised 'g', or unsignalised minor) get yields_to from SUMO's junction response "
+           "matrices");
   }
 
   /// Lane changes at junctions: whenever a lane that a movement leaves from cannot reach, on the
@@ -1053,7 +1115,8 @@ class Importer {
       std::vector<std::size_t> members;  // every connection of this lane into this link
       for (std::size_t j = i; j < s.connections.size(); ++j) {
         const ConnectionSpec& c = s.connections[j];
-        if (c.from_link == base.from_link && c.from_lane == base.from_lane && c.to_link == base.to_link) members.push_back(j);
+        if (c.from_link == base.from_link && c.from_lane == base.from_lane && c.to_link == base.to_link)
+          members.push_back(j);
       }
       std::vector<int> group;
       std::set<int> reached;
@@ -1095,14 +1158,16 @@ class Importer {
     }
     for (ConnectionSpec& c : out) {
       std::vector<int> y;
-      for (int j : c.yields_to) y.insert(y.end(), group_of[static_cast<std::size_t>(j)].begin(), group_of[static_cast<std::size_t>(j)].end());
+      for (int j : c.yields_to)
+        y.insert(y.end(), group_of[static_cast<std::size_t>(j)].begin(), group_of[static_cast<std::size_t>(j)].end());
       std::sort(y.begin(), y.end());
       y.erase(std::unique(y.begin(), y.end()), y.end());
       c.yields_to = y;
     }
     s.connections = std::move(out);
     note("junction lane changes: " + std::to_string(added) +
-         " connections added, each from a lane whose movement could not otherwise reach a lane towards some next link, to the "
+         " connections added, each from a lane whose movement could not otherwise reach a lane towards some next link, "
+         "to the "
          "nearest lane that can (sasim does not change lanes within a link)");
   }
 
@@ -1126,7 +1191,8 @@ class Importer {
   std::vector<std::pair<std::string, int>> feeders(const std::string& id, int lane) const {
     std::vector<std::pair<std::string, int>> out;
     for (const ConnectionSpec& c : out_.scenario.connections)
-      if (c.to_link == id && c.to_lane == lane && std::find(out.begin(), out.end(), std::make_pair(c.from_link, c.from_lane)) == out.end())
+      if (c.to_link == id && c.to_lane == lane &&
+          std::find(out.begin(), out.end(), std::make_pair(c.from_link, c.from_lane)) == out.end())
         out.emplace_back(c.from_link, c.from_lane);
     return out;
   }
@@ -1137,8 +1203,8 @@ class Importer {
     return it == placed_signal_.end() || it->second == signal ? id : id + "_for_" + signal;
   }
 
-  void add_loop(const std::string& id, const std::string& link_id, int lane, double pos, DetectorRole role, const std::string& signal,
-                const std::string& why) {
+  void add_loop(const std::string& id, const std::string& link_id, int lane, double pos, DetectorRole role,
+                const std::string& signal, const std::string& why) {
     if (placed_signal_.count(id)) return;
     placed_signal_[id] = signal;
     DetectorSpec d;
@@ -1169,7 +1235,8 @@ class Importer {
       for (const ConnectionSpec& c : out_.scenario.connections) {
         if (c.signal != sig.id) continue;
         const char st = state_at(sig.phases.front(), c.signal_index);
-        if (st == 'G' && std::find(approaches.begin(), approaches.end(), c.from_link) == approaches.end()) approaches.push_back(c.from_link);
+        if (st == 'G' && std::find(approaches.begin(), approaches.end(), c.from_link) == approaches.end())
+          approaches.push_back(c.from_link);
         if (st == 'G' || st == 'g') lanes0[c.from_link].insert(c.from_lane);
       }
       std::vector<std::string> actuators;
@@ -1178,14 +1245,15 @@ class Importer {
       std::string& how = out_.signal_notes[sig.id];
       how += " Phase-0 approaches: " + listing(approaches, 20) + ".";
     }
-    note("paper detectors: actuator " + fmt(pl.actuator_m) + " m before the stop line (within " + fmt(pl.actuator_min_m) + "-" +
-         fmt(pl.actuator_max_m) + " m), counter at least " + fmt(pl.counter_gap_m) + " m upstream of it (at most " + fmt(pl.counter_max_m) +
-         " m from the line, as far up as the link allows), stop bar " + fmt(pl.stop_bar_m) + " m before the line; loops stay " +
-         fmt(pl.link_start_m) + " m from a link's start");
+    note("paper detectors: actuator " + fmt(pl.actuator_m) + " m before the stop line (within " +
+         fmt(pl.actuator_min_m) + "-" + fmt(pl.actuator_max_m) + " m), counter at least " + fmt(pl.counter_gap_m) +
+         " m upstream of it (at most " + fmt(pl.counter_max_m) +
+         " m from the line, as far up as the link allows), stop bar " + fmt(pl.stop_bar_m) +
+         " m before the line; loops stay " + fmt(pl.link_start_m) + " m from a link's start");
   }
 
-  void place_on_approach(const SignalSpec& sig, const std::string& approach, const std::set<int>& lanes, const std::set<std::string>& entry_links,
-                         std::vector<std::string>& actuators) {
+  void place_on_approach(const SignalSpec& sig, const std::string& approach, const std::set<int>& lanes,
+                         const std::set<std::string>& entry_links, std::vector<std::string>& actuators) {
     const PaperDetectorPlacement& pl = opt_.placement;
     const LinkSpec& A = *link(approach);
     // The approach and its unique upstream continuation, with each link's distance from the line.
@@ -1214,19 +1282,24 @@ class Importer {
       // Nothing upstream to use: the actuator goes as far back as the approach allows.
       host = 0;
       act_lo = act_hi = std::max(0.0, A.length_m - std::min(pl.link_start_m, A.length_m / 2));
-      why = "; the " + fmt_m(A.length_m) + " m approach has no upstream continuation, so this is short of the paper's " + fmt(pl.actuator_min_m) + " m";
-      warn(sig.id + ": approach " + approach + " is too short for an actuator " + fmt(pl.actuator_min_m) + "-" + fmt(pl.actuator_max_m) +
-           " m before the stop line and has no upstream continuation: actuator " + fmt_m(act_lo) + " m before the line");
+      why = "; the " + fmt_m(A.length_m) +
+            " m approach has no upstream continuation, so this is short of the paper's " + fmt(pl.actuator_min_m) +
+            " m";
+      warn(sig.id + ": approach " + approach + " is too short for an actuator " + fmt(pl.actuator_min_m) + "-" +
+           fmt(pl.actuator_max_m) + " m before the stop line and has no upstream continuation: actuator " +
+           fmt_m(act_lo) + " m before the line");
     }
     const LinkSpec& H = *chain[host];
-    const double host_top = from_line[host] + H.length_m - pl.link_start_m;  // farthest loop position on H, from the line
+    const double host_top =
+        from_line[host] + H.length_m - pl.link_start_m;  // farthest loop position on H, from the line
     const double cnt_hi = std::min(pl.counter_max_m, host_top);
     const bool counter_on_host = act_lo + pl.counter_gap_m <= cnt_hi;
     // Vehicles entering the network on the host link would never pass a counter upstream of it,
     // and a counter beyond another signal's stop line would time vehicles before they wait there.
     const bool host_is_entry = entry_links.count(H.id) > 0;
     bool behind_signal = false;
-    for (const ConnectionSpec& c : out_.scenario.connections) behind_signal = behind_signal || (c.to_link == H.id && !c.signal.empty());
+    for (const ConnectionSpec& c : out_.scenario.connections)
+      behind_signal = behind_signal || (c.to_link == H.id && !c.signal.empty());
     const bool counter_here = counter_on_host || host_is_entry || behind_signal;
     double d_act = std::clamp(pl.actuator_m, act_lo, act_hi);
     if (counter_on_host) {
@@ -1239,15 +1312,17 @@ class Importer {
       const double base = from_line[host] + H.length_m;
       double reach = pl.counter_max_m;
       for (int l = 0; l < H.lanes; ++l)
-        for (const auto& [fl, flane] : feeders(H.id, l)) reach = std::min(reach, base + std::max(0.0, link(fl)->length_m - pl.link_start_m));
+        for (const auto& [fl, flane] : feeders(H.id, l))
+          reach = std::min(reach, base + std::max(0.0, link(fl)->length_m - pl.link_start_m));
       d_act = std::clamp(pl.actuator_m, act_lo, std::max(act_lo, std::min(act_hi, reach - pl.counter_gap_m)));
     }
     if (host > 0) {
-      why = "; on " + H.id + ", the unique upstream continuation of the " + fmt_m(from_line[host]) + " m approach " + approach +
-            " (T_a-i counts the whole " + fmt_m(d_act) + " m along the lanes to the stop line)";
+      why = "; on " + H.id + ", the unique upstream continuation of the " + fmt_m(from_line[host]) + " m approach " +
+            approach + " (T_a-i counts the whole " + fmt_m(d_act) + " m along the lanes to the stop line)";
     }
     std::vector<int> host_lanes;
-    if (host == 0) host_lanes.assign(lanes.begin(), lanes.end());
+    if (host == 0)
+      host_lanes.assign(lanes.begin(), lanes.end());
     else
       for (int l = 0; l < H.lanes; ++l) host_lanes.push_back(l);
     for (int l : host_lanes) {
@@ -1257,25 +1332,29 @@ class Importer {
       if (std::find(actuators.begin(), actuators.end(), act) == actuators.end()) actuators.push_back(act);
       if (counter_here) {
         const double d_cnt = counter_on_host ? cnt_hi : host_top;
-        std::string cwhy = "paper counter, " + fmt_m(d_cnt) + " m before the " + line + ", " + fmt_m(d_cnt - d_act) + " m upstream of its actuator";
+        std::string cwhy = "paper counter, " + fmt_m(d_cnt) + " m before the " + line + ", " + fmt_m(d_cnt - d_act) +
+                           " m upstream of its actuator";
         if (!counter_on_host && host_is_entry)
-          cwhy += "; short of the paper's " + fmt(pl.counter_gap_m) + " m because vehicles enter the network on " + H.id + " and would miss a counter upstream";
+          cwhy += "; short of the paper's " + fmt(pl.counter_gap_m) + " m because vehicles enter the network on " +
+                  H.id + " and would miss a counter upstream";
         else if (!counter_on_host)
-          cwhy += "; short of the paper's " + fmt(pl.counter_gap_m) + " m because the links upstream of " + H.id + " end at another signal";
-        add_loop(unique_id("cnt_" + H.id + "_" + std::to_string(l), sig.id), H.id, l, H.length_m - (d_cnt - from_line[host]), DetectorRole::counter, sig.id,
-                 cwhy);
+          cwhy += "; short of the paper's " + fmt(pl.counter_gap_m) + " m because the links upstream of " + H.id +
+                  " end at another signal";
+        add_loop(unique_id("cnt_" + H.id + "_" + std::to_string(l), sig.id), H.id, l,
+                 H.length_m - (d_cnt - from_line[host]), DetectorRole::counter, sig.id, cwhy);
         continue;
       }
       // Counter on the lanes feeding the actuator's lane, one link up.
       const auto feed = feeders(H.id, l);
       if (feed.empty()) {
-        warn(sig.id + ": no lane feeds " + H.id + "_" + std::to_string(l) + " and the link has no room for a counter: actuator without counter");
+        warn(sig.id + ": no lane feeds " + H.id + "_" + std::to_string(l) +
+             " and the link has no room for a counter: actuator without counter");
         continue;
       }
       for (const auto& [fl, flane] : feed) {
         const LinkSpec& F = *link(fl);
-        const double base = from_line[host] + H.length_m;  // distance of F's end from the line
-        const double need = d_act + pl.counter_gap_m - base;    // least distance into F from its end
+        const double base = from_line[host] + H.length_m;     // distance of F's end from the line
+        const double need = d_act + pl.counter_gap_m - base;  // least distance into F from its end
         const double room = F.length_m - pl.link_start_m;
         double x = std::min(room, pl.counter_max_m - base);
         std::string cwhy;
@@ -1286,14 +1365,16 @@ class Importer {
         x = std::max(0.0, std::min(x, F.length_m));
         const bool branch = continuation(H.id) == nullptr;
         if (branch) cwhy += "; vehicles on this lane may also turn away from " + H.id;
-        add_loop(unique_id("cnt_" + fl + "_" + std::to_string(flane), sig.id), fl, flane, F.length_m - x, DetectorRole::counter, sig.id,
-                 "paper counter, " + fmt_m(base + x) + " m before the " + line + ", " + fmt_m(base + x - d_act) + " m upstream of its actuator, on " + fl +
-                     " upstream of the " + fmt_m(base) + " m between it and the line" + cwhy);
+        add_loop(unique_id("cnt_" + fl + "_" + std::to_string(flane), sig.id), fl, flane, F.length_m - x,
+                 DetectorRole::counter, sig.id,
+                 "paper counter, " + fmt_m(base + x) + " m before the " + line + ", " + fmt_m(base + x - d_act) +
+                     " m upstream of its actuator, on " + fl + " upstream of the " + fmt_m(base) +
+                     " m between it and the line" + cwhy);
       }
     }
     for (int l : lanes)
-      add_loop(unique_id("bar_" + approach + "_" + std::to_string(l), sig.id), approach, l, std::max(0.0, A.length_m - pl.stop_bar_m), DetectorRole::stop_bar, sig.id,
-               "paper stop bar");
+      add_loop(unique_id("bar_" + approach + "_" + std::to_string(l), sig.id), approach, l,
+               std::max(0.0, A.length_m - pl.stop_bar_m), DetectorRole::stop_bar, sig.id, "paper stop bar");
   }
 
   // ------------------------------------------------------------------ checks
@@ -1344,7 +1425,8 @@ class Importer {
             bool ok = false;
             for (const ConnectionSpec* c2 : out_of[up.at_link])
               if (c2->from_lane == c->from_lane && c2->to_link == at)
-                for (const ConnectionSpec* c3 : out_of[at]) ok = ok || (c3->from_lane == c2->to_lane && c3->to_link == next);
+                for (const ConnectionSpec* c3 : out_of[at])
+                  ok = ok || (c3->from_lane == c2->to_lane && c3->to_link == next);
             if (!ok) {
               dead.push_back(up.at_link + "_" + std::to_string(c->from_lane) + " > " + at + " > " + next);
               break;
@@ -1356,7 +1438,8 @@ class Importer {
     std::sort(dead.begin(), dead.end());
     dead.erase(std::unique(dead.begin(), dead.end()), dead.end());
     if (!dead.empty())
-      warn(std::to_string(dead.size()) + " turn sequences a vehicle cannot follow from some lane (lane chosen one link ahead, no lane changes): " +
+      warn(std::to_string(dead.size()) +
+           " turn sequences a vehicle cannot follow from some lane (lane chosen one link ahead, no lane changes): " +
            listing(dead, 30));
   }
 
@@ -1407,9 +1490,12 @@ SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
   return out;
 }
 
-SumoImport import_sumo(const SumoFiles& files, const SumoImportOptions& options) { return Importer(options).run(files); }
+SumoImport import_sumo(const SumoFiles& files, const SumoImportOptions& options) {
+  return Importer(options).run(files);
+}
 
-ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported, const std::string& header) {
+ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported,
+                                          const std::string& header) {
   ScenarioWriteOptions o;
   std::ostringstream h;
   if (!header.empty()) h << header << (header.back() == '\n' ? "" : "\n") << '\n';
@@ -1439,7 +1525,8 @@ ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImpo
         // Scan forward past each replacement: the name is part of the path it replaces (and is
         // the whole of it when the file was given without a folder).
         const std::string full = p.string(), short_name = name(p);
-        for (std::size_t at = 0; !full.empty() && (at = line.find(full, at)) != std::string::npos; at += short_name.size())
+        for (std::size_t at = 0; !full.empty() && (at = line.find(full, at)) != std::string::npos;
+             at += short_name.size())
           line.replace(at, full.size(), short_name);
       }
       h << "- " << line << '\n';

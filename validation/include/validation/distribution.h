@@ -56,8 +56,8 @@ struct MetricCheck {
   std::string metric, unit;
   ToleranceKind kind = ToleranceKind::relative;
   Sample sasim, sumo;
-  double difference = 0.0;  ///< in the tolerance's terms (fraction, unit, or points)
-  double tolerance = 0.0;   ///< the stated tolerance, or the noise allowance when that is larger
+  double difference = 0.0;     ///< in the tolerance's terms (fraction, unit, or points)
+  double tolerance = 0.0;      ///< the stated tolerance, or the noise allowance when that is larger
   bool noise_limited = false;  ///< the tolerance was widened to the seeds' standard error
   double p_value = 1.0;
   bool pass = false;
@@ -67,7 +67,7 @@ struct DistributionOptions {
   std::filesystem::path scenario;
   std::string signal = "C";
   std::vector<Demand> demands = {{"low", 1.0 / 40.0}, {"medium", 0.1}, {"high", 1.0 / 3.0}};
-  int seeds = 40;               ///< per side
+  int seeds = 40;  ///< per side
   /// > 0: a check also passes within this many standard errors of the difference (for runs with
   /// few seeds, where the stated tolerances are below the sampling noise); 0: stated tolerances.
   double noise_sigmas = 0.0;

@@ -12,13 +12,13 @@
 namespace sasim::validation {
 
 struct ExactCase {
-  std::string scenario_label;        ///< e.g. "corridor-3-actuated"
-  std::filesystem::path scenario;    ///< the TOML file
-  std::string demand = "medium";     ///< label of `demand_scale`
-  double demand_scale = 1.0;         ///< multiplies the rate of every probability flow
+  std::string scenario_label;      ///< e.g. "corridor-3-actuated"
+  std::filesystem::path scenario;  ///< the TOML file
+  std::string demand = "medium";   ///< label of `demand_scale`
+  double demand_scale = 1.0;       ///< multiplies the rate of every probability flow
   std::uint64_t seed = 42;
   double duration_s = 900.0;
-  bool straight_only = false;        ///< turning fractions replaced by the largest one at 1
+  bool straight_only = false;  ///< turning fractions replaced by the largest one at 1
   /// Each flow with turning fractions split into one flow per route (rate times share), so that
   /// both sides draw routes alike and only the merges can tell them apart.
   bool flow_per_route = false;
@@ -46,8 +46,8 @@ struct ExactResult {
   int sumo_switches = 0, sasim_switches = 0, switch_mismatches = 0;
   int sumo_crossings = 0, sasim_crossings = 0, crossing_mismatches = 0;
   double max_crossing_err_s = 0.0;
-  int collisions = 0;           ///< SUMO collision warnings (none expected on corridors)
-  std::string first_difference;  ///< the earliest disagreement found, for the report
+  int collisions = 0;                ///< SUMO collision warnings (none expected on corridors)
+  std::string first_difference;      ///< the earliest disagreement found, for the report
   double first_difference_s = -1.0;  ///< its time; < 0: none
   double first_collision_s = -1.0;   ///< SUMO's first collision; < 0: none
   double sumo_wall_s = 0.0, sasim_wall_s = 0.0;
@@ -68,7 +68,8 @@ sim::Scenario exact_scenario(const ExactCase& c);
 
 /// Runs `sc` in SUMO (exported into `work_dir`, where the files stay) and in sasim with
 /// --rng sumo and MergeModel::none, both at `seed`, and compares them.
-ExactResult compare_exact(const sim::Scenario& sc, std::uint64_t seed, const std::filesystem::path& work_dir, const ExactTolerance& tol = {});
+ExactResult compare_exact(const sim::Scenario& sc, std::uint64_t seed, const std::filesystem::path& work_dir,
+                          const ExactTolerance& tol = {});
 
 /// Runs one case in `work_dir` (SUMO's files stay there) and compares.
 ExactResult run_exact_case(const ExactCase& c, const std::filesystem::path& work_dir, const ExactTolerance& tol = {});

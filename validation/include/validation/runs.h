@@ -16,23 +16,24 @@ namespace sasim::validation {
 
 /// What one SUMO run produced.
 struct SumoRun {
-  std::vector<SumoTrip> trips;            ///< finished and unfinished
-  std::vector<FcdRow> fcd;                ///< when the export asked for it
+  std::vector<SumoTrip> trips;  ///< finished and unfinished
+  std::vector<FcdRow> fcd;      ///< when the export asked for it
   std::vector<TlsStateChange> tls_states;
   std::vector<TlsGreen> tls_greens;
   std::vector<LoopCrossing> loop_crossings;  ///< instant loops, times as SUMO prints them
-  int collisions = 0;                     ///< "collision with vehicle" warnings
-  int teleports = 0;                      ///< vehicles SUMO teleported (collisions and jams)
-  double first_collision_s = -1.0;        ///< time of the first collision warning; < 0: none
-  double wall_s = 0.0;                    ///< the sumo process, loading included
-  double sim_s = -1.0;                    ///< SUMO's own "Duration" (simulation loop), when printed
+  int collisions = 0;                        ///< "collision with vehicle" warnings
+  int teleports = 0;                         ///< vehicles SUMO teleported (collisions and jams)
+  double first_collision_s = -1.0;           ///< time of the first collision warning; < 0: none
+  double wall_s = 0.0;                       ///< the sumo process, loading included
+  double sim_s = -1.0;                       ///< SUMO's own "Duration" (simulation loop), when printed
   std::vector<std::string> export_warnings;
-  std::string log;                        ///< SUMO's messages
+  std::string log;  ///< SUMO's messages
 };
 
 /// Exports `sc` into `dir` (kept afterwards), builds the network, runs SUMO and reads what the
 /// options asked for. Throws std::runtime_error with SUMO's log when a tool fails.
-SumoRun run_in_sumo(const sim::Scenario& sc, const sim::io::SumoExportOptions& options, const std::filesystem::path& dir);
+SumoRun run_in_sumo(const sim::Scenario& sc, const sim::io::SumoExportOptions& options,
+                    const std::filesystem::path& dir);
 
 /// What one sasim run produced, named as SUMO names things.
 struct NativeRun {
@@ -56,12 +57,12 @@ inline constexpr double kInstantLoopOffset_s = 1.0;
 struct RunMetrics {
   double mean_travel_time_s = 0.0;  ///< finished trips: arrival - depart
   double mean_waiting_time_s = 0.0;
-  double mean_green_s = 0.0;        ///< completed greens of the signal's phase 0
-  double gap_out_share = 0.0;       ///< greens ending before phase 0's max_s
-  double max_out_share = 0.0;       ///< greens lasting phase 0's max_s
+  double mean_green_s = 0.0;   ///< completed greens of the signal's phase 0
+  double gap_out_share = 0.0;  ///< greens ending before phase 0's max_s
+  double max_out_share = 0.0;  ///< greens lasting phase 0's max_s
   int greens = 0;
-  double throughput = 0.0;          ///< finished trips
-  double total_fuel_kg = 0.0;       ///< finished trips
+  double throughput = 0.0;     ///< finished trips
+  double total_fuel_kg = 0.0;  ///< finished trips
   int collisions = 0;
 };
 

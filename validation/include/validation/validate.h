@@ -20,7 +20,7 @@ struct ValidationOptions {
   bool reduced_exact = false;            ///< two seeds per exact case instead of three
   bool exact = true;
   bool distribution = true;
-  bool reference = true;                 ///< SUMO at seed 42 against the issue's figures
+  bool reference = true;  ///< SUMO at seed 42 against the issue's figures
   bool timing = true;
   unsigned jobs = 1;
   std::function<void(const std::string&)> progress;
@@ -43,9 +43,9 @@ struct ReferenceRow {
 
 struct TimingResult {
   std::string scenario;
-  double sasim_wall_s = 0.0;     ///< building and running the simulation (median of the repeats)
-  double sumo_wall_s = 0.0;      ///< the sumo process: loading, simulation, tripinfo output
-  double sumo_loop_s = -1.0;     ///< SUMO's own "Duration" of its simulation loop
+  double sasim_wall_s = 0.0;  ///< building and running the simulation (median of the repeats)
+  double sumo_wall_s = 0.0;   ///< the sumo process: loading, simulation, tripinfo output
+  double sumo_loop_s = -1.0;  ///< SUMO's own "Duration" of its simulation loop
   std::int64_t sasim_vehicle_steps = 0;
   int repeats = 0;
 };

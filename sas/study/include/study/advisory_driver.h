@@ -21,11 +21,11 @@ namespace sasim::study {
 /// An equipped vehicle as a host sees it at the start of a step.
 struct EquippedVehicle {
   std::uint64_t key = 0;
-  int handle = 0;            ///< the host's handle for a speed command
-  int next_signal = -1;      ///< host index of the next signalised stop line within the advice horizon, -1 none
-  double distance_m = 0.0;   ///< to that stop line
+  int handle = 0;           ///< the host's handle for a speed command
+  int next_signal = -1;     ///< host index of the next signalised stop line within the advice horizon, -1 none
+  double distance_m = 0.0;  ///< to that stop line
   double speed_mps = 0.0;
-  double limit_mps = 0.0;    ///< lane limit times the vehicle's speed factor
+  double limit_mps = 0.0;  ///< lane limit times the vehicle's speed factor
   double max_accel_mps2 = 0.0;
   double decel_mps2 = 0.0;
 };
@@ -39,7 +39,8 @@ struct CountedVehicle {
 
 class AdvisoryDriver {
  public:
-  AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise, const std::vector<double>& packed_oracle);
+  AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg, bool advise,
+                 const std::vector<double>& packed_oracle);
 
   /// Start of a step, after the signals switched: `signal(i)` is the controller of host signal i.
   void observe(double now_s, const std::function<const sim::SignalController&(int)>& signal);

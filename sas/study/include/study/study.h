@@ -16,19 +16,19 @@ namespace sasim::study {
 
 /// Reference figures from the paper for the report, keyed like the grid.
 struct PaperReference {
-  std::vector<double> demand_per_s;                 ///< rows
-  std::vector<double> penetration;                  ///< columns
-  std::vector<std::vector<double>> cars;            ///< simulated equipped cars per cell
-  std::vector<std::vector<double>> mismatches;      ///< Table II
-  std::vector<std::vector<double>> accuracy_pct;    ///< Table III style, if given
+  std::vector<double> demand_per_s;               ///< rows
+  std::vector<double> penetration;                ///< columns
+  std::vector<std::vector<double>> cars;          ///< simulated equipped cars per cell
+  std::vector<std::vector<double>> mismatches;    ///< Table II
+  std::vector<std::vector<double>> accuracy_pct;  ///< Table III style, if given
   std::string note;
   /// Per-intersection layout (the paper's Table III, complex network): the paper's
   /// intersection k + 1 is served signal `intersections[k]`, of demand level `demand_level[k]`
   /// (low, medium or high: the row colour in the paper).
   std::vector<std::string> intersections;
   std::vector<std::string> demand_level;
-  std::vector<double> table3_penetration;          ///< columns of table3_pct
-  std::vector<AccelScenario> table3_acceleration;  ///< rows of each intersection in table3_pct
+  std::vector<double> table3_penetration;                    ///< columns of table3_pct
+  std::vector<AccelScenario> table3_acceleration;            ///< rows of each intersection in table3_pct
   std::vector<std::vector<std::vector<double>>> table3_pct;  ///< [intersection][acceleration][penetration]
 };
 

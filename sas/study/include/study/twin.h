@@ -43,26 +43,26 @@ struct TwinConfig {
   std::vector<double> prior_green_s;  ///< Algorithm B's prior (empty: minDur only)
   /// Per served signal (in discovery order): its own prior, used instead of the pooled one.
   std::vector<std::vector<double>> prior_green_by_signal_s;
-  double duration_s = -1.0;           ///< < 0: the scenario's
-  bool record_spat = false;           ///< keep every step's SPaT broadcasts in RunRecord::spat
-  bool record_events = false;         ///< keep the ATSPM controller log in RunRecord::events (native host)
+  double duration_s = -1.0;    ///< < 0: the scenario's
+  bool record_spat = false;    ///< keep every step's SPaT broadcasts in RunRecord::spat
+  bool record_events = false;  ///< keep the ATSPM controller log in RunRecord::events (native host)
 };
 
 /// One row of predictions.csv: a predictor's SPaT broadcast for a running actuated green at one
 /// step, with the green's actual end joined after it ended (NaN while it had not).
 struct SpatRow {
-  std::size_t signal = 0;     ///< served-signal index
-  double time_s = 0.0;        ///< the step the broadcast is for
+  std::size_t signal = 0;  ///< served-signal index
+  double time_s = 0.0;     ///< the step the broadcast is for
   double green_start_s = 0.0;
-  char predictor = 'A';       ///< 'A' or 'B'
+  char predictor = 'A';  ///< 'A' or 'B'
   sas::GreenEndBroadcast end;
   double actual_end_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One run's records, kept for the measures.
 struct RunRecord {
-  std::vector<sim::TripRecord> trips;  ///< finished and unfinished (arrival_s < 0)
-  std::vector<sim::GreenRecord> greens;  ///< actuated greens of every served signal, in order
+  std::vector<sim::TripRecord> trips;      ///< finished and unfinished (arrival_s < 0)
+  std::vector<sim::GreenRecord> greens;    ///< actuated greens of every served signal, in order
   std::vector<std::size_t> greens_signal;  ///< served-signal index of each entry of `greens`
   std::vector<sas::FinalLabel> labels;
   std::vector<std::uint64_t> advised;  ///< equipped vehicles that received advice
@@ -76,7 +76,7 @@ struct RunRecord {
   std::vector<std::vector<double>> cycle_starts_s;
   /// Per served signal: every phase the controller showed, as (start time, phase index).
   std::vector<std::vector<std::pair<double, int>>> phases;
-  std::vector<SpatRow> spat;  ///< filled when TwinConfig::record_spat
+  std::vector<SpatRow> spat;                ///< filled when TwinConfig::record_spat
   std::vector<sim::io::AtspmEvent> events;  ///< filled when TwinConfig::record_events
   std::int64_t replans = 0;
   std::int64_t vehicle_steps = 0;
@@ -90,10 +90,10 @@ struct SignalMeasures {
   std::int64_t earlier = 0;            ///< SAS twin crossed in an earlier cycle
   std::int64_t labelled = 0;           ///< vehicles with a PASS/WAIT label at crossing
   std::int64_t correct = 0;
-  std::int64_t false_pass = 0;         ///< told PASS, crossed in a later cycle
-  std::int64_t false_wait = 0;         ///< told WAIT, though the no-SAS twin passed in that cycle
-  double accuracy = 0.0;               ///< correct / labelled (NaN without labels)
-  double mismatch_accuracy = 0.0;      ///< the paper's figure: 1 - mismatches / equipped_crossing
+  std::int64_t false_pass = 0;     ///< told PASS, crossed in a later cycle
+  std::int64_t false_wait = 0;     ///< told WAIT, though the no-SAS twin passed in that cycle
+  double accuracy = 0.0;           ///< correct / labelled (NaN without labels)
+  double mismatch_accuracy = 0.0;  ///< the paper's figure: 1 - mismatches / equipped_crossing
   // green-length errors, predicted minus actual, one per completed actuated green (SAS twin)
   std::vector<double> err_a_s, err_b08_s, err_b01_s, err_oracle_s;
   // phase termination counts (SAS twin, then no-SAS twin)
@@ -122,7 +122,11 @@ inline constexpr double kSpatBin_s = 5.0;
 /// Fuel of one group of vehicles over three stretches, under both HBEFA3 cut-off rules:
 /// g[segment][rule][twin], twin 0 the SAS twin, 1 the no-SAS twin.
 struct FuelBySegment {
-  enum Segment { trip = 0, approach = 1, through_exit = 2 };  ///< whole trip; counter to stop line; counter to the exit link's end
+  enum Segment {
+    trip = 0,
+    approach = 1,
+    through_exit = 2
+  };  ///< whole trip; counter to stop line; counter to the exit link's end
   std::array<std::array<std::array<double, 2>, sim::kFuelCutoffs>, 3> g{};
   std::int64_t vehicles = 0;           ///< in the trip totals
   std::int64_t approach_vehicles = 0;  ///< vehicle-approaches in the segment totals
@@ -145,7 +149,8 @@ struct TwinMeasures {
 };
 
 /// Runs one scenario once, with the advisory layer observing (and, if `advise`, advising).
-RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise, const std::vector<double>& oracle_green_s);
+RunRecord run_once(const sim::Scenario& sc, const TwinConfig& cfg, bool advise,
+                   const std::vector<double>& oracle_green_s);
 
 /// The same on a simulation the caller made (and reads afterwards), calling `extra` (if any)
 /// at every step before the advisory layer plans and after it took the step's events.

@@ -37,7 +37,7 @@ enum AtspmCode : int {
   kDetectorOff = 81,
   kDetectorOn = 82,
   kCoordPatternChange = 131,
-  kCycleLengthChange = 132,  ///< parameter: cycle length in s
+  kCycleLengthChange = 132,   ///< parameter: cycle length in s
   kOffsetLengthChange = 133,  ///< parameter: offset in s
 };
 

@@ -38,7 +38,6 @@ struct OutputOptions {
   bool tripinfo_xml = false;  ///< tripinfo.xml in SUMO's attribute names
 };
 
-
 /// Formats a number with `digits` decimals, locale-independent.
 std::string fixed(double x, int digits);
 

@@ -24,7 +24,8 @@ struct ScenarioWriteOptions {
 std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& options = {});
 
 /// Writes write_scenario_text to `path` (through a temporary file, renamed when complete).
-void write_scenario_file(const Scenario& s, const std::filesystem::path& path, const ScenarioWriteOptions& options = {});
+void write_scenario_file(const Scenario& s, const std::filesystem::path& path,
+                         const ScenarioWriteOptions& options = {});
 
 /// Name of a movement as scenario files refer to it: "<from link>_<lane>><to link>_<lane>".
 std::string movement_name(const ConnectionSpec& c);

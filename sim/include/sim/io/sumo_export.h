@@ -35,23 +35,23 @@ enum class SumoLoopKind : std::uint8_t {
 };
 
 struct SumoExportOptions {
-  std::string base;                      ///< file name prefix; empty: the scenario name
-  std::optional<std::uint64_t> seed;     ///< default: the scenario's run.seed
-  std::optional<double> duration_s;      ///< default: the scenario's run.duration_s
+  std::string base;                   ///< file name prefix; empty: the scenario name
+  std::optional<std::uint64_t> seed;  ///< default: the scenario's run.seed
+  std::optional<double> duration_s;   ///< default: the scenario's run.duration_s
   SumoRouteChoice route_choice = SumoRouteChoice::route_distribution;
   SumoLoopKind loops = SumoLoopKind::aggregated;
-  double loop_period_s = 60.0;           ///< aggregation period of e1 outputs
+  double loop_period_s = 60.0;  ///< aggregation period of e1 outputs
   /// Also place instant loops where sasim puts the automatic loops of sumo_actuated signals,
   /// named as sasim names them (`<signal>_auto_<lane>`), so their events can be compared.
   bool mirror_actuated_loops = false;
-  bool fcd = false;                      ///< fcd-output (pos, speed, lane)
-  bool tripinfo = true;                  ///< tripinfo-output with emissions (fuel_abs in mg)
-  bool tls_outputs = true;               ///< SaveTLSSwitchTimes and SaveTLSSwitchStates per signal
-  int precision = 6;                     ///< SUMO's --precision for the outputs
-  bool internal_links = false;           ///< netconvert with internal junction lanes (not the corridor model)
+  bool fcd = false;             ///< fcd-output (pos, speed, lane)
+  bool tripinfo = true;         ///< tripinfo-output with emissions (fuel_abs in mg)
+  bool tls_outputs = true;      ///< SaveTLSSwitchTimes and SaveTLSSwitchStates per signal
+  int precision = 6;            ///< SUMO's --precision for the outputs
+  bool internal_links = false;  ///< netconvert with internal junction lanes (not the corridor model)
   /// SUMO's jam teleport (--time-to-teleport): sasim never teleports; < 0 disables it in SUMO.
   std::optional<double> time_to_teleport_s;
-  std::string collision_action;          ///< SUMO's --collision.action; empty: SUMO's default (teleport)
+  std::string collision_action;  ///< SUMO's --collision.action; empty: SUMO's default (teleport)
 };
 
 /// One exported file: its name inside the export folder and its content.

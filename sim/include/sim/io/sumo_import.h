@@ -75,8 +75,8 @@ struct SumoImportOptions {
 
 struct SumoImport {
   Scenario scenario;
-  std::vector<std::string> warnings;  ///< everything read but not represented
-  std::vector<std::string> notes;     ///< choices the importer made, one line each
+  std::vector<std::string> warnings;                ///< everything read but not represented
+  std::vector<std::string> notes;                   ///< choices the importer made, one line each
   std::map<std::string, std::string> signal_notes;  ///< per signal: how its program was built
 };
 
@@ -87,6 +87,7 @@ SumoImport import_sumo(const SumoFiles& files, const SumoImportOptions& options 
 /// How an imported scenario is written: `header` (free text, e.g. provenance and licence), then
 /// the inputs by file name, the importer's notes and warnings; each signal's note above it. The
 /// text names files without their folders, so it does not depend on where they were read from.
-ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported, const std::string& header);
+ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported,
+                                          const std::string& header);
 
 }  // namespace sasim::sim::io
