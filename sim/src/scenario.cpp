@@ -539,4 +539,18 @@ std::vector<ScenarioIssue> scenario_warnings(const Scenario& s) {
   return out;
 }
 
+const char* to_string(DetectorRole role) {
+  switch (role) {
+    case DetectorRole::loop:
+      return "loop";
+    case DetectorRole::stop_bar:
+      return "stop_bar";
+    case DetectorRole::actuator:
+      return "actuator";
+    case DetectorRole::counter:
+      return "counter";
+  }
+  return "loop";
+}
+
 }  // namespace sasim::sim

@@ -123,7 +123,7 @@ struct Reader {
     const std::size_t n = size();
     need(n * sizeof(double));
     v.resize(n);
-    std::memcpy(v.data(), bytes.data() + at, n * sizeof(double));
+    if (n) std::memcpy(v.data(), bytes.data() + at, n * sizeof(double));  // data() may be null when empty
     at += n * sizeof(double);
   }
   template <class T>
@@ -141,7 +141,7 @@ struct Reader {
     const std::size_t n = size();
     need(n * sizeof(T));
     v.resize(n);
-    std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
+    if (n) std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
     at += n * sizeof(T);
   }
 };

@@ -227,4 +227,7 @@ std::vector<ScenarioIssue> scenario_warnings(const Scenario& s);
 /// Formats an issue as `file:line: field: message`.
 std::string to_string(const ScenarioIssue& issue);
 
+/// A detector role as scenario files and outputs spell it (loop, stop_bar, actuator, counter).
+const char* to_string(DetectorRole role);
+
 }  // namespace sasim::sim

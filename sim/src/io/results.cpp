@@ -108,20 +108,6 @@ RunSummary summarize(const Simulation& sim) {
 
 namespace {
 
-const char* role_name(DetectorRole r) {
-  switch (r) {
-    case DetectorRole::loop:
-      return "loop";
-    case DetectorRole::stop_bar:
-      return "stop_bar";
-    case DetectorRole::actuator:
-      return "actuator";
-    case DetectorRole::counter:
-      return "counter";
-  }
-  return "?";
-}
-
 void write_trips(std::ostream& os, const std::vector<TripRecord>& trips) {
   os << "id,type,equipped,depart_s,depart_delay_s,arrival_s,travel_time_s,route_length_m,waiting_time_s,waiting_count,"
         "time_loss_s,fuel_mg,speed_factor,accel_mps2\n";
@@ -161,7 +147,7 @@ void write_events(std::ostream& os, const Scenario& s, const Simulation& sim) {
   const auto& dets = sim.detectors();
   for (const LoopEvent& e : sim.detector_log()) {
     const DetectorInfo& d = dets[static_cast<std::size_t>(e.detector)];
-    os << fixed(e.time_s, 4) << ',' << d.id << ',' << role_name(d.role) << ',' << vehicle_id(s, e.vehicle) << ','
+    os << fixed(e.time_s, 4) << ',' << d.id << ',' << to_string(d.role) << ',' << vehicle_id(s, e.vehicle) << ','
        << (e.entered ? "enter" : "leave") << ',' << fixed(e.speed_mps, 4) << '\n';
   }
 }

@@ -112,20 +112,6 @@ const char* role_name(PhaseRole r) {
   return "fixed";
 }
 
-const char* detector_role_name(DetectorRole r) {
-  switch (r) {
-    case DetectorRole::loop:
-      return "loop";
-    case DetectorRole::stop_bar:
-      return "stop_bar";
-    case DetectorRole::actuator:
-      return "actuator";
-    case DetectorRole::counter:
-      return "counter";
-  }
-  return "loop";
-}
-
 const char* controller_name(ControllerKind k) {
   switch (k) {
     case ControllerKind::fixed_time:
@@ -239,7 +225,7 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
         .str("link", d.link)
         .integer("lane", d.lane)
         .num("pos_m", d.pos_m)
-        .str("role", detector_role_name(d.role));
+        .str("role", to_string(d.role));
     if (!d.signal.empty()) t.str("signal", d.signal);
     if (!d.note.empty()) t.str("note", d.note);
     return t;
