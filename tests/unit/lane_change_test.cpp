@@ -603,6 +603,7 @@ TEST(LaneEnd, StopsAtTheEndOfALaneItMustLeave) {
     v.pos_m += v.speed_mps * kDt;
     travelled += v.speed_mps;
   }
+  EXPECT_LE(travelled, 10.0 + 1e-9);
   EXPECT_LE(v.pos_m, 592.8);
   EXPECT_NEAR(v.pos_m, 592.8, 0.01);
 }

@@ -11,8 +11,6 @@
 namespace sasim::sim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 PhaseSpec fixed_phase(const std::string& state, double duration_s) {
   PhaseSpec p;
   p.state = state;
