@@ -1,5 +1,5 @@
 # sasim::sim — the corridor simulator: value types, physics, signal controllers, the stepping world.
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/world/*.cpp)
 add_library(sasim_sim STATIC ${SIM_SOURCES})
 add_library(sasim::sim ALIAS sasim_sim)
 target_include_directories(sasim_sim

@@ -1,0 +1,147 @@
+// Stage 2 of the step: every vehicle's safe speed from start-of-step states.
+#include <algorithm>
+#include <cmath>
+
+#include "world/state.h"
+
+namespace sasim::sim {
+
+/// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
+/// and processLinkApproaches for a network without internal lanes).
+double Simulation::Impl::plan(int slot, int leader) {
+  RtVeh& e = veh[static_cast<std::size_t>(slot)];
+  const KraussParams& kp = e.kp;
+  const double v_old = e.speed_mps;
+  const double max_v = max_next_speed_mps(kp, v_old, kDt);
+  const double v_min_comf = min_next_speed_mps(kp, v_old, kDt);
+  double lane_max_v = std::max(lane_max(e, e.lane), v_min_comf);
+  double v = std::min(max_v, lane_max_v);
+  double dist = -1.0;  // look-ahead distance, computed when first needed
+  int lane = e.lane;
+  int ri = e.ri;
+  double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
+  double seen_non_internal = 0.0;
+  bool first = true;
+  e.closed_at_lane_end = false;
+  e.pass_min_mps = 0.0;
+  // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
+  while (true) {
+    if (leader >= 0) {
+      const RtVeh& w = veh[static_cast<std::size_t>(leader)];
+      const double pred_back = back_on_lane(w, lane);
+      const double gap = first ? pred_back - e.pos_m - e.min_gap_m
+                               : pred_back + seen - lanes[static_cast<std::size_t>(lane)].length_m - e.min_gap_m;
+      // A leader this far away cannot bind (the safe speed at that gap exceeds v by far):
+      // skipping the exact formula changes nothing and saves most of the work in free flow.
+      if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0)
+        v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+    }
+    if (ri + 1 == static_cast<int>(e.route.size())) {
+      // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
+      break;
+    }
+    const int next_lane = lane_at(e, ri + 1);
+    const int conn = conn_between(lane, next_lane);
+    const char state = link_state(conn);
+    const bool red = is_red(state);
+    const bool yellow_or_red = red || is_yellow(state);
+    const double brake_dist = brake_gap_m(v_old, kp.decel_mps2, 0.0, kDt);
+    const bool can_brake_before_lane_end = seen >= brake_dist;
+    const bool can_brake_before_stop_line = seen >= brake_dist;
+    double stop_offset = yellow_or_red || state == 'G' ? kStopLineGap_m : kPositionEps_m;
+    if (can_brake_before_lane_end) stop_offset = std::min(stop_offset, seen - brake_dist);
+    stop_offset = std::max(kPositionEps_m, stop_offset);
+    // Red is a hard stop; yellow stops only a vehicle that can still brake comfortably.
+    if ((yellow_or_red && can_brake_before_stop_line) || red) {
+      const double stop_dist = std::max(0.0, seen - stop_offset);
+      e.closed_at_lane_end = first;
+      return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+    }
+    // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
+    // dawdling may not leave it short of the line (seen in SUMO: speed seen + 0.1 exactly).
+    if (is_yellow(state) && e.pass_min_mps == 0.0) e.pass_min_mps = std::min(seen + kPositionEps_m, v);
+    // A permissive movement waits at its line for a gap in the streams it yields to.
+    if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
+        (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
+        !gap_available(conn)) {
+      // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
+      const double stop_dist = std::max(0.0, seen - kPositionEps_m);
+      e.closed_at_lane_end = false;
+      return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+    }
+    if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
+      v = std::min(v, merge_speed(e, conn, seen));
+    const bool set_request = v > kNumericalEpsSpeed;
+    if (seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m)) {
+      if (dist < 0) dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
+      if (!set_request || v <= 0 || seen > dist) break;
+    }
+    lane = next_lane;
+    ++ri;
+    lane_max_v = lane_max(e, lane);
+    // freeSpeed never returns less than its target, so a lane at least as fast cannot bind.
+    if (lane_max_v < v)
+      v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
+    const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
+    seen_non_internal += nl.length_m;
+    leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
+    if (leader == slot) leader = -1;
+    seen += nl.length_m;
+    first = false;
+  }
+  return v;
+}
+
+/// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
+/// vehicles that would reach their stop line within the critical gap (and of vehicles still
+/// clearing it). Start-of-step states only, so the order of evaluation does not matter.
+bool Simulation::Impl::gap_available(int conn) const {
+  for (int f : conns[static_cast<std::size_t>(conn)].yields_to) {
+    const RtConn& fc = conns[static_cast<std::size_t>(f)];
+    const char fs = link_state(f);
+    if (fs != 'G') continue;  // only a priority stream that currently has right of way
+    const RtLane& fl = lanes[static_cast<std::size_t>(fc.from_lane)];
+    if (fl.partial >= 0) {
+      const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
+      if (w.lane == fc.to_lane) return false;  // a foe is still crossing
+    }
+    for (int s : fl.vehicles) {
+      const RtVeh& w = veh[static_cast<std::size_t>(s)];
+      if (w.ri + 1 >= static_cast<int>(w.route.size())) break;
+      const int next = w.lanes[static_cast<std::size_t>(w.ri + 1)];
+      if (next >= 0 && next != fc.to_lane) break;  // the front vehicle turns elsewhere
+      const double dist = fl.length_m - w.pos_m;
+      if (dist < kGapAcceptance_s * std::max(w.speed_mps, 0.1) + kPositionEps_m) return false;
+      break;
+    }
+  }
+  return true;
+}
+
+/// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
+/// feeding the same lane (and will go now) as a leader, at its distance along the merge.
+double Simulation::Impl::merge_speed(const RtVeh& e, int conn, double seen) const {
+  const RtConn& c = conns[static_cast<std::size_t>(conn)];
+  double v = kInf;
+  for (int peer : c.merge_peers) {
+    const RtConn& pc = conns[static_cast<std::size_t>(peer)];
+    if (!is_go(link_state(peer))) continue;
+    // A priority stream does not zip with a movement that has to yield to it.
+    if (std::find(pc.yields_to.begin(), pc.yields_to.end(), conn) != pc.yields_to.end()) continue;
+    const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
+    for (int s : pl.vehicles) {
+      const RtVeh& w = veh[static_cast<std::size_t>(s)];
+      if (w.ri + 1 >= static_cast<int>(w.route.size())) continue;
+      if (w.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
+      const double d = pl.length_m - w.pos_m;
+      const bool ahead = d < seen || (d == seen && pc.from_lane < c.from_lane);
+      if (!ahead) continue;
+      const double gap = seen - d - w.length_m - e.min_gap_m;
+      v = std::min(v, follow_speed_mps(e.kp, e.speed_mps, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+      break;  // the rest of that lane is behind w
+    }
+  }
+  return v;
+}
+
+}  // namespace sasim::sim

@@ -1,0 +1,253 @@
+// The simulator's private state: the runtime network, the vehicles and the stepping world,
+// shared by the stage files under sim/src/world/ (one file per stage of the step, in the way
+// SUMO keeps MSLane, MSLaneChanger and MSInsertionControl apart). Not a public header.
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+#include "sim/fuel.h"
+#include "sim/krauss.h"
+#include "sim/vehicle.h"
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+
+namespace sasim::sim::detail {
+
+inline constexpr double kDt = 1.0;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr double kNumericalEpsSpeed = 0.1 * kNumericalEps / kDt;
+inline constexpr double kStopLineGap_m = 1.0;     // DIST_TO_STOPLINE_EXPECT_PRIORITY
+inline constexpr double kLookAheadLengths = 5.0;  // CRLL_LOOK_AHEAD
+inline constexpr int kSumoLaneRngs = 64;          // --thread-rngs
+// Critical gap of a permissive movement: a priority vehicle closer (in time) to its stop line
+// than this blocks it. 4 s is within the usual 4-5 s range for permitted left turns.
+inline constexpr double kGapAcceptance_s = 4.0;
+
+struct RtConn {
+  int from_lane = -1;
+  int to_lane = -1;
+  int signal = -1;
+  int sig_index = -1;
+  std::vector<int> merge_peers;  // other connections into the same lane
+  std::vector<int> yields_to;    // priority movements this one must find a gap in
+};
+
+struct RtLane {
+  int link = 0;
+  int index = 0;
+  double length_m = 0.0;
+  double speed_mps = 0.0;
+  std::vector<int> out;        // connection indices
+  std::vector<int> vehicles;   // slots, front first
+  int partial = -1;            // vehicle whose back still covers this lane's end
+  std::vector<int> detectors;  // sorted by position
+  int claims = 0;              // vehicles that chose this lane ahead of reaching it
+  int sumo_rng = 0;
+  int sumo_index = 0;  // position in netconvert's lane order
+};
+
+struct RtLink {
+  std::vector<int> lanes;
+  int turn = -1;  // index into scenario turns
+  bool sink = true;
+};
+
+struct RtVeh {
+  bool alive = false;
+  std::uint64_t key = 0;
+  int type = 0;
+  int flow = 0;
+  std::int64_t index_in_flow = 0;
+  std::vector<int> route;  // links
+  std::vector<int> lanes;  // chosen lane per route index, -1 undecided
+  // Per route index: lanes (by index within the link, as bits) from which some sequence of
+  // connections follows the rest of the route; 0 when none does (then any connected lane).
+  std::vector<std::uint64_t> usable;
+  int ri = 0;
+  int lane = -1;
+  double pos_m = 0.0;
+  double speed_mps = 0.0;
+  double prev_speed_mps = 0.0;
+  double speed_factor = 1.0;
+  KraussParams kp;
+  double length_m = 5.0;
+  double min_gap_m = 2.5;
+  bool equipped = false;
+  double depart_sched_s = 0.0;
+  double depart_pos_m = -1.0;  // < 0: length + POSITION_EPS
+  double depart_speed_mps = 0.0;
+  bool depart_speed_max = false;
+  bool inserted = false;
+  double depart_s = 0.0;
+  // tripinfo accumulators
+  double waiting_s = 0.0;
+  int waiting_count = 0;
+  bool waiting_now = false;
+  double time_loss_s = 0.0;
+  FuelSoFar fuel_mg{};
+  std::vector<FuelSoFar> fuel_at_link_entry;
+  double first_stop_s = -1.0;      // first halt since the last signal crossing (or departure); < 0 none
+  bool crossing_fuel_due = false;  // the last crossing waits for the fuel of its step
+  std::vector<SignalCrossing> crossings;
+  // per-step scratch
+  std::uint64_t dawdle_stream = 0;
+  // A gap beyond c2 v^2 + c1 v + c0 cannot constrain speed v: twice the braking distance
+  // v^2 / 2b plus a generous headway run, so the safe follow speed there exceeds v by far.
+  double free_gap_c2 = 0.0, free_gap_c1 = 0.0, free_gap_c0 = 0.0;  // keyed stream prefix, so each step costs one mix
+  double v_plan = 0.0;
+  double v_next = 0.0;
+  bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
+  int start_lane = -1;              // lane at the start of the step (SUMO's active-lane bookkeeping)
+  // Committed to a yellow it can no longer brake for: the least speed that carries the front
+  // POSITION_EPS past that line this step (capped at the speed planned up to it); 0 otherwise.
+  double pass_min_mps = 0.0;
+  double command = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct MoveEntry {
+  int slot;
+  int lane;
+  double pos;
+};
+
+struct OnDetector {
+  int slot;
+  int route_index;  // route index of the detector's lane on that vehicle's route
+};
+
+}  // namespace sasim::sim::detail
+
+namespace sasim::sim {
+
+using namespace detail;  // NOLINT: the stage files share these private names
+
+struct Simulation::Impl {
+  const Scenario& sc;
+  RunOptions opt;
+  std::int64_t step = 0;
+  std::int64_t steps_total = 0;
+  const Network net;
+  const std::unordered_map<std::string, int>& link_index = net.link_index;
+  const std::vector<DetectorInfo>& det_info = net.detectors;
+  std::vector<RtLink> links;
+  std::vector<RtLane> lanes;
+  std::vector<RtConn> conns;
+  std::vector<LoopState> loop_state;
+  std::vector<std::vector<OnDetector>> on_det;
+  std::vector<std::unique_ptr<SignalController>> signals;
+  std::unordered_map<std::string, int> type_idx, route_idx;
+  std::vector<RtVeh> veh;
+  std::vector<int> free_slots;
+  // Vehicles created but not yet inserted, first in first out per entry link; entries are
+  // served in the order they first received a vehicle.
+  std::vector<std::deque<int>> pending_by_link;
+  std::vector<int> entry_order;
+  std::int64_t pending_count = 0;
+  std::vector<std::int64_t> flow_generated;
+  std::vector<std::int64_t> flow_period_ms;
+  std::vector<LoopEvent> events_step, events_all;
+  std::vector<TripRecord> trips;
+  std::vector<TrajectoryRow> traj;
+  std::vector<std::mt19937> lane_rngs;
+  // SUMO moves (and dawdles) vehicles lane by lane in its list of active lanes: a lane joins
+  // the end of the list when it gains vehicles after being empty (lanes joining in the same
+  // step in netconvert order) and leaves it when its own vehicles have all left or arrived.
+  // Lanes sharing a random-number generator therefore draw in this order, not in lane order.
+  std::vector<int> active_lanes;
+  std::vector<char> lane_active;
+  std::vector<int> joining_lanes;
+  std::mt19937 flow_rng, parse_rng;
+  StepHook* hook = nullptr;
+  Counters count;
+  mutable Probe probe;
+
+  Impl(const Scenario& s, RunOptions o);
+
+  std::vector<Hbefa3Model> fuel_models;
+
+  std::size_t next_explicit = 0;
+  Simulation* outer = nullptr;
+  std::vector<LoopEvent> scratch_events;
+  std::vector<MoveEntry> scratch_entries;
+
+  // ---------------------------------------------------------------- lanes.cpp
+  /// The runtime lanes and connections, from the network description (which is kept for hosts).
+  void build_network();
+  void build_detectors_and_signals();
+  double lane_max(const RtVeh& v, int lane) const;
+  /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
+  double back_on_lane(const RtVeh& w, int lane) const;
+  char link_state(int conn) const;
+  int conn_between(int from_lane, int to_lane) const;
+  // ---------------------------------------------------------------- routes.cpp
+  void draw_route(RtVeh& v, const FlowSpec& f);
+  /// Which lanes of each route link can continue the route to its end (backwards over the
+  /// connections), as bit masks by lane index.
+  void compute_usable(RtVeh& v);
+  /// Lane of route index `ri`, chosen now if still open: a lane of that link with a connection
+  /// towards the following link, the least occupied one (lowest index on ties).
+  int lane_at(RtVeh& v, int ri);
+  /// Forgets the lanes a vehicle chose ahead of its position (insertion failed, or it left).
+  void release_claims(RtVeh& v, int from_ri);
+  // ---------------------------------------------------------------- plan.cpp
+  /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
+  /// and processLinkApproaches for a network without internal lanes).
+  double plan(int slot, int leader);
+  /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
+  /// vehicles that would reach their stop line within the critical gap (and of vehicles still
+  /// clearing it). Start-of-step states only, so the order of evaluation does not matter.
+  bool gap_available(int conn) const;
+  /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
+  /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
+  double merge_speed(const RtVeh& e, int conn, double seen) const;
+  // ---------------------------------------------------------------- move.cpp
+  double dawdle_draw(const RtVeh& v);
+  /// Bounds, dawdling (one draw per vehicle, also when commanded) and commands of one lane's
+  /// vehicles, front to back.
+  void finalize_lane(int l);
+  void move_all(std::int64_t k);
+  /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
+  double local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const;
+  void record_crossing(RtVeh& v, int conn, std::int64_t k, double seen_old);
+  void account(RtVeh& v, double old_speed, double booked_speed, std::int64_t k);
+  void update_partials();
+  // ---------------------------------------------------------------- active_lanes.cpp
+  /// Lanes that gained vehicles last step join the active list, in netconvert order.
+  void join_active_lanes();
+  void mark_joining(int l);
+  /// After the moves and arrivals: a lane none of whose own vehicles is left drops out (and
+  /// rejoins at the end if others entered it); empty lanes that received vehicles join.
+  void leave_active_lanes();
+  // ---------------------------------------------------------------- detectors.cpp
+  void entries_between(int slot, int lane, double old_pos, double new_pos, int ri, std::int64_t k);
+  void detect_leaves(std::int64_t k);
+  // ---------------------------------------------------------------- arrivals.cpp
+  void arrivals(std::int64_t k);
+  TripRecord trip_record(const RtVeh& v, double arrival_s) const;
+  // ---------------------------------------------------------------- insertion.cpp
+  int new_slot();
+  /// Creates a vehicle of flow `flow` (or explicit vehicle `flow == -1`, index `explicit_index`).
+  void create_vehicle(int flow, double depart_sched_s, std::size_t explicit_index = 0);
+  void generate(std::int64_t k);
+  void insertion(std::int64_t k);
+  /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found
+  /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
+  /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
+  bool insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed);
+  // ---------------------------------------------------------------- outputs.cpp
+  void record_trajectories(std::int64_t k);
+  // ---------------------------------------------------------------- world.cpp
+  void do_step();
+};
+
+}  // namespace sasim::sim
