@@ -40,7 +40,7 @@ void Simulation::Impl::do_step() {
     for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
       const int s = ln.vehicles[i];
       const int leader = i > 0 ? ln.vehicles[i - 1] : (ln.partial == s ? -1 : ln.partial);
-      veh[static_cast<std::size_t>(s)].v_plan = plan(s, leader);
+      veh[static_cast<std::size_t>(s)].scratch.v_plan = plan(s, leader);
     }
   }
   // 3. Finalize: bounds, dawdling (one draw per vehicle, also when commanded), command.
@@ -106,7 +106,7 @@ std::vector<VehicleView> Simulation::vehicles() const {
       w.decel_mps2 = v.kp.decel_mps2;
       w.equipped = v.equipped;
       w.route_index = v.ri;
-      w.fuel_mg = v.fuel_mg;
+      w.fuel_mg = v.trip.fuel_mg;
       out.push_back(w);
     }
   }
@@ -114,7 +114,7 @@ std::vector<VehicleView> Simulation::vehicles() const {
 }
 
 void Simulation::command_speed(int slot, double speed_mps) {
-  impl_->veh.at(static_cast<std::size_t>(slot)).command = std::max(0.0, speed_mps);
+  impl_->veh.at(static_cast<std::size_t>(slot)).scratch.command = std::max(0.0, speed_mps);
 }
 
 std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const {
@@ -122,15 +122,16 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
   const RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
   double seen = m.lanes[static_cast<std::size_t>(v.lane)].length_m - v.pos_m;
   int lane = v.lane;
-  for (int ri = v.ri; ri + 1 < static_cast<int>(v.route.size()) && seen <= horizon_m; ++ri) {
+  for (int ri = v.ri; ri + 1 < static_cast<int>(v.route.links.size()) && seen <= horizon_m; ++ri) {
     // Read-only: a lane not chosen yet is not chosen here (asking must not change the run), so
     // follow any connection towards the next link; they all cross the same junction.
     int c = -1;
-    const int decided = v.lanes[static_cast<std::size_t>(ri + 1)];
+    const int decided = v.route.lanes[static_cast<std::size_t>(ri + 1)];
     for (int x : m.lanes[static_cast<std::size_t>(lane)].out) {
       const int to = m.conns[static_cast<std::size_t>(x)].to_lane;
-      if (decided >= 0 ? to == decided
-                       : m.lanes[static_cast<std::size_t>(to)].link == v.route[static_cast<std::size_t>(ri + 1)]) {
+      if (decided >= 0
+              ? to == decided
+              : m.lanes[static_cast<std::size_t>(to)].link == v.route.links[static_cast<std::size_t>(ri + 1)]) {
         c = x;
         break;
       }
@@ -199,8 +200,8 @@ const Simulation::Probe& Simulation::probe() const {
       }
       char ahead = '-';
       // Only a lane already chosen: probing must not change the run.
-      if (v.ri + 1 < static_cast<int>(v.route.size()) && v.lanes[static_cast<std::size_t>(v.ri + 1)] >= 0)
-        ahead = m.link_state(m.conn_between(static_cast<int>(l), v.lanes[static_cast<std::size_t>(v.ri + 1)]));
+      if (v.ri + 1 < static_cast<int>(v.route.links.size()) && v.route.lanes[static_cast<std::size_t>(v.ri + 1)] >= 0)
+        ahead = m.link_state(m.conn_between(static_cast<int>(l), v.route.lanes[static_cast<std::size_t>(v.ri + 1)]));
       m.probe.rows.push_back({v.key, static_cast<int>(l), v.pos_m, v.speed_mps, v.length_m, m.lane_max(v, v.lane),
                               leader_back, v.min_gap_m, ahead});
     }

@@ -35,7 +35,7 @@ void Simulation::Impl::leave_active_lanes() {
   for (int l : active_lanes) {
     bool own = false;
     for (int s : lanes[static_cast<std::size_t>(l)].vehicles)
-      own = own || veh[static_cast<std::size_t>(s)].start_lane == l;
+      own = own || veh[static_cast<std::size_t>(s)].scratch.start_lane == l;
     if (own) {
       active_lanes[kept++] = l;
       continue;

@@ -12,12 +12,12 @@ void Simulation::Impl::arrivals(std::int64_t k) {
     while (!ln.vehicles.empty()) {
       const int s = ln.vehicles.front();
       RtVeh& v = veh[static_cast<std::size_t>(s)];
-      if (v.ri + 1 != static_cast<int>(v.route.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
+      if (v.ri + 1 != static_cast<int>(v.route.links.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
       ln.vehicles.erase(ln.vehicles.begin());
       trips.push_back(trip_record(v, static_cast<double>(k)));
-      std::vector<int> kept = v.lanes;
+      std::vector<int> kept = v.route.lanes;
       release_claims(v, v.ri + 1);
-      v.lanes = std::move(kept);  // the trip record is written; only the claims go
+      v.route.lanes = std::move(kept);  // the trip record is written; only the claims go
       for (auto& list : on_det)
         list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }),
                    list.end());
@@ -38,23 +38,23 @@ TripRecord Simulation::Impl::trip_record(const RtVeh& v, double arrival_s) const
   t.key = v.key;
   t.type = sc.vehicle_types[static_cast<std::size_t>(v.type)].id;
   t.equipped = v.equipped;
-  t.depart_s = v.inserted ? v.depart_s : -1.0;
-  t.depart_delay_s = v.inserted ? v.depart_s - v.depart_sched_s : 0.0;
+  t.depart_s = v.inserted ? v.trip.depart_s : -1.0;
+  t.depart_delay_s = v.inserted ? v.trip.depart_s - v.depart_sched_s : 0.0;
   t.arrival_s = arrival_s;
-  t.travel_time_s = arrival_s >= 0 ? arrival_s - v.depart_s : 0.0;
+  t.travel_time_s = arrival_s >= 0 ? arrival_s - v.trip.depart_s : 0.0;
   double len = 0.0;
-  for (std::size_t r = 0; r < v.lanes.size(); ++r)
-    if (v.lanes[r] >= 0) len += lanes[static_cast<std::size_t>(v.lanes[r])].length_m;
+  for (std::size_t r = 0; r < v.route.lanes.size(); ++r)
+    if (v.route.lanes[r] >= 0) len += lanes[static_cast<std::size_t>(v.route.lanes[r])].length_m;
   t.route_length_m = len;
-  t.waiting_time_s = v.waiting_s;
-  t.waiting_count = v.waiting_count;
-  t.time_loss_s = v.time_loss_s;
-  t.fuel_mg = v.fuel_mg[static_cast<std::size_t>(opt.fuel_cutoff)];
-  t.fuel_by_rule_mg = v.fuel_mg;
-  t.fuel_at_link_entry_mg = v.fuel_at_link_entry;
+  t.waiting_time_s = v.trip.waiting_s;
+  t.waiting_count = v.trip.waiting_count;
+  t.time_loss_s = v.trip.time_loss_s;
+  t.fuel_mg = v.trip.fuel_mg[static_cast<std::size_t>(opt.fuel_cutoff)];
+  t.fuel_by_rule_mg = v.trip.fuel_mg;
+  t.fuel_at_link_entry_mg = v.trip.fuel_at_link_entry;
   t.speed_factor = v.speed_factor;
   t.max_accel_mps2 = v.kp.max_accel_mps2;
-  t.crossings = v.crossings;
+  t.crossings = v.trip.crossings;
   return t;
 }
 

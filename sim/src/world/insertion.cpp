@@ -64,12 +64,12 @@ void Simulation::Impl::create_vehicle(int flow, double depart_sched_s, std::size
   } else {
     for (const std::string& l :
          sc.routes[static_cast<std::size_t>(route_idx.at(sc.vehicles[explicit_index].route))].links)
-      v.route.push_back(link_index.at(l));
-    v.lanes.assign(v.route.size(), -1);
+      v.route.links.push_back(link_index.at(l));
+    v.route.lanes.assign(v.route.links.size(), -1);
   }
   compute_usable(v);
   ++count.generated;
-  const int entry = v.route.front();
+  const int entry = v.route.links.front();
   if (pending_by_link.empty()) pending_by_link.resize(links.size());
   if (std::find(entry_order.begin(), entry_order.end(), entry) == entry_order.end()) entry_order.push_back(entry);
   pending_by_link[static_cast<std::size_t>(entry)].push_back(s);
@@ -129,7 +129,7 @@ void Simulation::Impl::insertion(std::int64_t k) {
       v.speed_mps = depart_speed;
       v.prev_speed_mps = depart_speed;
       v.inserted = true;
-      v.depart_s = static_cast<double>(k);
+      v.trip.depart_s = static_cast<double>(k);
       ln.vehicles.push_back(slot);
       if (opt.rng == RngMode::sumo) mark_joining(lane);
       ++count.inserted;
@@ -148,7 +148,7 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
   double lead_gap = 0.0;
   if (leader >= 0) {
     lead_gap = back_on_lane(veh[static_cast<std::size_t>(leader)], lane) - depart_pos - v.min_gap_m;
-  } else if (v.route.size() > 1) {
+  } else if (v.route.links.size() > 1) {
     const int next = lane_at(v, 1);
     const RtLane& nl = lanes[static_cast<std::size_t>(next)];
     leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
@@ -172,7 +172,8 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
     const RtLane& pl = lanes[static_cast<std::size_t>(c.from_lane)];
     if (pl.vehicles.empty()) continue;
     const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
-    if (f.ri + 1 >= static_cast<int>(f.route.size()) || f.route[static_cast<std::size_t>(f.ri + 1)] != ln.link)
+    if (f.ri + 1 >= static_cast<int>(f.route.links.size()) ||
+        f.route.links[static_cast<std::size_t>(f.ri + 1)] != ln.link)
       continue;
     const double gap_back = (pl.length_m - f.pos_m) + new_back - f.min_gap_m;
     if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) return false;

@@ -44,8 +44,8 @@ double Simulation::Impl::lane_max(const RtVeh& v, int lane) const {
 /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
 double Simulation::Impl::back_on_lane(const RtVeh& w, int lane) const {
   double back = w.pos_m - w.length_m;
-  for (int r = w.ri; r > 0 && w.lanes[static_cast<std::size_t>(r)] != lane; --r)
-    back += lanes[static_cast<std::size_t>(w.lanes[static_cast<std::size_t>(r - 1)])].length_m;
+  for (int r = w.ri; r > 0 && w.route.lanes[static_cast<std::size_t>(r)] != lane; --r)
+    back += lanes[static_cast<std::size_t>(w.route.lanes[static_cast<std::size_t>(r - 1)])].length_m;
   return back;
 }
 

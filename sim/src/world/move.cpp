@@ -17,17 +17,18 @@ double Simulation::Impl::dawdle_draw(const RtVeh& v) {
 void Simulation::Impl::finalize_lane(int l) {
   for (int s : lanes[static_cast<std::size_t>(l)].vehicles) {
     RtVeh& v = veh[static_cast<std::size_t>(s)];
-    v.start_lane = v.lane;
+    v.scratch.start_lane = v.lane;
     const double r = dawdle_draw(v);
     const double lm = lane_max(v, v.lane);
-    const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.v_plan, lm, kDt);
-    double vn = std::max({b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt), v.pass_min_mps});
-    if (!std::isnan(v.command)) {
-      vn = std::max(b.min_mps, std::min({v.command, v.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
-      v.command = std::numeric_limits<double>::quiet_NaN();
+    const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.scratch.v_plan, lm, kDt);
+    double vn = std::max({b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt), v.scratch.pass_min_mps});
+    if (!std::isnan(v.scratch.command)) {
+      vn = std::max(b.min_mps,
+                    std::min({v.scratch.command, v.scratch.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
+      v.scratch.command = std::numeric_limits<double>::quiet_NaN();
     }
     // SUMO snaps speeds below NUMERICAL_EPS_SPEED to a standstill (MSVehicle::executeMove).
-    v.v_next = vn < kNumericalEpsSpeed ? 0.0 : vn;
+    v.scratch.v_next = vn < kNumericalEpsSpeed ? 0.0 : vn;
   }
 }
 
@@ -44,10 +45,10 @@ void Simulation::Impl::move_all(std::int64_t k) {
       v.prev_speed_mps = old_speed;
       // Position of the front before the move, in the coordinates of the lane being examined.
       double old_local = v.pos_m;
-      v.speed_mps = v.v_next;
+      v.speed_mps = v.scratch.v_next;
       v.pos_m += v.speed_mps * kDt;
       double accounted_speed = v.speed_mps;
-      if (v.closed_at_lane_end && v.pos_m > lanes[l].length_m) {
+      if (v.scratch.closed_at_lane_end && v.pos_m > lanes[l].length_m) {
         // Even emergency braking cannot stop before a red line: SUMO halts the vehicle at the
         // lane end (and books the step with the speed it had planned).
         v.pos_m = lanes[l].length_m;
@@ -55,7 +56,7 @@ void Simulation::Impl::move_all(std::int64_t k) {
       }
       entries_between(s, v.lane, old_local, v.pos_m, v.ri, k);
       while (v.pos_m > lanes[static_cast<std::size_t>(v.lane)].length_m &&
-             v.ri + 1 < static_cast<int>(v.route.size())) {
+             v.ri + 1 < static_cast<int>(v.route.links.size())) {
         const int from_lane = v.lane;
         const double from_len = lanes[static_cast<std::size_t>(from_lane)].length_m;
         const int next = lane_at(v, v.ri + 1);
@@ -92,8 +93,10 @@ void Simulation::Impl::move_all(std::int64_t k) {
 /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
 double Simulation::Impl::local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const {
   double p = ref_pos;
-  for (int r = ref_ri; r < ri; ++r) p -= lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
-  for (int r = ri; r < ref_ri; ++r) p += lanes[static_cast<std::size_t>(v.lanes[static_cast<std::size_t>(r)])].length_m;
+  for (int r = ref_ri; r < ri; ++r)
+    p -= lanes[static_cast<std::size_t>(v.route.lanes[static_cast<std::size_t>(r)])].length_m;
+  for (int r = ri; r < ref_ri; ++r)
+    p += lanes[static_cast<std::size_t>(v.route.lanes[static_cast<std::size_t>(r)])].length_m;
   return p;
 }
 
@@ -107,40 +110,41 @@ void Simulation::Impl::record_crossing(RtVeh& v, int conn, std::int64_t k, doubl
   x.cycle = sig.cycle_index();
   x.phase = sig.phase();
   x.state = sig.link_state(c.sig_index);
-  x.arrival_s = v.first_stop_s >= 0 ? std::min(v.first_stop_s, x.time_s) : x.time_s;
+  x.arrival_s = v.trip.first_stop_s >= 0 ? std::min(v.trip.first_stop_s, x.time_s) : x.time_s;
   x.route_index = v.ri + 1;
-  v.first_stop_s = -1.0;
-  v.crossing_fuel_due = true;
-  v.crossings.push_back(x);
+  v.trip.first_stop_s = -1.0;
+  v.trip.crossing_fuel_due = true;
+  v.trip.crossings.push_back(x);
 }
 
 void Simulation::Impl::account(RtVeh& v, double old_speed, double booked_speed, std::int64_t k) {
   ++count.vehicle_steps;
   if (v.speed_mps < kHaltingSpeed_mps) {
-    v.waiting_s += kDt;
-    if (!v.waiting_now) ++v.waiting_count;
-    if (v.first_stop_s < 0) v.first_stop_s = static_cast<double>(k) + kDt;
-    v.waiting_now = true;
+    v.trip.waiting_s += kDt;
+    if (!v.trip.waiting_now) ++v.trip.waiting_count;
+    if (v.trip.first_stop_s < 0) v.trip.first_stop_s = static_cast<double>(k) + kDt;
+    v.trip.waiting_now = true;
   } else {
-    v.waiting_now = false;
+    v.trip.waiting_now = false;
   }
   const double s = booked_speed;
   const double vmax = lane_max(v, v.lane);
-  if (vmax > 0) v.time_loss_s += kDt * (1 - s / vmax);
+  if (vmax > 0) v.trip.time_loss_s += kDt * (1 - s / vmax);
   // Each type's fuel model, its body constants worked out once (the same bits as fuel_rate_mgps).
   if (fuel_models.empty())
     for (const VehicleTypeSpec& ty : sc.vehicle_types) fuel_models.emplace_back(0.0, ty.body);
   // The emission device sees the speed after the lane-end clamp, tripinfo's time loss the one
   // before it (both as in SUMO 1.15).
-  if (v.fuel_at_link_entry.empty()) v.fuel_at_link_entry.push_back({});
+  if (v.trip.fuel_at_link_entry.empty()) v.trip.fuel_at_link_entry.push_back({});
   const std::array<double, kFuelCutoffs> rate =
       fuel_models[static_cast<std::size_t>(v.type)].fuel_rates_mgps(v.speed_mps, (v.speed_mps - old_speed) / kDt);
-  for (std::size_t r = 0; r < kFuelCutoffs; ++r) v.fuel_mg[r] += rate[r] * kDt;
+  for (std::size_t r = 0; r < kFuelCutoffs; ++r) v.trip.fuel_mg[r] += rate[r] * kDt;
   // Marks for fuel over parts of the route: the step's fuel counts up to where it ended.
-  while (v.fuel_at_link_entry.size() <= static_cast<std::size_t>(v.ri)) v.fuel_at_link_entry.push_back(v.fuel_mg);
-  if (v.crossing_fuel_due) {
-    v.crossings.back().fuel_mg = v.fuel_mg;
-    v.crossing_fuel_due = false;
+  while (v.trip.fuel_at_link_entry.size() <= static_cast<std::size_t>(v.ri))
+    v.trip.fuel_at_link_entry.push_back(v.trip.fuel_mg);
+  if (v.trip.crossing_fuel_due) {
+    v.trip.crossings.back().fuel_mg = v.trip.fuel_mg;
+    v.trip.crossing_fuel_due = false;
   }
 }
 
@@ -152,7 +156,7 @@ void Simulation::Impl::update_partials() {
     const RtVeh& v = veh[static_cast<std::size_t>(s)];
     double back = v.pos_m - v.length_m;
     for (int r = v.ri - 1; r >= 0 && back < 0; --r) {
-      const int prev = v.lanes[static_cast<std::size_t>(r)];
+      const int prev = v.route.lanes[static_cast<std::size_t>(r)];
       lanes[static_cast<std::size_t>(prev)].partial = s;
       back += lanes[static_cast<std::size_t>(prev)].length_m;
     }

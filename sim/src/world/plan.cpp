@@ -22,8 +22,8 @@ double Simulation::Impl::plan(int slot, int leader) {
   double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
   double seen_non_internal = 0.0;
   bool first = true;
-  e.closed_at_lane_end = false;
-  e.pass_min_mps = 0.0;
+  e.scratch.closed_at_lane_end = false;
+  e.scratch.pass_min_mps = 0.0;
   // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
   while (true) {
     if (leader >= 0) {
@@ -36,7 +36,7 @@ double Simulation::Impl::plan(int slot, int leader) {
       if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0)
         v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
     }
-    if (ri + 1 == static_cast<int>(e.route.size())) {
+    if (ri + 1 == static_cast<int>(e.route.links.size())) {
       // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
       break;
     }
@@ -54,19 +54,19 @@ double Simulation::Impl::plan(int slot, int leader) {
     // Red is a hard stop; yellow stops only a vehicle that can still brake comfortably.
     if ((yellow_or_red && can_brake_before_stop_line) || red) {
       const double stop_dist = std::max(0.0, seen - stop_offset);
-      e.closed_at_lane_end = first;
+      e.scratch.closed_at_lane_end = first;
       return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
     }
     // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
     // dawdling may not leave it short of the line (seen in SUMO: speed seen + 0.1 exactly).
-    if (is_yellow(state) && e.pass_min_mps == 0.0) e.pass_min_mps = std::min(seen + kPositionEps_m, v);
+    if (is_yellow(state) && e.scratch.pass_min_mps == 0.0) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
     // A permissive movement waits at its line for a gap in the streams it yields to.
     if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
         (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
         !gap_available(conn)) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double stop_dist = std::max(0.0, seen - kPositionEps_m);
-      e.closed_at_lane_end = false;
+      e.scratch.closed_at_lane_end = false;
       return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
     }
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
@@ -107,8 +107,8 @@ bool Simulation::Impl::gap_available(int conn) const {
     }
     for (int s : fl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
-      if (w.ri + 1 >= static_cast<int>(w.route.size())) break;
-      const int next = w.lanes[static_cast<std::size_t>(w.ri + 1)];
+      if (w.ri + 1 >= static_cast<int>(w.route.links.size())) break;
+      const int next = w.route.lanes[static_cast<std::size_t>(w.ri + 1)];
       if (next >= 0 && next != fc.to_lane) break;  // the front vehicle turns elsewhere
       const double dist = fl.length_m - w.pos_m;
       if (dist < kGapAcceptance_s * std::max(w.speed_mps, 0.1) + kPositionEps_m) return false;
@@ -131,8 +131,8 @@ double Simulation::Impl::merge_speed(const RtVeh& e, int conn, double seen) cons
     const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
     for (int s : pl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
-      if (w.ri + 1 >= static_cast<int>(w.route.size())) continue;
-      if (w.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
+      if (w.ri + 1 >= static_cast<int>(w.route.links.size())) continue;
+      if (w.route.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
       const double d = pl.length_m - w.pos_m;
       const bool ahead = d < seen || (d == seen && pc.from_lane < c.from_lane);
       if (!ahead) continue;

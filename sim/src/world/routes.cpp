@@ -20,10 +20,10 @@ void Simulation::Impl::draw_route(RtVeh& v, const FlowSpec& f) {
       }
       u -= r.second;
     }
-    for (const std::string& l : chosen->links) v.route.push_back(link_index.at(l));
+    for (const std::string& l : chosen->links) v.route.links.push_back(link_index.at(l));
   } else {
     int link = link_index.at(f.from_link);
-    v.route.push_back(link);
+    v.route.links.push_back(link);
     // Walk the turning fractions until a link without successors (bounded against loops).
     for (int guard = 0; guard < 10000 && !links[static_cast<std::size_t>(link)].sink; ++guard) {
       const int t = links[static_cast<std::size_t>(link)].turn;
@@ -39,26 +39,26 @@ void Simulation::Impl::draw_route(RtVeh& v, const FlowSpec& f) {
         u -= frac;
       }
       link = link_index.at(next);
-      v.route.push_back(link);
+      v.route.links.push_back(link);
     }
   }
-  v.lanes.assign(v.route.size(), -1);
+  v.route.lanes.assign(v.route.links.size(), -1);
 }
 
 /// Which lanes of each route link can continue the route to its end (backwards over the
 /// connections), as bit masks by lane index.
 void Simulation::Impl::compute_usable(RtVeh& v) {
-  const std::size_t n = v.route.size();
-  v.usable.assign(n, 0);
+  const std::size_t n = v.route.links.size();
+  v.route.usable.assign(n, 0);
   if (n == 0) return;
-  for (int l : links[static_cast<std::size_t>(v.route[n - 1])].lanes)
-    v.usable[n - 1] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+  for (int l : links[static_cast<std::size_t>(v.route.links[n - 1])].lanes)
+    v.route.usable[n - 1] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
   for (std::size_t r = n - 1; r-- > 0;) {
-    for (int l : links[static_cast<std::size_t>(v.route[r])].lanes) {
+    for (int l : links[static_cast<std::size_t>(v.route.links[r])].lanes) {
       for (int c : lanes[static_cast<std::size_t>(l)].out) {
         const RtLane& to = lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)];
-        if (to.link == v.route[r + 1] && (v.usable[r + 1] >> to.index & 1))
-          v.usable[r] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
+        if (to.link == v.route.links[r + 1] && (v.route.usable[r + 1] >> to.index & 1))
+          v.route.usable[r] |= std::uint64_t{1} << lanes[static_cast<std::size_t>(l)].index;
       }
     }
   }
@@ -67,12 +67,12 @@ void Simulation::Impl::compute_usable(RtVeh& v) {
 /// Lane of route index `ri`, chosen now if still open: a lane of that link with a connection
 /// towards the following link, the least occupied one (lowest index on ties).
 int Simulation::Impl::lane_at(RtVeh& v, int ri) {
-  int& chosen = v.lanes[static_cast<std::size_t>(ri)];
+  int& chosen = v.route.lanes[static_cast<std::size_t>(ri)];
   if (chosen >= 0) return chosen;
-  const RtLink& link = links[static_cast<std::size_t>(v.route[static_cast<std::size_t>(ri)])];
-  const bool last = ri + 1 == static_cast<int>(v.route.size());
-  const int prev_lane = ri > 0 ? v.lanes[static_cast<std::size_t>(ri - 1)] : -1;
-  const std::uint64_t usable = v.usable.empty() ? 0 : v.usable[static_cast<std::size_t>(ri)];
+  const RtLink& link = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(ri)])];
+  const bool last = ri + 1 == static_cast<int>(v.route.links.size());
+  const int prev_lane = ri > 0 ? v.route.lanes[static_cast<std::size_t>(ri - 1)] : -1;
+  const std::uint64_t usable = v.route.usable.empty() ? 0 : v.route.usable[static_cast<std::size_t>(ri)];
   int best = -1;
   std::size_t best_count = 0;
   for (int pass = 0; pass < 2 && best < 0; ++pass) {
@@ -83,7 +83,7 @@ int Simulation::Impl::lane_at(RtVeh& v, int ri) {
       const int index = lanes[static_cast<std::size_t>(l)].index;
       if (pass == 0 && usable != 0 && !(usable >> index & 1)) continue;
       if (!last) {
-        const int next_link = v.route[static_cast<std::size_t>(ri + 1)];
+        const int next_link = v.route.links[static_cast<std::size_t>(ri + 1)];
         bool ok = false;
         for (int c : lanes[static_cast<std::size_t>(l)].out)
           ok = ok || lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == next_link;
@@ -107,9 +107,9 @@ int Simulation::Impl::lane_at(RtVeh& v, int ri) {
 
 /// Forgets the lanes a vehicle chose ahead of its position (insertion failed, or it left).
 void Simulation::Impl::release_claims(RtVeh& v, int from_ri) {
-  for (std::size_t r = static_cast<std::size_t>(std::max(0, from_ri)); r < v.lanes.size(); ++r) {
-    if (v.lanes[r] >= 0) --lanes[static_cast<std::size_t>(v.lanes[r])].claims;
-    v.lanes[r] = -1;
+  for (std::size_t r = static_cast<std::size_t>(std::max(0, from_ri)); r < v.route.lanes.size(); ++r) {
+    if (v.route.lanes[r] >= 0) --lanes[static_cast<std::size_t>(v.route.lanes[r])].claims;
+    v.route.lanes[r] = -1;
   }
 }
 

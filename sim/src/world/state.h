@@ -11,14 +11,14 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <random>
+#include <string>
 #include <unordered_map>
+#include <vector>
+
 #include "sim/fuel.h"
 #include "sim/krauss.h"
 #include "sim/vehicle.h"
-#include <random>
-#include <string>
-#include <vector>
-
 #include "sim/world.h"
 
 namespace sasim::sim::detail {
@@ -62,34 +62,18 @@ struct RtLink {
   bool sink = true;
 };
 
-struct RtVeh {
-  bool alive = false;
-  std::uint64_t key = 0;
-  int type = 0;
-  int flow = 0;
-  std::int64_t index_in_flow = 0;
-  std::vector<int> route;  // links
+/// Where a vehicle goes: the links of its route and the lane it takes on each.
+struct VehicleRoute {
+  std::vector<int> links;
   std::vector<int> lanes;  // chosen lane per route index, -1 undecided
   // Per route index: lanes (by index within the link, as bits) from which some sequence of
   // connections follows the rest of the route; 0 when none does (then any connected lane).
   std::vector<std::uint64_t> usable;
-  int ri = 0;
-  int lane = -1;
-  double pos_m = 0.0;
-  double speed_mps = 0.0;
-  double prev_speed_mps = 0.0;
-  double speed_factor = 1.0;
-  KraussParams kp;
-  double length_m = 5.0;
-  double min_gap_m = 2.5;
-  bool equipped = false;
-  double depart_sched_s = 0.0;
-  double depart_pos_m = -1.0;  // < 0: length + POSITION_EPS
-  double depart_speed_mps = 0.0;
-  bool depart_speed_max = false;
-  bool inserted = false;
+};
+
+/// What the trip record sums up over the trip (tripinfo's accumulators and the study's marks).
+struct TripTotals {
   double depart_s = 0.0;
-  // tripinfo accumulators
   double waiting_s = 0.0;
   int waiting_count = 0;
   bool waiting_now = false;
@@ -99,19 +83,51 @@ struct RtVeh {
   double first_stop_s = -1.0;      // first halt since the last signal crossing (or departure); < 0 none
   bool crossing_fuel_due = false;  // the last crossing waits for the fuel of its step
   std::vector<SignalCrossing> crossings;
-  // per-step scratch
-  std::uint64_t dawdle_stream = 0;
-  // A gap beyond c2 v^2 + c1 v + c0 cannot constrain speed v: twice the braking distance
-  // v^2 / 2b plus a generous headway run, so the safe follow speed there exceeds v by far.
-  double free_gap_c2 = 0.0, free_gap_c1 = 0.0, free_gap_c0 = 0.0;  // keyed stream prefix, so each step costs one mix
-  double v_plan = 0.0;
-  double v_next = 0.0;
+};
+
+/// Set by one stage of a step and read by a later one of the same step.
+struct StepScratch {
+  double v_plan = 0.0;              // safe speed from planning
+  double v_next = 0.0;              // the speed the move will drive
   bool closed_at_lane_end = false;  // planning found the link at the current lane's end closed
   int start_lane = -1;              // lane at the start of the step (SUMO's active-lane bookkeeping)
   // Committed to a yellow it can no longer brake for: the least speed that carries the front
   // POSITION_EPS past that line this step (capped at the speed planned up to it); 0 otherwise.
   double pass_min_mps = 0.0;
-  double command = std::numeric_limits<double>::quiet_NaN();
+  double command = std::numeric_limits<double>::quiet_NaN();  // a host's speed command, NaN none
+};
+
+/// One vehicle: what it is, where it is now, and its route, trip totals and step scratch.
+struct RtVeh {
+  bool alive = false;
+  std::uint64_t key = 0;
+  int type = 0;
+  int flow = 0;
+  std::int64_t index_in_flow = 0;
+  double speed_factor = 1.0;
+  KraussParams kp;
+  double length_m = 5.0;
+  double min_gap_m = 2.5;
+  bool equipped = false;
+  std::uint64_t dawdle_stream = 0;  // keyed stream prefix, so each step's draw costs one mix
+  // A gap beyond c2 v^2 + c1 v + c0 cannot constrain speed v: twice the braking distance
+  // v^2 / 2b plus a generous headway run, so the safe follow speed there exceeds v by far.
+  double free_gap_c2 = 0.0, free_gap_c1 = 0.0, free_gap_c0 = 0.0;
+  // Departure as demanded.
+  double depart_sched_s = 0.0;
+  double depart_pos_m = -1.0;  // < 0: length + POSITION_EPS
+  double depart_speed_mps = 0.0;
+  bool depart_speed_max = false;
+  bool inserted = false;
+  // Where it is: route index, lane, front position and speed.
+  int ri = 0;
+  int lane = -1;
+  double pos_m = 0.0;
+  double speed_mps = 0.0;
+  double prev_speed_mps = 0.0;
+  VehicleRoute route;
+  TripTotals trip;
+  StepScratch scratch;
 };
 
 struct MoveEntry {
