@@ -12,6 +12,7 @@ Simulation::Impl::Impl(const Scenario& s, RunOptions o) : sc(s), opt(o), net(des
   if (sc.run.step_s != kDt) throw std::invalid_argument("the simulator runs at a 1 s step");
   const double dur = opt.duration_s >= 0 ? opt.duration_s : sc.run.duration_s;
   steps_total = static_cast<std::int64_t>(std::ceil(dur / kDt - 1e-9));
+  lane_changing = sc.run.lane_changing;
   build_network();
   build_detectors_and_signals();
   flow_generated.assign(sc.flows.size(), 0);
@@ -55,9 +56,13 @@ void Simulation::Impl::do_step() {
   // 5. Arrivals.
   arrivals(k);
   if (opt.rng == RngMode::sumo) leave_active_lanes();
-  // 6. Insertion.
+  // 6. Lane changes within links.
+  const std::int64_t changes_before = count.lane_changes;
+  change_lanes(k);
+  if (count.lane_changes != changes_before) update_partials();
+  // 7. Insertion.
   insertion(k);
-  // 7. Outputs.
+  // 8. Outputs.
   if (opt.record_trajectories) record_trajectories(k);
   // Events come mostly in time order already; stable_sort would allocate its buffer anyway.
   const auto by_time = [](const LoopEvent& a, const LoopEvent& b) { return a.time_s < b.time_s; };
@@ -171,6 +176,7 @@ std::vector<TripRecord> Simulation::unfinished_trips() const {
 
 const std::vector<LoopEvent>& Simulation::detector_log() const { return impl_->events_all; }
 const std::vector<TrajectoryRow>& Simulation::trajectories() const { return impl_->traj; }
+const std::vector<LaneChangeRecord>& Simulation::lane_changes() const { return impl_->lane_changes; }
 
 void Simulation::finish() {
   for (auto& s : impl_->signals) s->finish(static_cast<double>(impl_->step));

@@ -9,6 +9,7 @@
 
 #include "sim/fuel.h"
 #include "sim/krauss.h"
+#include "sim/lane_change.h"
 #include "sim/time_gap_rule.h"
 
 namespace sasim::sim {
@@ -130,6 +131,8 @@ struct VehicleTypeSpec {
   double speed_factor_min = 0.2;
   double speed_factor_max = 2.0;
   BodyParams body;
+  bool changes_lanes = true;     ///< false: never changes lanes within a link (keeps the lane it entered on)
+  LaneChangeParams lane_change;  ///< LC2013's lc* parameters (SUMO 1.15's defaults)
   SourceLocation where;
 };
 
@@ -178,6 +181,9 @@ struct RunSpec {
   double duration_s = 3600.0;
   std::uint64_t seed = 42;
   double step_s = 1.0;  ///< the simulator is built for 1 s; other values are rejected
+  /// Lane changes within links (SUMO 1.15's LC2013). Off: a vehicle keeps the lane it took when it
+  /// entered a link, which the simulator then chooses so that the route can be followed.
+  bool lane_changing = true;
   SourceLocation where;
 };
 

@@ -69,6 +69,18 @@ struct TrajectoryRow {
   double fuel_rate_mgps = 0.0;
 };
 
+/// One lane change within a link (SUMO's lanechange-output).
+struct LaneChangeRecord {
+  std::int64_t step = 0;  ///< the step whose lane-change stage made it (as fcd.csv's step)
+  std::uint64_t key = 0;
+  int link = 0;
+  int from_lane = 0;  ///< lane numbers (Simulation::lanes())
+  int to_lane = 0;
+  double pos_m = 0.0;  ///< front position on the link
+  double speed_mps = 0.0;
+  std::string reason;  ///< SUMO's reason names: "strategic|urgent", "speedGain", "keepRight", ...
+};
+
 /// What a host or an advisory layer may read of a live vehicle.
 struct VehicleView {
   std::uint64_t key = 0;
@@ -140,6 +152,7 @@ class Simulation {
   std::vector<TripRecord> unfinished_trips() const;
   const std::vector<LoopEvent>& detector_log() const;
   const std::vector<TrajectoryRow>& trajectories() const;
+  const std::vector<LaneChangeRecord>& lane_changes() const;
   /// Closes running signal records at the end of a run.
   void finish();
 
@@ -150,6 +163,7 @@ class Simulation {
     std::int64_t running = 0;
     std::int64_t waiting_to_enter = 0;
     std::int64_t vehicle_steps = 0;  ///< movement steps simulated
+    std::int64_t lane_changes = 0;
   };
   Counters counters() const;
 

@@ -163,7 +163,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
   }
   if (s.name.empty()) s.name = std::filesystem::path(file).stem().string();
   if (const toml::table* t = root["run"].as_table()) {
-    r.only(*t, "run", {"duration_s", "seed", "step_s"});
+    r.only(*t, "run", {"duration_s", "seed", "step_s", "lane_changing"});
     s.run.where = r.at(*t);
     if (const toml::node* d = t->get("duration_s")) s.run.where = r.at(*d);
     s.run.duration_s = r.num(*t, "run", "duration_s", s.run.duration_s);
@@ -171,6 +171,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     if (seed < 0) r.issue(*t->get("seed"), "run.seed", "must not be negative");
     s.run.seed = static_cast<std::uint64_t>(seed);
     s.run.step_s = r.num(*t, "run", "step_s", 1.0);
+    s.run.lane_changing = r.boolean(*t, "run", "lane_changing", s.run.lane_changing);
   }
   r.each(root, "nodes", [&](const toml::table& t, const std::string& p) {
     r.only(t, p, {"id", "x_m", "y_m"});
@@ -338,7 +339,9 @@ Scenario parse(const toml::table& root, const std::string& file) {
     r.only(t, p,
            {"id", "accel_mps2", "decel_mps2", "emergency_decel_mps2", "apparent_decel_mps2", "sigma", "tau_s",
             "max_speed_mps", "length_m", "min_gap_m", "speed_factor_mean", "speed_factor_dev", "speed_factor_min",
-            "speed_factor_max", "mass_kg", "width_m", "height_m"});
+            "speed_factor_max", "mass_kg", "width_m", "height_m", "lane_changing", "lc_strategic", "lc_cooperative",
+            "lc_speed_gain", "lc_keep_right", "lc_assertive", "lc_lookahead_left", "lc_speed_gain_right",
+            "lc_keep_right_acceptance_time_s", "lc_overtake_delta_speed_factor", "lc_cooperative_speed"});
     VehicleTypeSpec v;
     v.id = r.str(t, p, "id", "", true);
     v.where = r.at(t);
@@ -368,6 +371,18 @@ Scenario parse(const toml::table& root, const std::string& file) {
     v.body.mass_kg = r.num(t, p, "mass_kg", v.body.mass_kg);
     v.body.width_m = r.num(t, p, "width_m", v.body.width_m);
     v.body.height_m = r.num(t, p, "height_m", v.body.height_m);
+    v.changes_lanes = r.boolean(t, p, "lane_changing", v.changes_lanes);
+    LaneChangeParams& lc = v.lane_change;
+    lc.strategic = r.num(t, p, "lc_strategic", lc.strategic);
+    lc.cooperative = r.num(t, p, "lc_cooperative", lc.cooperative);
+    lc.speed_gain = r.num(t, p, "lc_speed_gain", lc.speed_gain);
+    lc.keep_right = r.num(t, p, "lc_keep_right", lc.keep_right);
+    lc.assertive = r.num(t, p, "lc_assertive", lc.assertive);
+    lc.lookahead_left = r.num(t, p, "lc_lookahead_left", lc.lookahead_left);
+    lc.speed_gain_right = r.num(t, p, "lc_speed_gain_right", lc.speed_gain_right);
+    lc.keep_right_acceptance_time_s = r.num(t, p, "lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s);
+    lc.overtake_delta_speed_factor = r.num(t, p, "lc_overtake_delta_speed_factor", lc.overtake_delta_speed_factor);
+    lc.cooperative_speed = r.num(t, p, "lc_cooperative_speed", lc.cooperative_speed);
     s.vehicle_types.push_back(v);
   });
   r.each(root, "routes", [&](const toml::table& t, const std::string& p) {

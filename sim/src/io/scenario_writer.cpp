@@ -184,13 +184,10 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   if (!o.origin.empty()) sc.str("origin", o.origin);
   if (!o.licence.empty()) sc.str("licence", o.licence);
   os << "scenario = " << sc.text() << '\n';
-  os << "run = "
-     << Inline()
-            .num("duration_s", s.run.duration_s)
-            .integer("seed", static_cast<std::int64_t>(s.run.seed))
-            .num("step_s", s.run.step_s)
-            .text()
-     << '\n';
+  Inline run;
+  run.num("duration_s", s.run.duration_s).integer("seed", static_cast<std::int64_t>(s.run.seed)).num("step_s", s.run.step_s);
+  if (!s.run.lane_changing) run.boolean("lane_changing", false);
+  os << "run = " << run.text() << '\n';
 
   array(os, "nodes", s.nodes,
         [](const NodeSpec& n) { return Inline().str("id", n.id).num("x_m", n.x_m).num("y_m", n.y_m); });
@@ -254,6 +251,21 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
         .num("mass_kg", v.body.mass_kg)
         .num("width_m", v.body.width_m)
         .num("height_m", v.body.height_m);
+    // Lane-change settings only where they differ from SUMO's defaults, so a scenario without them
+    // reads back unchanged.
+    if (!v.changes_lanes) t.boolean("lane_changing", false);
+    const LaneChangeParams d;
+    const LaneChangeParams& lc = v.lane_change;
+    for (const auto& [key, value, def] :
+         {std::tuple{"lc_strategic", lc.strategic, d.strategic}, std::tuple{"lc_cooperative", lc.cooperative, d.cooperative},
+          std::tuple{"lc_speed_gain", lc.speed_gain, d.speed_gain}, std::tuple{"lc_keep_right", lc.keep_right, d.keep_right},
+          std::tuple{"lc_assertive", lc.assertive, d.assertive},
+          std::tuple{"lc_lookahead_left", lc.lookahead_left, d.lookahead_left},
+          std::tuple{"lc_speed_gain_right", lc.speed_gain_right, d.speed_gain_right},
+          std::tuple{"lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s, d.keep_right_acceptance_time_s},
+          std::tuple{"lc_overtake_delta_speed_factor", lc.overtake_delta_speed_factor, d.overtake_delta_speed_factor},
+          std::tuple{"lc_cooperative_speed", lc.cooperative_speed, d.cooperative_speed}})
+      if (value != def) t.num(key, value);
     return t;
   });
   array(os, "routes", s.routes, [](const RouteSpec& r) { return Inline().str("id", r.id).strings("links", r.links); });

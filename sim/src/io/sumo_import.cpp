@@ -519,6 +519,20 @@ class Importer {
                                  "' is neither a number nor normc(mean,dev[,min,max])");
     }
     if (n.attribute("speedDev")) t.speed_factor_dev = attr_d(n, "speedDev", 0.1);
+    LaneChangeParams& lc = t.lane_change;
+    lc.strategic = attr_d(n, "lcStrategic", lc.strategic);
+    lc.cooperative = attr_d(n, "lcCooperative", lc.cooperative);
+    lc.speed_gain = attr_d(n, "lcSpeedGain", lc.speed_gain);
+    lc.keep_right = attr_d(n, "lcKeepRight", lc.keep_right);
+    lc.assertive = attr_d(n, "lcAssertive", lc.assertive);
+    lc.lookahead_left = attr_d(n, "lcLookaheadLeft", lc.lookahead_left);
+    lc.speed_gain_right = attr_d(n, "lcSpeedGainRight", lc.speed_gain_right);
+    lc.overtake_right = attr_d(n, "lcOvertakeRight", lc.overtake_right);
+    lc.keep_right_acceptance_time_s = attr_d(n, "lcKeepRightAcceptanceTime", lc.keep_right_acceptance_time_s);
+    lc.overtake_delta_speed_factor = attr_d(n, "lcOvertakeDeltaSpeedFactor", lc.overtake_delta_speed_factor);
+    lc.cooperative_speed = attr_d(n, "lcCooperativeSpeed", lc.cooperative_speed);
+    const std::string lcm = n.attribute("laneChangeModel").as_string("LC2013");
+    if (lcm != "LC2013" && lcm != "default") warn("vType " + t.id + ": laneChangeModel " + lcm + " replaced by LC2013");
     const std::string cf = n.attribute("carFollowModel").as_string("Krauss");
     if (cf != "Krauss") warn("vType " + t.id + ": carFollowModel " + cf + " replaced by Krauss");
     out_.scenario.vehicle_types.push_back(t);

@@ -1,4 +1,7 @@
-// SUMO's list of active lanes, which fixes the order of the per-lane random draws in --rng sumo mode.
+// SUMO's list of active lanes (MSEdgeControl::myActiveLanes), which fixes the order of the
+// per-lane random draws in --rng sumo mode and the order in which edges change lanes. Lanes of
+// multi-lane links join at the front of the list, the others at its back; a lane leaves it when
+// none of its own vehicles is left after the moves.
 #include <algorithm>
 #include <cmath>
 
@@ -6,20 +9,41 @@
 
 namespace sasim::sim {
 
-/// Lanes that gained vehicles last step join the active list, in netconvert order.
+namespace {
+void activate(std::vector<int>& active, std::vector<char>& state, int lane, bool multi_lane) {
+  state[static_cast<std::size_t>(lane)] = 1;
+  if (multi_lane)
+    active.insert(active.begin(), lane);
+  else
+    active.push_back(lane);
+}
+}  // namespace
+
+/// The start of a step (MSEdgeControl::patchActiveLanes, then planMovements): lanes that received
+/// inserted vehicles join in netconvert order; lanes left empty by lane changes drop out.
 void Simulation::Impl::join_active_lanes() {
   if (lane_active.empty()) lane_active.assign(lanes.size(), 0);
-  if (joining_lanes.empty()) return;
-  std::sort(joining_lanes.begin(), joining_lanes.end(), [&](int a, int b) {
-    return lanes[static_cast<std::size_t>(a)].sumo_index < lanes[static_cast<std::size_t>(b)].sumo_index;
-  });
-  for (int l : joining_lanes) {
-    lane_active[static_cast<std::size_t>(l)] = 1;
-    active_lanes.push_back(l);
+  if (!joining_lanes.empty()) {
+    std::sort(joining_lanes.begin(), joining_lanes.end(), [&](int a, int b) {
+      return lanes[static_cast<std::size_t>(a)].sumo_index < lanes[static_cast<std::size_t>(b)].sumo_index;
+    });
+    for (int l : joining_lanes) {
+      if (lane_active[static_cast<std::size_t>(l)] == 1) continue;
+      lane_active[static_cast<std::size_t>(l)] = 0;
+      if (lanes[static_cast<std::size_t>(l)].vehicles.empty()) continue;
+      activate(active_lanes, lane_active, l,
+               links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(l)].link)].multi_lane);
+    }
+    joining_lanes.clear();
   }
-  joining_lanes.clear();
+  std::erase_if(active_lanes, [&](int l) {
+    if (!lanes[static_cast<std::size_t>(l)].vehicles.empty()) return false;
+    lane_active[static_cast<std::size_t>(l)] = 0;
+    return true;
+  });
 }
 
+/// A lane that received an inserted vehicle joins at the start of the next step.
 void Simulation::Impl::mark_joining(int l) {
   if (lane_active.empty()) lane_active.assign(lanes.size(), 0);
   char& a = lane_active[static_cast<std::size_t>(l)];
@@ -28,23 +52,29 @@ void Simulation::Impl::mark_joining(int l) {
   joining_lanes.push_back(l);
 }
 
-/// After the moves and arrivals: a lane none of whose own vehicles is left drops out (and
-/// rejoins at the end if others entered it); empty lanes that received vehicles join.
+/// After the moves and arrivals (the end of MSEdgeControl::executeMovements): a lane none of whose
+/// own vehicles is left drops out; then the lanes vehicles moved onto join, in netconvert order,
+/// if they are not in the list.
 void Simulation::Impl::leave_active_lanes() {
-  std::size_t kept = 0;
-  for (int l : active_lanes) {
-    bool own = false;
+  std::erase_if(active_lanes, [&](int l) {
     for (int s : lanes[static_cast<std::size_t>(l)].vehicles)
-      own = own || veh[static_cast<std::size_t>(s)].scratch.start_lane == l;
-    if (own) {
-      active_lanes[kept++] = l;
-      continue;
-    }
+      if (veh[static_cast<std::size_t>(s)].scratch.start_lane == l) return false;
     lane_active[static_cast<std::size_t>(l)] = 0;
-    if (!lanes[static_cast<std::size_t>(l)].vehicles.empty()) mark_joining(l);
+    return true;
+  });
+  std::vector<int>& entered = scratch_entered_lanes;
+  entered.clear();
+  for (const MoveEntry& en : scratch_entries) entered.push_back(en.lane);
+  std::sort(entered.begin(), entered.end(), [&](int a, int b) {
+    return lanes[static_cast<std::size_t>(a)].sumo_index < lanes[static_cast<std::size_t>(b)].sumo_index;
+  });
+  entered.erase(std::unique(entered.begin(), entered.end()), entered.end());
+  for (int l : entered) {
+    if (lane_active[static_cast<std::size_t>(l)] == 1) continue;
+    if (lanes[static_cast<std::size_t>(l)].vehicles.empty()) continue;
+    activate(active_lanes, lane_active, l,
+             links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(l)].link)].multi_lane);
   }
-  active_lanes.resize(kept);
-  for (const MoveEntry& en : scratch_entries) mark_joining(en.lane);
 }
 
 }  // namespace sasim::sim

@@ -59,6 +59,7 @@ void Simulation::Impl::create_vehicle(int flow, double depart_sched_s, std::size
   const VehicleTraits traits = draw_vehicle_traits(opt, ty, v.key);
   v.kp.max_accel_mps2 = traits.max_accel_mps2;
   v.equipped = traits.equipped;
+  v.changes_lanes = lane_changing && ty.changes_lanes;
   if (flow >= 0) {
     draw_route(v, sc.flows[static_cast<std::size_t>(flow)]);
   } else {

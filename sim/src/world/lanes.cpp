@@ -8,7 +8,7 @@ namespace sasim::sim {
 
 /// The runtime lanes and connections, from the network description (which is kept for hosts).
 void Simulation::Impl::build_network() {
-  for (const LinkInfo& l : net.links) links.push_back({l.lanes, l.turn, l.sink});
+  for (const LinkInfo& l : net.links) links.push_back({l.lanes, l.turn, l.sink, l.lanes.size() > 1});
   for (const LaneInfo& l : net.lanes) {
     RtLane lane;
     lane.link = l.link;

@@ -21,7 +21,15 @@ void Simulation::Impl::finalize_lane(int l) {
     const double r = dawdle_draw(v);
     const double lm = lane_max(v, v.lane);
     const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.scratch.v_plan, lm, kDt);
-    double vn = std::max({b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt), v.scratch.pass_min_mps});
+    double wanted = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
+    if (v.changes_lanes) {
+      // MSCFModel::finalizeSpeed: the lane-change model patches the dawdled speed with last step's
+      // advices (cooperation for blocked changes); a single-lane link clears its memory.
+      const RtLink& link = links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(v.lane)].link)];
+      wanted = patch_speed(sc.vehicle_types[static_cast<std::size_t>(v.type)].lane_change, v.lc, lc_view(s), b.min_mps,
+                           wanted, b.max_mps, link.multi_lane, 0, kDt);
+    }
+    double vn = std::max(wanted, v.scratch.pass_min_mps);
     if (!std::isnan(v.scratch.command)) {
       vn = std::max(b.min_mps,
                     std::min({v.scratch.command, v.scratch.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
@@ -60,6 +68,12 @@ void Simulation::Impl::move_all(std::int64_t k) {
         const int from_lane = v.lane;
         const double from_len = lanes[static_cast<std::size_t>(from_lane)].length_m;
         const int next = lane_at(v, v.ri + 1);
+        if (next < 0) {
+          // The lane does not lead on (planning stopped the vehicle at its end).
+          v.pos_m = from_len;
+          v.speed_mps = 0.0;
+          break;
+        }
         record_crossing(v, conn_between(from_lane, next), k, from_len - old_local);
         v.pos_m -= from_len;
         old_local -= from_len;
@@ -73,6 +87,7 @@ void Simulation::Impl::move_all(std::int64_t k) {
         entries.push_back({s, v.lane, v.pos_m});
       }
       account(v, old_speed, accounted_speed, k);
+      if (v.changes_lanes) prepare_step(v.lc);  // MSVehicle::executeMove ends with the model's prepareStep
     }
     // Normally the leavers are the front of the lane; removing by lane keeps the list right
     // even when a conflict let a vehicle pass another.

@@ -41,6 +41,12 @@ double Simulation::Impl::plan(int slot, int leader) {
       break;
     }
     const int next_lane = lane_at(e, ri + 1);
+    if (next_lane < 0) {
+      // A lane that does not lead on along the route: stop at its end until a lane change
+      // (MSVehicle::planMoveInternal without a link: lane_end_speed_mps for the own lane).
+      e.scratch.closed_at_lane_end = first;
+      return std::min(v, stop_speed_mps(kp, v_old, seen, kDt));
+    }
     const int conn = conn_between(lane, next_lane);
     const char state = link_state(conn);
     const bool red = is_red(state);

@@ -69,6 +69,16 @@ void Simulation::Impl::compute_usable(RtVeh& v) {
 int Simulation::Impl::lane_at(RtVeh& v, int ri) {
   int& chosen = v.route.lanes[static_cast<std::size_t>(ri)];
   if (chosen >= 0) return chosen;
+  if (v.changes_lanes && ri > 0) {
+    // A vehicle that changes lanes enters the next link by a connection from the lane it is on
+    // (its lane changes fix what that lane cannot reach); -1: that lane does not lead on.
+    const int from = v.route.lanes[static_cast<std::size_t>(ri - 1)];
+    const int entered = from < 0 ? -1 : entered_lane(v, ri, from);
+    if (entered < 0) return -1;
+    chosen = entered;
+    if (ri > v.ri || !v.inserted) ++lanes[static_cast<std::size_t>(entered)].claims;
+    return chosen;
+  }
   const RtLink& link = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(ri)])];
   const bool last = ri + 1 == static_cast<int>(v.route.links.size());
   const int prev_lane = ri > 0 ? v.route.lanes[static_cast<std::size_t>(ri - 1)] : -1;

@@ -18,6 +18,7 @@
 
 #include "sim/fuel.h"
 #include "sim/krauss.h"
+#include "sim/lane_change.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 
@@ -60,6 +61,7 @@ struct RtLink {
   std::vector<int> lanes;
   int turn = -1;  // index into scenario turns
   bool sink = true;
+  bool multi_lane = false;  // has a lane changer (SUMO's haveNeighbors)
 };
 
 /// Where a vehicle goes: the links of its route and the lane it takes on each.
@@ -128,6 +130,10 @@ struct RtVeh {
   VehicleRoute route;
   TripTotals trip;
   StepScratch scratch;
+  // Lane changing within links (LC2013): off for types that keep their lane, and when the
+  // scenario switches it off; then the lane chosen at each link entry follows the route.
+  bool changes_lanes = false;
+  LaneChangeState lc;
 };
 
 struct MoveEntry {
@@ -192,9 +198,14 @@ struct Simulation::Impl {
   std::vector<Hbefa3Model> fuel_models;
 
   std::size_t next_explicit = 0;
+  bool lane_changing = false;            // the scenario's run.lane_changing
+  std::vector<double> brutto_m;          // per lane: length + minGap of the vehicles on it (getBruttoVehLenSum)
+  std::vector<std::int64_t> changed_at;  // per link: the step its lanes were last changed (SUMO's myLastLaneChange)
+  std::vector<LaneChangeRecord> lane_changes;
   Simulation* outer = nullptr;
   std::vector<LoopEvent> scratch_events;
   std::vector<MoveEntry> scratch_entries;
+  std::vector<int> scratch_entered_lanes;
 
   // ---------------------------------------------------------------- lanes.cpp
   /// The runtime lanes and connections, from the network description (which is kept for hosts).
@@ -262,6 +273,17 @@ struct Simulation::Impl {
   bool insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed);
   // ---------------------------------------------------------------- outputs.cpp
   void record_trajectories(std::int64_t k);
+  // ---------------------------------------------------------------- lane_change.cpp
+  void change_lanes(std::int64_t k);
+  void change_link(int link, std::int64_t k, std::vector<int>& gained);
+  LcVehicle lc_view(int slot) const;
+  LcNeighbour lc_neighbour(int slot, double gap_m) const;
+  void route_edges(const RtVeh& v, int from_ri, std::vector<RouteEdge>& out) const;
+  std::vector<BestLane> best_lanes_from(const RtVeh& v, int from_ri, int from_lane_hint) const;
+  int entered_lane(const RtVeh& v, int ri, int from_lane) const;
+  LcNeighbour consecutive_leader(int slot, int lane) const;
+  LcNeighbour consecutive_follower(int slot, int lane) const;
+  void detect_lane_change(int slot, int from_lane, int to_lane, std::int64_t k);
   // ---------------------------------------------------------------- world.cpp
   void do_step();
 };
