@@ -21,7 +21,15 @@ void Simulation::Impl::finalize_lane(int l) {
     const double r = dawdle_draw(v);
     const double lm = lane_max(v, v.lane);
     const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.scratch.v_plan, lm, kDt);
-    double vn = std::max({b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt), v.scratch.pass_min_mps});
+    double vn = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
+    // The least speed to carry a vehicle over a yellow it cannot stop for never exceeds the safe
+    // speed: a leader that has just crossed the line still binds, and the vehicle follows it
+    // without dawdling (end of MSVehicle::processLinkApproaches: vSafe + NUMERICAL_EPS <
+    // vSafeMin and no comfortable stop -> vSafeMin = vSafe; executeMove then takes
+    // max(vNext, vSafeMin) only when vNext > 0).
+    const double pass_min =
+        v.scratch.v_plan + kNumericalEps < v.scratch.pass_min_mps ? v.scratch.v_plan : v.scratch.pass_min_mps;
+    if (vn > 0) vn = std::max(vn, pass_min);
     if (!std::isnan(v.scratch.command)) {
       vn = std::max(b.min_mps,
                     std::min({v.scratch.command, v.scratch.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));

@@ -58,8 +58,13 @@ double Simulation::Impl::plan(int slot, int leader) {
       return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
     }
     // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
-    // dawdling may not leave it short of the line (seen in SUMO: speed seen + 0.1 exactly).
-    if (is_yellow(state) && e.scratch.pass_min_mps == 0.0) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
+    // dawdling may not leave it short of the line. processLinkApproaches sets vSafeMin =
+    // min(DIST2SPEED(myDistance + POSITION_EPS), myVLinkPass) at every opened link without
+    // priority (yellow 'y' is one: MSLink::havePriority is true for upper case states only), so
+    // the last such link wins. myVLinkPass is the
+    // speed planned up to this link only; finalize_lane caps the minimum by the final safe
+    // speed, which still includes the leader beyond the line.
+    if (is_yellow(state)) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
     // A permissive movement waits at its line for a gap in the streams it yields to.
     if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
         (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
