@@ -21,15 +21,22 @@ void Simulation::Impl::finalize_lane(int l) {
     const double r = dawdle_draw(v);
     const double lm = lane_max(v, v.lane);
     const SpeedBounds b = speed_bounds(v.kp, v.speed_mps, v.scratch.v_plan, lm, kDt);
-    double wanted = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
+    double vn = std::max(b.min_mps, dawdle_mps(v.kp, b.max_mps, r, kDt));
     if (v.changes_lanes) {
       // MSCFModel::finalizeSpeed: the lane-change model patches the dawdled speed with last step's
       // advices (cooperation for blocked changes); a single-lane link clears its memory.
       const RtLink& link = links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(v.lane)].link)];
-      wanted = patch_speed(sc.vehicle_types[static_cast<std::size_t>(v.type)].lane_change, v.lc, lc_view(s), b.min_mps,
-                           wanted, b.max_mps, link.multi_lane, 0, kDt);
+      vn = patch_speed(sc.vehicle_types[static_cast<std::size_t>(v.type)].lane_change, v.lc, lc_view(s), b.min_mps, vn,
+                       b.max_mps, link.multi_lane, 0, kDt);
     }
-    double vn = std::max(wanted, v.scratch.pass_min_mps);
+    // The least speed to carry a vehicle over a yellow it cannot stop for never exceeds the safe
+    // speed: a leader that has just crossed the line still binds, and the vehicle follows it
+    // without dawdling (end of MSVehicle::processLinkApproaches: vSafe + NUMERICAL_EPS <
+    // vSafeMin and no comfortable stop -> vSafeMin = vSafe; executeMove then takes
+    // max(vNext, vSafeMin) only when vNext > 0).
+    const double pass_min =
+        v.scratch.v_plan + kNumericalEps < v.scratch.pass_min_mps ? v.scratch.v_plan : v.scratch.pass_min_mps;
+    if (vn > 0) vn = std::max(vn, pass_min);
     if (!std::isnan(v.scratch.command)) {
       vn = std::max(b.min_mps,
                     std::min({v.scratch.command, v.scratch.v_plan, max_next_speed_mps(v.kp, v.speed_mps, kDt)}));
