@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -161,6 +162,21 @@ void write_fcd(std::ostream& os, const Scenario& s, const Simulation& sim) {
        << fixed(r.fuel_rate_mgps, 6) << '\n';
 }
 
+/// Lane changing can happen: it is on and some link has more than one lane.
+bool lane_changes_possible(const Scenario& s) {
+  return s.run.lane_changing && std::any_of(s.links.begin(), s.links.end(), [](const LinkSpec& l) { return l.lanes > 1; });
+}
+
+void write_lanechanges(std::ostream& os, const Scenario& s, const Simulation& sim) {
+  os << "time_s,vehicle,link,from_lane,to_lane,pos_m,speed_mps,reason\n";
+  const auto& lanes = sim.lanes();
+  const Network& net = sim.network();
+  for (const LaneChangeRecord& c : sim.lane_changes())
+    os << c.step << ',' << vehicle_id(s, c.key) << ',' << net.links[static_cast<std::size_t>(c.link)].id << ','
+       << lanes[static_cast<std::size_t>(c.from_lane)].id << ',' << lanes[static_cast<std::size_t>(c.to_lane)].id << ','
+       << fixed(c.pos_m, 6) << ',' << fixed(c.speed_mps, 6) << ',' << c.reason << '\n';
+}
+
 void write_tripinfo_xml(std::ostream& os, const std::vector<TripRecord>& trips) {
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<tripinfos>\n";
   for (const TripRecord& t : trips) {
@@ -183,7 +199,20 @@ void write_summary(std::ostream& os, const Scenario& s, const Simulation& sim) {
      << "},\n  \"mean_travel_time_s\": " << fixed(r.mean_travel_time_s, 4)
      << ",\n  \"mean_waiting_time_s\": " << fixed(r.mean_waiting_time_s, 4)
      << ",\n  \"mean_time_loss_s\": " << fixed(r.mean_time_loss_s, 4)
-     << ",\n  \"total_fuel_g\": " << fixed(r.total_fuel_g, 4) << ",\n  \"signals\": [";
+     << ",\n  \"total_fuel_g\": " << fixed(r.total_fuel_g, 4);
+  if (lane_changes_possible(s)) {
+    // Counts by SUMO's reason names, in name order.
+    std::map<std::string, std::int64_t> by_reason;
+    for (const LaneChangeRecord& c : sim.lane_changes()) ++by_reason[c.reason];
+    os << ",\n  \"lane_changes\": {\"total\": " << sim.lane_changes().size() << ", \"by_reason\": {";
+    bool first = true;
+    for (const auto& [reason, n] : by_reason) {
+      os << (first ? "" : ", ") << '"' << reason << "\": " << n;
+      first = false;
+    }
+    os << "}}";
+  }
+  os << ",\n  \"signals\": [";
   for (std::size_t i = 0; i < r.signals.size(); ++i) {
     const auto& g = r.signals[i];
     os << (i ? "," : "") << "\n    {\"id\": \"" << g.id << "\", \"greens\": " << g.greens
@@ -202,6 +231,7 @@ void add_run_outputs(AtomicFileSet& files, const Scenario& s, const Simulation& 
   write_events(files.open("detector_events.csv"), s, sim);
   write_summary(files.open("summary.json"), s, sim);
   if (opt.fcd) write_fcd(files.open("fcd.csv"), s, sim);
+  if (lane_changes_possible(s)) write_lanechanges(files.open("lanechanges.csv"), s, sim);
   if (opt.tripinfo_xml) write_tripinfo_xml(files.open("tripinfo.xml"), sim.trips());
 }
 
