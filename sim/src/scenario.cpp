@@ -377,7 +377,13 @@ class Checker {
           add(r.where, f + ".links", "no connection from '" + r.links[k - 1] + "' to '" + r.links[k] + "'");
         }
       }
-      if (!lanes_connect(r.links)) add(r.where, f + ".links", "no sequence of connected lanes follows this route");
+      // With lane changing, a vehicle reaches a connecting lane of each link by changing lanes; a
+      // vehicle that keeps its lanes needs one sequence of connected lanes along the whole route.
+      if (keeps_lanes() && !lanes_connect(r.links))
+        add(r.where, f + ".links",
+            std::string("no sequence of connected lanes follows this route, and ") +
+                (s_.run.lane_changing ? "a vehicle type does not change lanes (lane_changing = false)"
+                                      : "lane changing is off (run.lane_changing = false)"));
     }
     for (std::size_t i = 0; i < s_.turns.size(); ++i) {
       const TurnSpec& t = s_.turns[i];
@@ -463,6 +469,12 @@ class Checker {
           add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
       }
     }
+  }
+
+  /// Some vehicle may keep its lanes from link to link (no lane changing within links).
+  bool keeps_lanes() const {
+    return !s_.run.lane_changing || std::any_of(s_.vehicle_types.begin(), s_.vehicle_types.end(),
+                                                [](const VehicleTypeSpec& t) { return !t.changes_lanes; });
   }
 
   /// Whether some lane sequence follows `route` through the connections (backwards: a lane is

@@ -42,9 +42,7 @@ SumoFiles montgomery_files() {
 }
 
 SumoImport import_montgomery() {
-  SumoImportOptions o;
-  o.junction_lane_changes = true;
-  SumoImport imp = import_sumo(montgomery_files(), o);
+  SumoImport imp = import_sumo(montgomery_files());
   imp.scenario.name = "montgomery";
   imp.scenario.run.duration_s = 4500;
   imp.scenario.run.seed = 42;
@@ -202,21 +200,27 @@ TEST_F(Montgomery, DemandIsThePublishedFlowsWithTurnDefaultsWhereTheRatiosStop) 
   EXPECT_NEAR(turns["142530980"]["-50846713#1"], 1.0, 1e-12);
 }
 
-TEST_F(Montgomery, PublishedRoutesAreFollowableLaneByLane) {
+TEST_F(Montgomery, PublishedRoutesAreFollowableWithLaneChanges) {
   SumoFiles f;
   f.net = kData / "moco.sumo115.net.xml";
   f.routes = {kData / "moco_jtr.rou.xml"};
-  SumoImportOptions o;
-  o.junction_lane_changes = true;
-  const SumoImport with = import_sumo(f, o);
-  EXPECT_EQ(with.scenario.vehicles.size(), 4094u);
-  EXPECT_TRUE(validate(with.scenario).empty());
-  // Without the junction lane changes many SUMO routes need a lane change sasim cannot make.
-  const SumoImport without = import_sumo(f);
+  // With lane changing within links (the default) the published routes are followable as they are.
+  const SumoImport plain = import_sumo(f);
+  EXPECT_EQ(plain.scenario.vehicles.size(), 4094u);
+  EXPECT_TRUE(validate(plain.scenario).empty());
+  // Without it many routes need a change no connection makes ...
+  Scenario off = plain.scenario;
+  off.run.lane_changing = false;
   int unfollowable = 0;
-  for (const ScenarioIssue& i : validate(without.scenario))
+  for (const ScenarioIssue& i : validate(off))
     unfollowable += i.message.find("no sequence of connected lanes") != std::string::npos;
   EXPECT_GT(unfollowable, 1000);
+  // ... which the import's junction lane changes stand in for.
+  SumoImportOptions o;
+  o.junction_lane_changes = true;
+  Scenario with = import_sumo(f, o).scenario;
+  with.run.lane_changing = false;
+  EXPECT_TRUE(validate(with).empty());
 }
 
 TEST_F(Montgomery, RunsAnHourWithoutGridlock) {

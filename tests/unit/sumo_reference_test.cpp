@@ -87,9 +87,37 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   EXPECT_EQ(ours.size(), ref.size()) << "vehicle-steps differ";
   EXPECT_GT(compared, 100);
 
+  // lanechange-output: the same changes (time, vehicle, lanes, reason) in the same order.
+  const fs::path lc_file = dir / (std::string(c.run) + ".lanechange.xml");
+  if (fs::exists(lc_file)) {
+    pugi::xml_document lc;
+    ASSERT_TRUE(lc.load_file(lc_file.c_str()));
+    std::vector<std::string> sumo_changes, our_changes;
+    for (const auto& x : lc.child("lanechanges").children("change"))
+      sumo_changes.push_back(std::to_string(std::lround(x.attribute("time").as_double())) + " " +
+                             x.attribute("id").as_string() + " " + x.attribute("from").as_string() + " -> " +
+                             x.attribute("to").as_string() + " " + x.attribute("reason").as_string());
+    for (const LaneChangeRecord& r : sim.lane_changes())
+      our_changes.push_back(std::to_string(r.step) + " " + sim::vehicle_id(imp.scenario, r.key) + " " +
+                            sim.lanes()[static_cast<std::size_t>(r.from_lane)].id + " -> " +
+                            sim.lanes()[static_cast<std::size_t>(r.to_lane)].id + " " + r.reason);
+    EXPECT_GT(sumo_changes.size(), 0u);
+    for (std::size_t i = 0; i < std::max(sumo_changes.size(), our_changes.size()); ++i) {
+      const std::string a = i < sumo_changes.size() ? sumo_changes[i] : "(none)";
+      const std::string b = i < our_changes.size() ? our_changes[i] : "(none)";
+      if (a != b) {
+        ADD_FAILURE() << "lane change " << i << ": sumo " << a << " / sasim " << b;
+        break;
+      }
+    }
+    EXPECT_EQ(our_changes.size(), sumo_changes.size());
+  }
+
   // tripinfo: depart, arrival, waiting time, time loss and fuel of every finished trip.
+  const fs::path ti_file = dir / (std::string(c.run) + ".tripinfo.xml");
+  if (!fs::exists(ti_file)) return;  // lane-change cases record fcd and lane changes only
   pugi::xml_document ti;
-  ASSERT_TRUE(ti.load_file((dir / (std::string(c.run) + ".tripinfo.xml")).c_str()));
+  ASSERT_TRUE(ti.load_file(ti_file.c_str()));
   std::map<std::string, const TripRecord*> trips;
   for (const TripRecord& t : sim.trips()) trips[t.id] = &t;
   int finished = 0;
@@ -121,7 +149,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                       Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
                       Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"},
-                      Case{"yellow_pass_leader", "run"}),
+                      Case{"yellow_pass_leader", "run"}, Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"},
+                      Case{"lc_lane_drop", "stuck"}, Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"},
+                      Case{"lc_lookahead", "lookahead"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

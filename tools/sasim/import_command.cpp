@@ -46,9 +46,9 @@ Runner add_import_command(CLI::App& app) {
   cmd->add_option("--additional", opt->additional, "Additional files: induction loops, tlLogics")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--junction-lane-changes", opt->junction_lane_changes,
-                "Connect lanes so that every turn of the next junction is reachable, as if vehicles changed lanes "
-                "right after a junction "
-                "(sasim has no lane changes within a link)");
+                "Connect lanes so that every turn of the next junction is reachable from every lane, as if "
+                "vehicles changed lanes right after a junction (only for runs with lane changing off, "
+                "run.lane_changing = false; not needed otherwise)");
   cmd->add_option("--header", opt->header, "Text file written first in the scenario as a comment (provenance, licence)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--name", opt->name, "Scenario name (default: the network file's stem)");

@@ -24,7 +24,7 @@ echo "work folder: $work"
 g++ -std=c++20 -O2 -ffp-contract=off -I"$repo/sim/include" "$here/sumo_drive.cpp" -o "$work/sumo_drive" \
   -L"$build/sim" -lsasim_sim_io -lsasim_sim $(pkg-config --libs tomlplusplus) -lpugixml -lsumocpp
 
-common="$data/moco.sumo115.net.xml --routes $data/moco_jtr.rou.xml --junction-lane-changes --duration $end --seed 42"
+common="$data/moco.sumo115.net.xml --routes $data/moco_jtr.rou.xml --duration $end --seed 42"
 "$build/tools/sasim" import-sumo $common --name moco-fixed -o "$work/fixed.toml" 2> "$work/fixed.import.log"
 "$build/tools/sasim" import-sumo $common --signals "$data/actuated_signals_cfg.xml" --name moco-actuated \
   -o "$work/actuated.toml" 2> "$work/actuated.import.log"
