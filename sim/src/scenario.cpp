@@ -422,6 +422,12 @@ class Checker {
       if (!fl.routes.empty() && !(weights > 0))
         add(fl.where, f + ".routes", "the route weights sum to 0: no route can be drawn");
       if (fl.routes.empty() && link(fl.from_link)) check_turn_walk(fl, f);
+      std::vector<const RouteSpec*> flow_routes;
+      for (const auto& [rid, w] : fl.routes)
+        if (auto it = routes.find(rid); it != routes.end() && !it->second->links.empty() && w > 0)
+          flow_routes.push_back(it->second);
+      if (fl.routes.empty() || !flow_routes.empty())
+        check_depart_lane(fl.where, f, fl.depart_lane, fl.from_link, flow_routes);
     }
     double last_depart = -1;
     std::set<std::string> vehicle_ids;
@@ -449,6 +455,7 @@ class Checker {
         const LinkSpec* l = link(it->second->links.front());
         if (l && v.depart_pos_m > l->length_m)
           add(v.where, f + ".depart_pos_m", "is beyond the end of '" + l->id + "'");
+        check_depart_lane(v.where, f, v.depart_lane, it->second->links.front(), {it->second});
       }
     }
   }
@@ -457,18 +464,81 @@ class Checker {
   /// usable if it connects to a usable lane of the next link).
   bool lanes_connect(const std::vector<std::string>& route) const {
     if (route.empty()) return false;
+    const std::optional<std::set<int>> usable = usable_lanes(route);
+    return !usable || !usable->empty();
+  }
+
+  /// The lanes of route.front() from which some lane sequence follows `route`; nullopt when its
+  /// last link is unknown (reported elsewhere).
+  std::optional<std::set<int>> usable_lanes(const std::vector<std::string>& route) const {
     const LinkSpec* last = link(route.back());
-    if (!last) return true;  // reported elsewhere
+    if (!last) return std::nullopt;
     std::set<int> usable;
     for (int k = 0; k < last->lanes; ++k) usable.insert(k);
     for (std::size_t i = route.size() - 1; i-- > 0;) {
       std::set<int> prev;
       for (const ConnectionSpec& c : s_.connections)
         if (c.from_link == route[i] && c.to_link == route[i + 1] && usable.count(c.to_lane)) prev.insert(c.from_lane);
-      if (prev.empty()) return false;
+      if (prev.empty()) return prev;
       usable = std::move(prev);
     }
-    return true;
+    return usable;
+  }
+
+  /// departLane: the index must exist; and since vehicles do not change lanes, every lane the mode
+  /// can choose (an index, "first": lane 0, "free" / "random": any, "allowed": those that reach the
+  /// next link) must follow each of `routes` ("best" chooses among those that follow it furthest).
+  /// For a flow by turning fractions (`routes` empty) the lanes must reach every next link.
+  void check_depart_lane(const SourceLocation& where, const std::string& f, const DepartLane& d,
+                         const std::string& entry, const std::vector<const RouteSpec*>& routes) {
+    const LinkSpec* l = link(entry);
+    if (d.mode == DepartLaneMode::own || d.mode == DepartLaneMode::best || !l) return;
+    if (d.mode == DepartLaneMode::index && d.index >= l->lanes) {
+      add(where, f + ".depart_lane",
+          "lane " + std::to_string(d.index) + " does not exist: '" + entry + "' has " + std::to_string(l->lanes) +
+              " lane" + (l->lanes == 1 ? "" : "s"));
+      return;
+    }
+    auto reaches = [&](int lane, const std::string& to) {
+      for (const ConnectionSpec& c : s_.connections)
+        if (c.from_link == entry && c.from_lane == lane && c.to_link == to) return true;
+      return false;
+    };
+    struct Target {
+      std::string what;
+      std::set<int> ok;  // lanes that can go on
+      std::string next;  // the link after the entry ("" none)
+    };
+    std::vector<Target> targets;
+    if (routes.empty()) {
+      auto it = turns_.find(entry);
+      if (it == turns_.end()) return;
+      for (const auto& [to, frac] : it->second->to) {
+        if (!(frac > 0)) continue;
+        Target t{"link '" + to + "'", {}, to};
+        for (int k = 0; k < l->lanes; ++k)
+          if (reaches(k, to)) t.ok.insert(k);
+        targets.push_back(t);
+      }
+    } else {
+      for (const RouteSpec* r : routes)
+        if (auto u = usable_lanes(r->links))
+          targets.push_back({"route '" + r->id + "'", *u, r->links.size() > 1 ? r->links[1] : ""});
+    }
+    for (const Target& t : targets) {
+      for (int k = 0; k < l->lanes; ++k) {
+        const bool chosen = d.mode == DepartLaneMode::index     ? k == d.index
+                            : d.mode == DepartLaneMode::first   ? k == 0
+                            : d.mode == DepartLaneMode::allowed ? t.next.empty() || reaches(k, t.next)
+                                                                : true;
+        if (chosen && !t.ok.count(k)) {
+          add(where, f + ".depart_lane",
+              "\"" + depart_lane_text(d) + "\" can insert on lane " + std::to_string(k) + " of '" + entry +
+                  "', which cannot continue to " + t.what + " without a lane change (vehicles do not change lanes)");
+          return;
+        }
+      }
+    }
   }
 
   /// Without explicit routes every link reachable by the turning fractions must either end

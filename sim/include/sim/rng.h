@@ -19,6 +19,7 @@ enum class Purpose : std::uint64_t {
   route = 4,         ///< vehicle: turning choices
   equipped = 5,      ///< vehicle: does it carry the SAS
   accel = 6,         ///< vehicle: its maximum acceleration when drawn from a range
+  depart_lane = 7,   ///< vehicle: departLane="random", one draw per insertion attempt
 };
 
 /// SplitMix64 finaliser: a bijective 64-bit mix with good avalanche.
@@ -66,6 +67,8 @@ class KeyedStream {
   explicit KeyedStream(StreamKey key, std::uint64_t first_counter = 0) : key_(key), next_(first_counter) {}
   /// Next uniform in [0, 1).
   double uniform() { return keyed_uniform(key_, next_++); }
+  /// Next 64-bit word.
+  std::uint64_t bits() { return keyed_bits(key_, next_++); }
 
  private:
   StreamKey key_;

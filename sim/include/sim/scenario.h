@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/depart_lane.h"
 #include "sim/fuel.h"
 #include "sim/krauss.h"
 #include "sim/time_gap_rule.h"
@@ -160,6 +161,7 @@ struct FlowSpec {
   std::optional<std::int64_t> number;                  ///< period mode: stop after this many vehicles
   std::vector<std::pair<std::string, double>> routes;  ///< (route id, weight); empty: draw by turning fractions
   SourceLocation where;
+  DepartLane depart_lane{};  ///< lane on the entry link (SUMO's departLane)
 };
 
 /// One explicitly listed vehicle (a trip with its own route and departure).
@@ -172,6 +174,7 @@ struct VehicleSpec {
   double depart_speed_mps = 0.0;  ///< speed at insertion
   bool depart_speed_max = false;  ///< insert at the highest safe speed up to the lane's limit
   SourceLocation where;
+  DepartLane depart_lane{};  ///< lane on the first link of its route (SUMO's departLane)
 };
 
 struct RunSpec {

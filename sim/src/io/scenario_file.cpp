@@ -391,10 +391,29 @@ Scenario parse(const toml::table& root, const std::string& file) {
     }
     s.turns.push_back(ts);
   });
+  // departLane: a lane index or a mode name, as SUMO writes it.
+  auto depart_lane = [&](const toml::table& t, const std::string& p) {
+    DepartLane d;
+    const toml::node* n = t.get("depart_lane");
+    if (!n) return d;
+    std::optional<DepartLane> got;
+    if (n->is_integer()) {
+      const std::int64_t i = *n->value<std::int64_t>();
+      if (i >= 0 && i <= std::numeric_limits<int>::max()) got = DepartLane{DepartLaneMode::index, static_cast<int>(i)};
+    } else if (n->is_string()) {
+      got = parse_depart_lane(*n->value<std::string>());
+    }
+    if (got)
+      d = *got;
+    else
+      r.issue(*n, p + ".depart_lane",
+              "expected a lane index (0 = rightmost) or one of first, free, best, random, allowed");
+    return d;
+  };
   r.each(root, "flows", [&](const toml::table& t, const std::string& p) {
     r.only(t, p,
            {"id", "type", "from", "probability_per_s", "period_s", "vehs_per_hour", "begin_s", "end_s", "number",
-            "routes"});
+            "routes", "depart_lane"});
     FlowSpec f;
     f.id = r.str(t, p, "id", "", true);
     f.type = r.str(t, p, "type", "", true);
@@ -432,10 +451,11 @@ Scenario parse(const toml::table& root, const std::string& file) {
         r.issue(*rn, p + ".routes", "expected a route id or a table of route = weight");
       }
     }
+    f.depart_lane = depart_lane(t, p);
     s.flows.push_back(f);
   });
   r.each(root, "vehicles", [&](const toml::table& t, const std::string& p) {
-    r.only(t, p, {"id", "type", "route", "depart_s", "depart_pos_m", "depart_speed_mps"});
+    r.only(t, p, {"id", "type", "route", "depart_s", "depart_pos_m", "depart_speed_mps", "depart_lane"});
     VehicleSpec v;
     v.id = r.str(t, p, "id", "", true);
     v.type = r.str(t, p, "type", "", true);
@@ -450,6 +470,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     } else {
       v.depart_speed_mps = r.num(t, p, "depart_speed_mps", 0);
     }
+    v.depart_lane = depart_lane(t, p);
     v.where = r.at(t);
     s.vehicles.push_back(v);
   });

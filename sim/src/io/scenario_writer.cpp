@@ -100,6 +100,14 @@ class Inline {
   std::vector<std::string> fields_;
 };
 
+/// depart_lane as the reader takes it: an integer index or a mode name; nothing for the own choice.
+void depart_lane(Inline& t, const DepartLane& d) {
+  if (d.mode == DepartLaneMode::index)
+    t.integer("depart_lane", d.index);
+  else if (d.mode != DepartLaneMode::own)
+    t.str("depart_lane", depart_lane_text(d));
+}
+
 const char* role_name(PhaseRole r) {
   switch (r) {
     case PhaseRole::fixed:
@@ -272,6 +280,7 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
       t.str("routes", f.routes.front().first);
     else if (!f.routes.empty())
       t.weights("routes", f.routes);
+    depart_lane(t, f.depart_lane);
     return t;
   });
   array(os, "vehicles", s.vehicles, [](const VehicleSpec& v) {
@@ -282,6 +291,7 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
       t.str("depart_speed_mps", "max");
     else if (v.depart_speed_mps != 0.0)
       t.num("depart_speed_mps", v.depart_speed_mps);
+    depart_lane(t, v.depart_lane);
     return t;
   });
 

@@ -24,6 +24,9 @@ void Simulation::Impl::create_vehicle(int flow, double depart_sched_s, std::size
   v.alive = true;
   v.flow = flow;
   std::string type;
+  v.depart_lane =
+      flow >= 0 ? sc.flows[static_cast<std::size_t>(flow)].depart_lane : sc.vehicles[explicit_index].depart_lane;
+  if (v.depart_lane.mode == DepartLaneMode::random) random_pending.push_back(s);
   if (flow >= 0) {
     v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
     v.key = VehicleKey::of_flow(static_cast<std::uint64_t>(flow), static_cast<std::uint64_t>(v.index_in_flow));
@@ -108,19 +111,29 @@ void Simulation::Impl::generate(std::int64_t k) {
 
 void Simulation::Impl::insertion(std::int64_t k) {
   generate(k);
+  draw_depart_lanes(k);
   for (int entry : entry_order) {
     std::deque<int>& queue = pending_by_link[static_cast<std::size_t>(entry)];
-    while (!queue.empty()) {
-      const int slot = queue.front();
+    std::uint64_t refused = 0;  // lanes (by index) refused this step: SUMO's myFailedInsertionMemory
+    for (std::size_t qi = 0; qi < queue.size();) {
+      const int slot = queue[qi];
       RtVeh& v = veh[static_cast<std::size_t>(slot)];
       const int lane = lane_at(v, 0);
+      if (lane < 0) {  // departLane gives no lane now (SUMO: getDepartLane returned nullptr)
+        ++qi;
+        continue;
+      }
       RtLane& ln = lanes[static_cast<std::size_t>(lane)];
       const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
       double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
-      if (!insertion_free(v, lane, depart_pos, depart_speed)) {
-        // A blocked vehicle also blocks those behind it this step; its lanes are chosen anew.
+      if ((refused >> ln.index & 1) || !insertion_free(v, lane, depart_pos, depart_speed)) {
+        // Its lanes are chosen anew next step. With sasim's own lane choice a blocked vehicle also
+        // blocks those behind it; with a departLane mode only its lane refuses the others (SUMO).
         release_claims(v, 0);
-        break;
+        if (v.depart_lane.mode == DepartLaneMode::own) break;
+        refused |= std::uint64_t{1} << ln.index;
+        ++qi;
+        continue;
       }
       v.lane = lane;
       v.ri = 0;
@@ -134,9 +147,10 @@ void Simulation::Impl::insertion(std::int64_t k) {
       if (opt.rng == RngMode::sumo) mark_joining(lane);
       ++count.inserted;
       --pending_count;
-      queue.pop_front();
+      queue.erase(queue.begin() + static_cast<std::ptrdiff_t>(qi));
     }
   }
+  std::erase_if(random_pending, [&](int s) { return veh[static_cast<std::size_t>(s)].inserted; });
 }
 
 /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found

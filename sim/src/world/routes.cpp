@@ -69,6 +69,11 @@ void Simulation::Impl::compute_usable(RtVeh& v) {
 int Simulation::Impl::lane_at(RtVeh& v, int ri) {
   int& chosen = v.route.lanes[static_cast<std::size_t>(ri)];
   if (chosen >= 0) return chosen;
+  if (ri == 0 && v.depart_lane.mode != DepartLaneMode::own) {
+    chosen = depart_lane_choice(v);
+    if (chosen >= 0) ++lanes[static_cast<std::size_t>(chosen)].claims;
+    return chosen;
+  }
   const RtLink& link = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(ri)])];
   const bool last = ri + 1 == static_cast<int>(v.route.links.size());
   const int prev_lane = ri > 0 ? v.route.lanes[static_cast<std::size_t>(ri - 1)] : -1;

@@ -16,6 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sim/depart_lane.h"
 #include "sim/fuel.h"
 #include "sim/krauss.h"
 #include "sim/vehicle.h"
@@ -118,6 +119,9 @@ struct RtVeh {
   double depart_pos_m = -1.0;  // < 0: length + POSITION_EPS
   double depart_speed_mps = 0.0;
   bool depart_speed_max = false;
+  DepartLane depart_lane;             // SUMO's departLane; own: lane_at's choice
+  int depart_draw = -1;               // "random": this step's draw (draw_depart_lanes)
+  std::vector<double> depart_best_m;  // "best": bestLanes lengths of the first attempt, kept as SUMO keeps them
   bool inserted = false;
   // Where it is: route index, lane, front position and speed.
   int ri = 0;
@@ -183,6 +187,9 @@ struct Simulation::Impl {
   std::vector<char> lane_active;
   std::vector<int> joining_lanes;
   std::mt19937 flow_rng, parse_rng;
+  // SUMO's global generator (RandHelper's default), which departLane="random" draws from.
+  std::mt19937 default_rng{static_cast<std::uint32_t>(opt.seed)};
+  std::vector<int> random_pending;  // not yet inserted "random" vehicles, in creation order
   StepHook* hook = nullptr;
   Counters count;
   mutable Probe probe;
@@ -260,6 +267,13 @@ struct Simulation::Impl {
   /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
   /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
   bool insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed);
+  // ---------------------------------------------------------------- depart_lane.cpp
+  /// The lane of the entry link for a vehicle with a departLane mode (MSEdge::getDepartLane), -1 none.
+  int depart_lane_choice(RtVeh& v);
+  /// The bestLanes lengths of the entry link's lanes (MSVehicle::updateBestLanes from its first lane).
+  std::vector<double> entry_best_lengths(const RtVeh& v) const;
+  /// One "random" draw for every pending vehicle, in creation order (SUMO tries them all each step).
+  void draw_depart_lanes(std::int64_t k);
   // ---------------------------------------------------------------- outputs.cpp
   void record_trajectories(std::int64_t k);
   // ---------------------------------------------------------------- world.cpp
