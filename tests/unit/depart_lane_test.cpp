@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
 #include <map>
 #include <random>
 #include <string>
@@ -7,6 +12,9 @@
 
 #include "sim/depart_lane.h"
 #include "sim/io/scenario_file.h"
+#include "sim/io/scenario_writer.h"
+#include "sim/io/sumo_export.h"
+#include "sim/io/sumo_import.h"
 #include "sim/rng.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
@@ -360,6 +368,109 @@ TEST(DepartLaneErrors, LaneThatCannotFollowTheRoute) {
     t.replace(t.find(conn2), conn2.size(), conn12);
     EXPECT_NO_THROW(io::load_scenario_text(t, "ok.toml")) << ok;
   }
+}
+
+// --------------------------------------------------------------------------- SUMO files and the writer
+
+TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sasim_depart_lane_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Edge a: a sidewalk (dropped on import, so SUMO's lane 2 is sasim's lane 1) and two car lanes.
+  std::ofstream(dir / "n.net.xml") << R"(<net version="1.9">
+  <location netOffset="0,0"/>
+  <edge id="a" from="A" to="B"><lane id="a_0" index="0" allow="pedestrian" speed="2" length="100"/><lane id="a_1" index="1" speed="13.89" length="100"/><lane id="a_2" index="2" speed="13.89" length="100"/></edge>
+  <junction id="A" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
+  <junction id="B" type="dead_end" x="100" y="0" incLanes="a_0 a_1 a_2" intLanes=""/>
+</net>
+)";
+  std::ofstream(dir / "r.rou.xml") << R"(<routes>
+  <route id="r" edges="a"/>
+  <flow id="f" route="r" begin="0" end="10" period="5" departLane="random"/>
+  <vehicle id="v0" route="r" depart="1" departLane="2"/>
+  <vehicle id="v1" route="r" depart="2" departLane="best"/>
+  <vehicle id="v2" route="r" depart="3"/>
+  <vehicle id="v3" route="r" depart="4" departLane="0"/>
+  <vehicle id="v4" route="r" depart="5" departLane="best_prob"/>
+</routes>
+)";
+  io::SumoFiles files;
+  files.net = dir / "n.net.xml";
+  files.routes = {dir / "r.rou.xml"};
+  const io::SumoImport imp = io::import_sumo(files);
+  fs::remove_all(dir);
+  ASSERT_EQ(imp.scenario.flows.size(), 1u);
+  ASSERT_EQ(imp.scenario.vehicles.size(), 5u);
+  EXPECT_EQ(imp.scenario.flows[0].depart_lane, (DepartLane{DepartLaneMode::random}));
+  EXPECT_EQ(imp.scenario.vehicles[0].depart_lane, (DepartLane{DepartLaneMode::index, 1}));  // renumbered
+  EXPECT_EQ(imp.scenario.vehicles[1].depart_lane, (DepartLane{DepartLaneMode::best}));
+  EXPECT_EQ(imp.scenario.vehicles[2].depart_lane, DepartLane{});  // absent: sasim's own choice
+  EXPECT_EQ(imp.scenario.vehicles[3].depart_lane, DepartLane{});  // the sidewalk: reported
+  EXPECT_EQ(imp.scenario.vehicles[4].depart_lane, DepartLane{});  // not a SUMO 1.15 value: reported
+  auto warned = [&](const std::string& what) {
+    return std::any_of(imp.warnings.begin(), imp.warnings.end(),
+                       [&](const std::string& w) { return w.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(warned("vehicle v3: departLane 0 is not a lane of 'a' open to cars"));
+  EXPECT_TRUE(warned("vehicle v4: departLane 'best_prob' not represented"));
+  ASSERT_TRUE(validate(imp.scenario).empty());
+
+  // The exporter writes the modes (the index in SUMO's numbering of the exported network).
+  const io::SumoExport ex = io::export_sumo(imp.scenario);
+  std::string routes;
+  for (const io::SumoExportFile& f : ex.files)
+    if (f.name.find(".rou.xml") != std::string::npos) routes = f.content;
+  EXPECT_NE(routes.find("departLane=\"random\""), std::string::npos) << routes;
+  EXPECT_NE(routes.find("departLane=\"1\""), std::string::npos) << routes;
+  EXPECT_NE(routes.find("departLane=\"best\""), std::string::npos) << routes;
+
+  // The scenario writer keeps them: written and read back, the same modes.
+  const Scenario back = io::load_scenario_text(io::write_scenario_text(imp.scenario), "back.toml");
+  ASSERT_EQ(back.vehicles.size(), 5u);
+  EXPECT_EQ(back.flows[0].depart_lane, imp.scenario.flows[0].depart_lane);
+  for (std::size_t i = 0; i < back.vehicles.size(); ++i)
+    EXPECT_EQ(back.vehicles[i].depart_lane, imp.scenario.vehicles[i].depart_lane) << i;
+}
+
+TEST(DepartLaneFiles, ImportFallsBackWhereALaneCannotFollowTheRoute) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sasim_depart_lane_fb_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Lane a_1 only turns into c; a vehicle routed a -> b inserted there would need a lane change.
+  std::ofstream(dir / "n.net.xml") << R"(<net version="1.9">
+  <location netOffset="0,0"/>
+  <edge id="a" from="A" to="B"><lane id="a_0" index="0" speed="13.89" length="100"/><lane id="a_1" index="1" speed="13.89" length="100"/></edge>
+  <edge id="b" from="B" to="C"><lane id="b_0" index="0" speed="13.89" length="100"/></edge>
+  <edge id="c" from="B" to="D"><lane id="c_0" index="0" speed="13.89" length="100"/></edge>
+  <junction id="A" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
+  <junction id="B" type="priority" x="100" y="0" incLanes="a_0 a_1" intLanes=""/>
+  <junction id="C" type="dead_end" x="200" y="0" incLanes="b_0" intLanes=""/>
+  <junction id="D" type="dead_end" x="100" y="100" incLanes="c_0" intLanes=""/>
+  <connection from="a" to="b" fromLane="0" toLane="0" dir="s" state="M"/>
+  <connection from="a" to="c" fromLane="1" toLane="0" dir="l" state="M"/>
+</net>
+)";
+  std::ofstream(dir / "r.rou.xml") << R"(<routes>
+  <route id="ab" edges="a b"/>
+  <route id="ac" edges="a c"/>
+  <vehicle id="v0" route="ab" depart="1" departLane="free"/>
+  <vehicle id="v1" route="ab" depart="2" departLane="allowed"/>
+  <vehicle id="v2" route="ac" depart="3" departLane="1"/>
+</routes>
+)";
+  io::SumoFiles files;
+  files.net = dir / "n.net.xml";
+  files.routes = {dir / "r.rou.xml"};
+  const io::SumoImport imp = io::import_sumo(files);
+  fs::remove_all(dir);
+  ASSERT_EQ(imp.scenario.vehicles.size(), 3u);
+  EXPECT_EQ(imp.scenario.vehicles[0].depart_lane, DepartLane{});
+  EXPECT_EQ(imp.scenario.vehicles[1].depart_lane, (DepartLane{DepartLaneMode::allowed}));
+  EXPECT_EQ(imp.scenario.vehicles[2].depart_lane, (DepartLane{DepartLaneMode::index, 1}));
+  EXPECT_TRUE(std::any_of(imp.warnings.begin(), imp.warnings.end(), [](const std::string& w) {
+    return w.find("1 flows and vehicles: departLane=\"free\" replaced by sasim's lane choice") != std::string::npos;
+  }));
+  EXPECT_TRUE(validate(imp.scenario).empty());
 }
 
 }  // namespace

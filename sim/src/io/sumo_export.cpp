@@ -407,9 +407,11 @@ class Exporter {
     return os.str();
   }
 
-  /// departLane for an entry link: SUMO's "first" is lane 0; on several lanes "best" comes
-  /// closest to sasim's least occupied lane that continues along the route.
-  std::string depart_lane(const std::string& link, const std::string& who) {
+  /// departLane for an entry link: the scenario's mode when it has one (the same rule in SUMO).
+  /// Otherwise SUMO's "first" is lane 0; on several lanes "best" comes closest to sasim's least
+  /// occupied lane that continues along the route.
+  std::string depart_lane(const std::string& link, const DepartLane& d, const std::string& who) {
+    if (d.mode != DepartLaneMode::own) return attr("departLane", depart_lane_text(d));
     if (link_.at(link)->lanes < 2) return "";
     warn(who + ": enters a multi-lane link; SUMO's departLane=\"best\" stands in for sasim's lane choice");
     return attr("departLane", "best");
@@ -444,7 +446,7 @@ class Exporter {
       }
       os << attr("period", period_s);
     };
-    const std::string lane = depart_lane(f.from_link, "flow '" + f.id + "'");
+    const std::string lane = depart_lane(f.from_link, f.depart_lane, "flow '" + f.id + "'");
     if (routes.size() == 1) {
       open(f.id, routes.front().id);
       rate(1.0);
@@ -473,7 +475,7 @@ class Exporter {
       os << attr("departSpeed", "max");
     else if (v.depart_speed_mps > 0)
       os << attr("departSpeed", v.depart_speed_mps);
-    if (!first_link.empty()) os << depart_lane(first_link, "vehicle '" + v.id + "'");
+    if (!first_link.empty()) os << depart_lane(first_link, v.depart_lane, "vehicle '" + v.id + "'");
     os << "/>\n";
   }
 

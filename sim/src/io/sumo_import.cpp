@@ -365,6 +365,30 @@ class Importer {
     }
   }
 
+  /// departLane of a <flow> or <vehicle> entering at `edge`. Absent, it stays sasim's own lane
+  /// choice; SUMO lane indices are renumbered like the lanes (closed lanes are dropped, so "first"
+  /// and "random" see the same lanes as SUMO's allowed ones). A value sasim does not know, or an
+  /// index of a dropped lane, is reported and leaves the own choice.
+  DepartLane depart_lane_of(const pugi::xml_node& n, const std::string& edge, const std::string& who) {
+    const pugi::xml_attribute a = n.attribute("departLane");
+    if (!a) return {};
+    std::optional<DepartLane> d = parse_depart_lane(a.as_string());
+    if (d && d->mode == DepartLaneMode::index) {
+      const int index = sasim_lane(edge, d->index);
+      if (index < 0 && link(edge)) {
+        warn(who + ": departLane " + a.as_string() + " is not a lane of '" + edge +
+             "' open to cars; sasim's lane choice used");
+        return {};
+      }
+      if (index >= 0) d->index = index;
+    }
+    if (!d) {
+      warn(who + ": departLane '" + std::string(a.as_string()) + "' not represented; sasim's lane choice used");
+      return {};
+    }
+    return *d;
+  }
+
   /// sasim lane index of SUMO lane `index` of `edge` (-1: dropped or unknown).
   int sasim_lane(const std::string& edge, int index) const {
     auto it = lane_map_.find(edge);
@@ -539,7 +563,6 @@ class Importer {
     if (!root) throw std::runtime_error(f.top() + "no <routes> element");
     int anon = 0;
     std::map<std::string, int> skipped;
-    int depart_lane_notes = 0;
     for (const pugi::xml_node& n : root.children()) {
       if (n.type() != pugi::node_element) continue;
       const std::string tag = n.name();
@@ -562,7 +585,8 @@ class Importer {
         for (const RouteSpec& r : out_.scenario.routes)
           if (r.id == route && !r.links.empty()) fl.from_link = r.links.front();
         flow_rate(f, n, fl);
-        for (const char* a : {"departLane", "departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
+        fl.depart_lane = depart_lane_of(n, fl.from_link, "flow " + fl.id);
+        for (const char* a : {"departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
           if (n.attribute(a)) warn("flow " + fl.id + ": " + a + " ignored (sasim departs at 5.1 m with speed 0)");
         out_.scenario.flows.push_back(fl);
       } else if (tag == "vehicle") {
@@ -594,15 +618,15 @@ class Importer {
             warn("vehicle " + v.id + ": departSpeed '" + ds + "' replaced by 0");
           }
         }
-        const std::string dl = n.attribute("departLane").as_string("first");
-        if (dl != "first" && dl != "free" && dl != "best" && dl != "0") ++depart_lane_notes;
+        std::string first_link;  // a route given inside the vehicle is the last one read
+        for (auto r = out_.scenario.routes.rbegin(); r != out_.scenario.routes.rend() && first_link.empty(); ++r)
+          if (r->id == v.route && !r->links.empty()) first_link = r->links.front();
+        v.depart_lane = depart_lane_of(n, first_link, "vehicle " + v.id);
         out_.scenario.vehicles.push_back(v);
       } else {
         ++skipped["<" + tag + ">"];
       }
     }
-    if (depart_lane_notes)
-      warn(std::to_string(depart_lane_notes) + " vehicles' departLane replaced by sasim's lane choice");
     warn_not_represented(f.path, skipped);
   }
 
@@ -654,7 +678,8 @@ class Importer {
         if (n.attribute("to") || n.attribute("via"))
           warn("flow " + fl.id + ": 'to'/'via' ignored (routes come from the turn ratios)");
         flow_rate(f, n, fl);
-        for (const char* a : {"departLane", "departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
+        fl.depart_lane = depart_lane_of(n, fl.from_link, "flow " + fl.id);
+        for (const char* a : {"departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
           if (n.attribute(a)) warn("flow " + fl.id + ": " + a + " ignored (sasim departs at 5.1 m with speed 0)");
         out_.scenario.flows.push_back(fl);
       } else {
@@ -1490,8 +1515,39 @@ SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
   return out;
 }
 
+namespace {
+
+/// Vehicles do not change lanes yet: a departLane that can insert a vehicle on a lane that does
+/// not follow its route (validate() says which) falls back to sasim's own lane choice, counted
+/// in one warning per value.
+void keep_followable_depart_lanes(SumoImport& imp) {
+  std::map<std::string, int> replaced;
+  for (const ScenarioIssue& i : validate(imp.scenario)) {
+    const std::string suffix = "].depart_lane";
+    if (i.field.size() <= suffix.size() ||
+        i.field.compare(i.field.size() - suffix.size(), suffix.size(), suffix) != 0 ||
+        i.message.find("without a lane change") == std::string::npos)
+      continue;
+    const std::size_t open = i.field.find('[');
+    const std::size_t index = std::stoul(i.field.substr(open + 1));
+    DepartLane& d = i.field.rfind("flows[", 0) == 0 ? imp.scenario.flows.at(index).depart_lane
+                                                    : imp.scenario.vehicles.at(index).depart_lane;
+    ++replaced[depart_lane_text(d)];
+    d = DepartLane{};
+  }
+  for (const auto& [text, n] : replaced)
+    imp.warnings.push_back(
+        std::to_string(n) + " flows and vehicles: departLane=\"" + text +
+        "\" replaced by sasim's lane choice (it can insert on a lane that does not follow the route, "
+        "and vehicles do not change lanes)");
+}
+
+}  // namespace
+
 SumoImport import_sumo(const SumoFiles& files, const SumoImportOptions& options) {
-  return Importer(options).run(files);
+  SumoImport imp = Importer(options).run(files);
+  keep_followable_depart_lanes(imp);
+  return imp;
 }
 
 ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported,
