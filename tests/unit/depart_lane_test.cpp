@@ -372,19 +372,37 @@ TEST(DepartLaneErrors, LaneThatCannotFollowTheRoute) {
 
 // --------------------------------------------------------------------------- SUMO files and the writer
 
-TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
+/// A SUMO network and route file given as text, imported (the files live only for the import).
+io::SumoImport import_texts(const std::string& net, const std::string& routes) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sasim_depart_lane_" + std::to_string(::getpid()));
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("sasim_" + std::string(info->name()) + std::to_string(::getpid()));
   fs::create_directories(dir);
+  std::ofstream(dir / "n.net.xml") << net;
+  std::ofstream(dir / "r.rou.xml") << routes;
+  io::SumoFiles files;
+  files.net = dir / "n.net.xml";
+  files.routes = {dir / "r.rou.xml"};
+  io::SumoImport imp = io::import_sumo(files);
+  fs::remove_all(dir);
+  return imp;
+}
+
+bool warned(const io::SumoImport& imp, const std::string& what) {
+  return std::any_of(imp.warnings.begin(), imp.warnings.end(),
+                     [&](const std::string& w) { return w.find(what) != std::string::npos; });
+}
+
+TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
   // Edge a: a sidewalk (dropped on import, so SUMO's lane 2 is sasim's lane 1) and two car lanes.
-  std::ofstream(dir / "n.net.xml") << R"(<net version="1.9">
+  const io::SumoImport imp = import_texts(R"(<net version="1.9">
   <location netOffset="0,0"/>
   <edge id="a" from="A" to="B"><lane id="a_0" index="0" allow="pedestrian" speed="2" length="100"/><lane id="a_1" index="1" speed="13.89" length="100"/><lane id="a_2" index="2" speed="13.89" length="100"/></edge>
   <junction id="A" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
   <junction id="B" type="dead_end" x="100" y="0" incLanes="a_0 a_1 a_2" intLanes=""/>
 </net>
-)";
-  std::ofstream(dir / "r.rou.xml") << R"(<routes>
+)",
+                                          R"(<routes>
   <route id="r" edges="a"/>
   <flow id="f" route="r" begin="0" end="10" period="5" departLane="random"/>
   <vehicle id="v0" route="r" depart="1" departLane="2"/>
@@ -393,12 +411,7 @@ TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
   <vehicle id="v3" route="r" depart="4" departLane="0"/>
   <vehicle id="v4" route="r" depart="5" departLane="best_prob"/>
 </routes>
-)";
-  io::SumoFiles files;
-  files.net = dir / "n.net.xml";
-  files.routes = {dir / "r.rou.xml"};
-  const io::SumoImport imp = io::import_sumo(files);
-  fs::remove_all(dir);
+)");
   ASSERT_EQ(imp.scenario.flows.size(), 1u);
   ASSERT_EQ(imp.scenario.vehicles.size(), 5u);
   EXPECT_EQ(imp.scenario.flows[0].depart_lane, (DepartLane{DepartLaneMode::random}));
@@ -407,12 +420,8 @@ TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
   EXPECT_EQ(imp.scenario.vehicles[2].depart_lane, DepartLane{});  // absent: sasim's own choice
   EXPECT_EQ(imp.scenario.vehicles[3].depart_lane, DepartLane{});  // the sidewalk: reported
   EXPECT_EQ(imp.scenario.vehicles[4].depart_lane, DepartLane{});  // not a SUMO 1.15 value: reported
-  auto warned = [&](const std::string& what) {
-    return std::any_of(imp.warnings.begin(), imp.warnings.end(),
-                       [&](const std::string& w) { return w.find(what) != std::string::npos; });
-  };
-  EXPECT_TRUE(warned("vehicle v3: departLane 0 is not a lane of 'a' open to cars"));
-  EXPECT_TRUE(warned("vehicle v4: departLane 'best_prob' not represented"));
+  EXPECT_TRUE(warned(imp, "vehicle v3: departLane 0 is not a lane of 'a' open to cars"));
+  EXPECT_TRUE(warned(imp, "vehicle v4: departLane 'best_prob' not represented"));
   ASSERT_TRUE(validate(imp.scenario).empty());
 
   // The exporter writes the modes (the index in SUMO's numbering of the exported network).
@@ -433,11 +442,8 @@ TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
 }
 
 TEST(DepartLaneFiles, ImportFallsBackWhereALaneCannotFollowTheRoute) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sasim_depart_lane_fb_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
   // Lane a_1 only turns into c; a vehicle routed a -> b inserted there would need a lane change.
-  std::ofstream(dir / "n.net.xml") << R"(<net version="1.9">
+  const io::SumoImport imp = import_texts(R"(<net version="1.9">
   <location netOffset="0,0"/>
   <edge id="a" from="A" to="B"><lane id="a_0" index="0" speed="13.89" length="100"/><lane id="a_1" index="1" speed="13.89" length="100"/></edge>
   <edge id="b" from="B" to="C"><lane id="b_0" index="0" speed="13.89" length="100"/></edge>
@@ -449,27 +455,20 @@ TEST(DepartLaneFiles, ImportFallsBackWhereALaneCannotFollowTheRoute) {
   <connection from="a" to="b" fromLane="0" toLane="0" dir="s" state="M"/>
   <connection from="a" to="c" fromLane="1" toLane="0" dir="l" state="M"/>
 </net>
-)";
-  std::ofstream(dir / "r.rou.xml") << R"(<routes>
+)",
+                                          R"(<routes>
   <route id="ab" edges="a b"/>
   <route id="ac" edges="a c"/>
   <vehicle id="v0" route="ab" depart="1" departLane="free"/>
   <vehicle id="v1" route="ab" depart="2" departLane="allowed"/>
   <vehicle id="v2" route="ac" depart="3" departLane="1"/>
 </routes>
-)";
-  io::SumoFiles files;
-  files.net = dir / "n.net.xml";
-  files.routes = {dir / "r.rou.xml"};
-  const io::SumoImport imp = io::import_sumo(files);
-  fs::remove_all(dir);
+)");
   ASSERT_EQ(imp.scenario.vehicles.size(), 3u);
   EXPECT_EQ(imp.scenario.vehicles[0].depart_lane, DepartLane{});
   EXPECT_EQ(imp.scenario.vehicles[1].depart_lane, (DepartLane{DepartLaneMode::allowed}));
   EXPECT_EQ(imp.scenario.vehicles[2].depart_lane, (DepartLane{DepartLaneMode::index, 1}));
-  EXPECT_TRUE(std::any_of(imp.warnings.begin(), imp.warnings.end(), [](const std::string& w) {
-    return w.find("1 flows and vehicles: departLane=\"free\" replaced by sasim's lane choice") != std::string::npos;
-  }));
+  EXPECT_TRUE(warned(imp, "1 flows and vehicles: departLane=\"free\" replaced by sasim's lane choice"));
   EXPECT_TRUE(validate(imp.scenario).empty());
 }
 
