@@ -370,6 +370,82 @@ TEST(DepartLaneErrors, LaneThatCannotFollowTheRoute) {
   }
 }
 
+TEST(DepartLaneErrors, FlowByTurningFractionsNeedsLanesThatReachEveryTurn) {
+  // A (2 lanes) splits: lane 0 to B, lane 1 to C, half the vehicles each way.
+  auto text = [](const std::string& depart_lane) {
+    return R"([scenario]
+name = "split"
+[[nodes]]
+id = "a"
+[[nodes]]
+id = "m"
+x_m = 200
+[[nodes]]
+id = "b"
+x_m = 400
+[[nodes]]
+id = "c"
+x_m = 200
+y_m = 200
+[[links]]
+id = "A"
+from = "a"
+to = "m"
+length_m = 200
+speed_mps = 13.89
+lanes = 2
+[[links]]
+id = "B"
+from = "m"
+to = "b"
+length_m = 200
+speed_mps = 13.89
+[[links]]
+id = "C"
+from = "m"
+to = "c"
+length_m = 200
+speed_mps = 13.89
+[[connections]]
+from = "A"
+to = "B"
+from_lane = 0
+[[connections]]
+from = "A"
+to = "C"
+from_lane = 1
+[[vehicle_types]]
+id = "car"
+[[turns]]
+at = "A"
+to = { B = 0.5, C = 0.5 }
+[[flows]]
+id = "f"
+type = "car"
+from = "A"
+period_s = 4
+)" + depart_lane +
+           "\n";
+  };
+  EXPECT_NE(issue_for(text("depart_lane = \"free\""), "flows[0].depart_lane")
+                .message.find("lane 1 of 'A', which cannot continue to link 'B'"),
+            std::string::npos);
+  EXPECT_NE(issue_for(text("depart_lane = \"first\""), "flows[0].depart_lane")
+                .message.find("lane 0 of 'A', which cannot continue to link 'C'"),
+            std::string::npos);
+  for (const char* ok : {"", "depart_lane = \"allowed\"", "depart_lane = \"best\""}) {
+    // These choose the lane of each vehicle's drawn turn, so every vehicle gets through.
+    const Scenario s = io::load_scenario_text(text(ok), "ok.toml");
+    RunOptions o;
+    o.duration_s = 120;
+    Simulation sim(s, o);
+    sim.run();
+    EXPECT_EQ(sim.counters().arrived + sim.counters().running + sim.counters().waiting_to_enter,
+              sim.counters().generated);
+    EXPECT_GT(sim.counters().arrived, 20) << ok;
+  }
+}
+
 // --------------------------------------------------------------------------- SUMO files and the writer
 
 /// A SUMO network and route file given as text, imported (the files live only for the import).
