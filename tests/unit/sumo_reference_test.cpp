@@ -148,7 +148,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
                       Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                       Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
-                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"},
+                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"}, Case{"depart_lanes", "run"},
                       Case{"yellow_pass_leader", "run"}, Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"},
                       Case{"lc_lane_drop", "stuck"}, Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"},
                       Case{"lc_lookahead", "lookahead"}),

@@ -69,6 +69,11 @@ void Simulation::Impl::compute_usable(RtVeh& v) {
 int Simulation::Impl::lane_at(RtVeh& v, int ri) {
   int& chosen = v.route.lanes[static_cast<std::size_t>(ri)];
   if (chosen >= 0) return chosen;
+  if (ri == 0 && v.depart_lane.mode != DepartLaneMode::own) {
+    chosen = depart_lane_choice(v);
+    if (chosen >= 0) ++lanes[static_cast<std::size_t>(chosen)].claims;
+    return chosen;
+  }
   if (v.changes_lanes && ri > 0) {
     // A vehicle that changes lanes enters the next link by a connection from the lane it is on
     // (its lane changes fix what that lane cannot reach); -1: that lane does not lead on.
