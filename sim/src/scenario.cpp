@@ -333,14 +333,14 @@ class Checker {
       if (!within(t.krauss.sigma, 0, 1)) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
       // validate(LaneChangeParams) starts each problem with SUMO's attribute name (lcStrategic: ...).
       const LaneChangeParams& lc = t.lane_change;
-      for (const auto& [x, name] : {std::pair{lc.strategic, "lc_strategic"}, std::pair{lc.cooperative, "lc_cooperative"},
-                                    std::pair{lc.speed_gain, "lc_speed_gain"}, std::pair{lc.keep_right, "lc_keep_right"},
-                                    std::pair{lc.assertive, "lc_assertive"},
-                                    std::pair{lc.lookahead_left, "lc_lookahead_left"},
-                                    std::pair{lc.speed_gain_right, "lc_speed_gain_right"},
-                                    std::pair{lc.keep_right_acceptance_time_s, "lc_keep_right_acceptance_time_s"},
-                                    std::pair{lc.overtake_delta_speed_factor, "lc_overtake_delta_speed_factor"},
-                                    std::pair{lc.cooperative_speed, "lc_cooperative_speed"}})
+      for (const auto& [x, name] :
+           {std::pair{lc.strategic, "lc_strategic"}, std::pair{lc.cooperative, "lc_cooperative"},
+            std::pair{lc.speed_gain, "lc_speed_gain"}, std::pair{lc.keep_right, "lc_keep_right"},
+            std::pair{lc.assertive, "lc_assertive"}, std::pair{lc.lookahead_left, "lc_lookahead_left"},
+            std::pair{lc.speed_gain_right, "lc_speed_gain_right"},
+            std::pair{lc.keep_right_acceptance_time_s, "lc_keep_right_acceptance_time_s"},
+            std::pair{lc.overtake_delta_speed_factor, "lc_overtake_delta_speed_factor"},
+            std::pair{lc.cooperative_speed, "lc_cooperative_speed"}})
         if (!within(x, -1e6, 1e6)) add(t.where, f + "." + name, "must be a finite number; got " + num(x));
       for (const std::string& problem : validate(lc)) add(t.where, f + ".lane_change", problem);
       if (!within(t.speed_factor_dev, 0, 100))
@@ -410,6 +410,7 @@ class Checker {
       if (fl.mode == FlowMode::probability && fl.number) add(fl.where, f + ".number", "applies to period flows only");
       if (!types_.count(fl.type)) add(fl.where, f + ".type", "unknown vehicle type '" + fl.type + "'");
       if (!link(fl.from_link)) add(fl.where, f + ".from", "unknown link '" + fl.from_link + "'");
+      depart_speed(fl.where, f, fl.depart_speed_mps);
       if (fl.mode == FlowMode::probability && (!(fl.probability_per_s >= 0) || fl.probability_per_s > 1))
         add(fl.where, f + ".probability_per_s", "must lie in [0, 1]; got " + num(fl.probability_per_s));
       if (fl.mode == FlowMode::period && (!(fl.period_s > 0) || fl.period_s > kMaxTime_s))
@@ -463,11 +464,7 @@ class Checker {
         time(v.where, f + ".depart_s", v.depart_s);
       if (v.depart_s < last_depart) add(v.where, f + ".depart_s", "vehicles must be listed in departure order");
       last_depart = v.depart_s;
-      if (v.depart_speed_mps < 0)
-        add(v.where, f + ".depart_speed_mps", "is negative");
-      else if (!within(v.depart_speed_mps, 0, kMaxSpeed_mps))
-        add(v.where, f + ".depart_speed_mps",
-            "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(v.depart_speed_mps));
+      depart_speed(v.where, f, v.depart_speed_mps);
       if (!finite(v.depart_pos_m)) add(v.where, f + ".depart_pos_m", "is not a finite number");
       if (it != routes.end() && !it->second->links.empty()) {
         const LinkSpec* l = link(it->second->links.front());
@@ -476,6 +473,13 @@ class Checker {
         check_depart_lane(v.where, f, v.depart_lane, it->second->links.front(), {it->second});
       }
     }
+  }
+
+  void depart_speed(const SourceLocation& where, const std::string& f, double speed_mps) {
+    if (speed_mps < 0)
+      add(where, f + ".depart_speed_mps", "is negative");
+    else if (!within(speed_mps, 0, kMaxSpeed_mps))
+      add(where, f + ".depart_speed_mps", "must be at most " + num(kMaxSpeed_mps) + " m/s; got " + num(speed_mps));
   }
 
   /// Some vehicle may keep its lanes from link to link (no lane changing within links).

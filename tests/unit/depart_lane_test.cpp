@@ -358,13 +358,18 @@ TEST(DepartLaneErrors, IndexBeyondTheLanesOfTheLink) {
 TEST(DepartLaneErrors, LaneThatCannotFollowTheRoute) {
   // B's lane 2 entered from A's lane 1 instead: a vehicle inserted on A's lane 2 would need a lane change.
   const std::string conn2 = "from_lane = 2\nto_lane = 2\n", conn12 = "from_lane = 1\nto_lane = 2\n";
+  // Only where vehicles keep their lanes: with lane changing (the default) "free" is fine.
+  const auto keep_lanes = [](std::string t) {
+    return t.replace(t.find("[run]\n"), 6, "[run]\nlane_changing = false\n");
+  };
   std::string text = one_vehicle("depart_lane = \"free\"");
   text.replace(text.find(conn2), conn2.size(), conn12);
-  const ScenarioIssue i = issue_for(text, "vehicles[0].depart_lane");
+  EXPECT_NO_THROW(io::load_scenario_text(text, "changing.toml"));
+  const ScenarioIssue i = issue_for(keep_lanes(text), "vehicles[0].depart_lane");
   EXPECT_NE(i.message.find("lane 2 of 'A', which cannot continue to route 'AB'"), std::string::npos) << i.message;
   // "allowed" and index 1 only choose lanes that go on: they load.
   for (const char* ok : {"depart_lane = \"allowed\"", "depart_lane = 1", "depart_lane = \"best\""}) {
-    std::string t = one_vehicle(ok);
+    std::string t = keep_lanes(one_vehicle(ok));
     t.replace(t.find(conn2), conn2.size(), conn12);
     EXPECT_NO_THROW(io::load_scenario_text(t, "ok.toml")) << ok;
   }
@@ -375,6 +380,8 @@ TEST(DepartLaneErrors, FlowByTurningFractionsNeedsLanesThatReachEveryTurn) {
   auto text = [](const std::string& depart_lane) {
     return R"([scenario]
 name = "split"
+[run]
+lane_changing = false
 [[nodes]]
 id = "a"
 [[nodes]]
@@ -517,7 +524,7 @@ TEST(DepartLaneFiles, ImportedFromSumoAndWrittenBack) {
     EXPECT_EQ(back.vehicles[i].depart_lane, imp.scenario.vehicles[i].depart_lane) << i;
 }
 
-TEST(DepartLaneFiles, ImportFallsBackWhereALaneCannotFollowTheRoute) {
+TEST(DepartLaneFiles, ImportKeepsModesThatNeedALaneChange) {
   // Lane a_1 only turns into c; a vehicle routed a -> b inserted there would need a lane change.
   const io::SumoImport imp = import_texts(R"(<net version="1.9">
   <location netOffset="0,0"/>
@@ -541,11 +548,17 @@ TEST(DepartLaneFiles, ImportFallsBackWhereALaneCannotFollowTheRoute) {
 </routes>
 )");
   ASSERT_EQ(imp.scenario.vehicles.size(), 3u);
-  EXPECT_EQ(imp.scenario.vehicles[0].depart_lane, DepartLane{});
+  // With lane changing a vehicle inserted on a_1 changes to a_0 on its way to b.
+  EXPECT_EQ(imp.scenario.vehicles[0].depart_lane, (DepartLane{DepartLaneMode::free}));
   EXPECT_EQ(imp.scenario.vehicles[1].depart_lane, (DepartLane{DepartLaneMode::allowed}));
   EXPECT_EQ(imp.scenario.vehicles[2].depart_lane, (DepartLane{DepartLaneMode::index, 1}));
-  EXPECT_TRUE(warned(imp, "1 flows and vehicles: departLane=\"free\" replaced by sasim's lane choice"));
   EXPECT_TRUE(validate(imp.scenario).empty());
+  // Without lane changing the same mode is refused, naming the vehicle.
+  Scenario keep = imp.scenario;
+  keep.run.lane_changing = false;
+  const std::vector<ScenarioIssue> issues = validate(keep);
+  ASSERT_FALSE(issues.empty());
+  EXPECT_EQ(issues.front().field, "vehicles[0].depart_lane");
 }
 
 }  // namespace

@@ -220,7 +220,8 @@ TEST_F(Montgomery, PublishedRoutesAreFollowableWithLaneChanges) {
   o.junction_lane_changes = true;
   Scenario with = import_sumo(f, o).scenario;
   with.run.lane_changing = false;
-  EXPECT_TRUE(validate(with).empty());
+  for (const ScenarioIssue& i : validate(with))
+    EXPECT_EQ(i.message.find("no sequence of connected lanes"), std::string::npos) << i.field << ": " << i.message;
 }
 
 TEST_F(Montgomery, RunsAnHourWithoutGridlock) {

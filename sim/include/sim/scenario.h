@@ -165,6 +165,8 @@ struct FlowSpec {
   std::vector<std::pair<std::string, double>> routes;  ///< (route id, weight); empty: draw by turning fractions
   SourceLocation where;
   DepartLane depart_lane{};  ///< lane on the entry link (SUMO's departLane)
+  double depart_speed_mps{};  ///< speed at insertion (SUMO's departSpeed)
+  bool depart_speed_max{};    ///< insert at the highest safe speed up to the lane's limit
 };
 
 /// One explicitly listed vehicle (a trip with its own route and departure).

@@ -164,7 +164,8 @@ void write_fcd(std::ostream& os, const Scenario& s, const Simulation& sim) {
 
 /// Lane changing can happen: it is on and some link has more than one lane.
 bool lane_changes_possible(const Scenario& s) {
-  return s.run.lane_changing && std::any_of(s.links.begin(), s.links.end(), [](const LinkSpec& l) { return l.lanes > 1; });
+  return s.run.lane_changing &&
+         std::any_of(s.links.begin(), s.links.end(), [](const LinkSpec& l) { return l.lanes > 1; });
 }
 
 void write_lanechanges(std::ostream& os, const Scenario& s, const Simulation& sim) {

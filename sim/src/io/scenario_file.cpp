@@ -337,11 +337,34 @@ Scenario parse(const toml::table& root, const std::string& file) {
   });
   r.each(root, "vehicle_types", [&](const toml::table& t, const std::string& p) {
     r.only(t, p,
-           {"id", "accel_mps2", "decel_mps2", "emergency_decel_mps2", "apparent_decel_mps2", "sigma", "tau_s",
-            "max_speed_mps", "length_m", "min_gap_m", "speed_factor_mean", "speed_factor_dev", "speed_factor_min",
-            "speed_factor_max", "mass_kg", "width_m", "height_m", "lane_changing", "lc_strategic", "lc_cooperative",
-            "lc_speed_gain", "lc_keep_right", "lc_assertive", "lc_lookahead_left", "lc_speed_gain_right",
-            "lc_keep_right_acceptance_time_s", "lc_overtake_delta_speed_factor", "lc_cooperative_speed"});
+           {"id",
+            "accel_mps2",
+            "decel_mps2",
+            "emergency_decel_mps2",
+            "apparent_decel_mps2",
+            "sigma",
+            "tau_s",
+            "max_speed_mps",
+            "length_m",
+            "min_gap_m",
+            "speed_factor_mean",
+            "speed_factor_dev",
+            "speed_factor_min",
+            "speed_factor_max",
+            "mass_kg",
+            "width_m",
+            "height_m",
+            "lane_changing",
+            "lc_strategic",
+            "lc_cooperative",
+            "lc_speed_gain",
+            "lc_keep_right",
+            "lc_assertive",
+            "lc_lookahead_left",
+            "lc_speed_gain_right",
+            "lc_keep_right_acceptance_time_s",
+            "lc_overtake_delta_speed_factor",
+            "lc_cooperative_speed"});
     VehicleTypeSpec v;
     v.id = r.str(t, p, "id", "", true);
     v.where = r.at(t);
@@ -406,6 +429,17 @@ Scenario parse(const toml::table& root, const std::string& file) {
     }
     s.turns.push_back(ts);
   });
+  // departSpeed: a number or "max" (the highest safe speed up to the lane's limit).
+  auto depart_speed = [&](const toml::table& t, const std::string& p, double& speed_mps, bool& max) {
+    if (const toml::node* n = t.get("depart_speed_mps"); n && n->is_string()) {
+      if (*n->value<std::string>() == "max")
+        max = true;
+      else
+        r.issue(*n, p + ".depart_speed_mps", "expected a number or \"max\"");
+    } else {
+      speed_mps = r.num(t, p, "depart_speed_mps", 0);
+    }
+  };
   // departLane: a lane index or a mode name, as SUMO writes it.
   auto depart_lane = [&](const toml::table& t, const std::string& p) {
     DepartLane d;
@@ -428,7 +462,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
   r.each(root, "flows", [&](const toml::table& t, const std::string& p) {
     r.only(t, p,
            {"id", "type", "from", "probability_per_s", "period_s", "vehs_per_hour", "begin_s", "end_s", "number",
-            "routes", "depart_lane"});
+            "routes", "depart_lane", "depart_speed_mps"});
     FlowSpec f;
     f.id = r.str(t, p, "id", "", true);
     f.type = r.str(t, p, "type", "", true);
@@ -467,6 +501,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
       }
     }
     f.depart_lane = depart_lane(t, p);
+    depart_speed(t, p, f.depart_speed_mps, f.depart_speed_max);
     s.flows.push_back(f);
   });
   r.each(root, "vehicles", [&](const toml::table& t, const std::string& p) {
@@ -477,14 +512,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     v.route = r.str(t, p, "route", "", true);
     v.depart_s = r.num(t, p, "depart_s", 0);
     v.depart_pos_m = r.num(t, p, "depart_pos_m", -1);
-    if (const toml::node* n = t.get("depart_speed_mps"); n && n->is_string()) {
-      if (*n->value<std::string>() == "max")
-        v.depart_speed_max = true;
-      else
-        r.issue(*n, p + ".depart_speed_mps", "expected a number or \"max\"");
-    } else {
-      v.depart_speed_mps = r.num(t, p, "depart_speed_mps", 0);
-    }
+    depart_speed(t, p, v.depart_speed_mps, v.depart_speed_max);
     v.depart_lane = depart_lane(t, p);
     v.where = r.at(t);
     s.vehicles.push_back(v);

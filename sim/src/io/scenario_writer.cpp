@@ -193,7 +193,9 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   if (!o.licence.empty()) sc.str("licence", o.licence);
   os << "scenario = " << sc.text() << '\n';
   Inline run;
-  run.num("duration_s", s.run.duration_s).integer("seed", static_cast<std::int64_t>(s.run.seed)).num("step_s", s.run.step_s);
+  run.num("duration_s", s.run.duration_s)
+      .integer("seed", static_cast<std::int64_t>(s.run.seed))
+      .num("step_s", s.run.step_s);
   if (!s.run.lane_changing) run.boolean("lane_changing", false);
   os << "run = " << run.text() << '\n';
 
@@ -226,11 +228,7 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
   });
   array(os, "detectors", s.detectors, [](const DetectorSpec& d) {
     Inline t;
-    t.str("id", d.id)
-        .str("link", d.link)
-        .integer("lane", d.lane)
-        .num("pos_m", d.pos_m)
-        .str("role", to_string(d.role));
+    t.str("id", d.id).str("link", d.link).integer("lane", d.lane).num("pos_m", d.pos_m).str("role", to_string(d.role));
     if (!d.signal.empty()) t.str("signal", d.signal);
     if (!d.note.empty()) t.str("note", d.note);
     return t;
@@ -265,12 +263,15 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     const LaneChangeParams d;
     const LaneChangeParams& lc = v.lane_change;
     for (const auto& [key, value, def] :
-         {std::tuple{"lc_strategic", lc.strategic, d.strategic}, std::tuple{"lc_cooperative", lc.cooperative, d.cooperative},
-          std::tuple{"lc_speed_gain", lc.speed_gain, d.speed_gain}, std::tuple{"lc_keep_right", lc.keep_right, d.keep_right},
+         {std::tuple{"lc_strategic", lc.strategic, d.strategic},
+          std::tuple{"lc_cooperative", lc.cooperative, d.cooperative},
+          std::tuple{"lc_speed_gain", lc.speed_gain, d.speed_gain},
+          std::tuple{"lc_keep_right", lc.keep_right, d.keep_right},
           std::tuple{"lc_assertive", lc.assertive, d.assertive},
           std::tuple{"lc_lookahead_left", lc.lookahead_left, d.lookahead_left},
           std::tuple{"lc_speed_gain_right", lc.speed_gain_right, d.speed_gain_right},
-          std::tuple{"lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s, d.keep_right_acceptance_time_s},
+          std::tuple{"lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s,
+                     d.keep_right_acceptance_time_s},
           std::tuple{"lc_overtake_delta_speed_factor", lc.overtake_delta_speed_factor, d.overtake_delta_speed_factor},
           std::tuple{"lc_cooperative_speed", lc.cooperative_speed, d.cooperative_speed}})
       if (value != def) t.num(key, value);
@@ -293,6 +294,10 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     else if (!f.routes.empty())
       t.weights("routes", f.routes);
     depart_lane(t, f.depart_lane);
+    if (f.depart_speed_max)
+      t.str("depart_speed_mps", "max");
+    else if (f.depart_speed_mps != 0.0)
+      t.num("depart_speed_mps", f.depart_speed_mps);
     return t;
   });
   array(os, "vehicles", s.vehicles, [](const VehicleSpec& v) {

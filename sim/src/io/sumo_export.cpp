@@ -410,6 +410,11 @@ class Exporter {
   /// departLane for an entry link: the scenario's mode when it has one (the same rule in SUMO).
   /// Otherwise SUMO's "first" is lane 0; on several lanes "best" comes closest to sasim's least
   /// occupied lane that continues along the route.
+  static std::string depart_speed(double speed_mps, bool max) {
+    if (max) return attr("departSpeed", "max");
+    return speed_mps > 0 ? attr("departSpeed", speed_mps) : "";
+  }
+
   std::string depart_lane(const std::string& link, const DepartLane& d, const std::string& who) {
     if (d.mode != DepartLaneMode::own) return attr("departLane", depart_lane_text(d));
     if (link_.at(link)->lanes < 2) return "";
@@ -446,7 +451,8 @@ class Exporter {
       }
       os << attr("period", period_s);
     };
-    const std::string lane = depart_lane(f.from_link, f.depart_lane, "flow '" + f.id + "'");
+    const std::string lane = depart_lane(f.from_link, f.depart_lane, "flow '" + f.id + "'") +
+                             depart_speed(f.depart_speed_mps, f.depart_speed_max);
     if (routes.size() == 1) {
       open(f.id, routes.front().id);
       rate(1.0);
@@ -471,10 +477,7 @@ class Exporter {
     os << "    <vehicle" << attr("id", v.id) << attr("type", v.type) << attr("route", v.route)
        << attr("depart", v.depart_s);
     if (v.depart_pos_m >= 0) os << attr("departPos", v.depart_pos_m);
-    if (v.depart_speed_max)
-      os << attr("departSpeed", "max");
-    else if (v.depart_speed_mps > 0)
-      os << attr("departSpeed", v.depart_speed_mps);
+    os << depart_speed(v.depart_speed_mps, v.depart_speed_max);
     if (!first_link.empty()) os << depart_lane(first_link, v.depart_lane, "vehicle '" + v.id + "'");
     os << "/>\n";
   }

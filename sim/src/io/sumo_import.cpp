@@ -563,6 +563,20 @@ class Importer {
     type_ids_.insert(t.id);
   }
 
+  /// departSpeed: a number, or "max" / "desired" / "speedLimit" as the highest safe speed.
+  void depart_speed_of(const pugi::xml_node& n, double& speed_mps, bool& max, const std::string& who) {
+    const std::string ds = n.attribute("departSpeed").as_string("0");
+    if (ds == "max" || ds == "desired" || ds == "speedLimit") {
+      max = true;
+      return;
+    }
+    try {
+      speed_mps = std::stod(ds);
+    } catch (const std::exception&) {
+      warn(who + ": departSpeed '" + ds + "' replaced by 0");
+    }
+  }
+
   RouteSpec route_of(XmlFile& f, const pugi::xml_node& n, const std::string& id) {
     RouteSpec r;
     r.id = id;
@@ -600,8 +614,9 @@ class Importer {
           if (r.id == route && !r.links.empty()) fl.from_link = r.links.front();
         flow_rate(f, n, fl);
         fl.depart_lane = depart_lane_of(n, fl.from_link, "flow " + fl.id);
-        for (const char* a : {"departPos", "departSpeed", "arrivalPos", "arrivalSpeed"})
-          if (n.attribute(a)) warn("flow " + fl.id + ": " + a + " ignored (sasim departs at 5.1 m with speed 0)");
+        depart_speed_of(n, fl.depart_speed_mps, fl.depart_speed_max, "flow " + fl.id);
+        for (const char* a : {"departPos", "arrivalPos", "arrivalSpeed"})
+          if (n.attribute(a)) warn("flow " + fl.id + ": " + a + " ignored (sasim's flows depart at 5.1 m)");
         out_.scenario.flows.push_back(fl);
       } else if (tag == "vehicle") {
         VehicleSpec v;
@@ -622,16 +637,7 @@ class Importer {
             warn("vehicle " + v.id + ": departPos '" + dp + "' replaced by base");
           }
         }
-        const std::string ds = n.attribute("departSpeed").as_string("0");
-        if (ds == "max" || ds == "desired" || ds == "speedLimit") {
-          v.depart_speed_max = true;
-        } else {
-          try {
-            v.depart_speed_mps = std::stod(ds);
-          } catch (const std::exception&) {
-            warn("vehicle " + v.id + ": departSpeed '" + ds + "' replaced by 0");
-          }
-        }
+        depart_speed_of(n, v.depart_speed_mps, v.depart_speed_max, "vehicle " + v.id);
         std::string first_link;  // a route given inside the vehicle is the last one read
         for (auto r = out_.scenario.routes.rbegin(); r != out_.scenario.routes.rend() && first_link.empty(); ++r)
           if (r->id == v.route && !r->links.empty()) first_link = r->links.front();
@@ -1529,39 +1535,8 @@ SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
   return out;
 }
 
-namespace {
-
-/// Where vehicles keep their lanes (lane changing off): a departLane that can insert a vehicle on
-/// a lane that does not follow its route (validate() says which) falls back to sasim's own lane
-/// choice, counted in one warning per value.
-void keep_followable_depart_lanes(SumoImport& imp) {
-  std::map<std::string, int> replaced;
-  for (const ScenarioIssue& i : validate(imp.scenario)) {
-    const std::string suffix = "].depart_lane";
-    if (i.field.size() <= suffix.size() ||
-        i.field.compare(i.field.size() - suffix.size(), suffix.size(), suffix) != 0 ||
-        i.message.find("without a lane change") == std::string::npos)
-      continue;
-    const std::size_t open = i.field.find('[');
-    const std::size_t index = std::stoul(i.field.substr(open + 1));
-    DepartLane& d = i.field.rfind("flows[", 0) == 0 ? imp.scenario.flows.at(index).depart_lane
-                                                    : imp.scenario.vehicles.at(index).depart_lane;
-    ++replaced[depart_lane_text(d)];
-    d = DepartLane{};
-  }
-  for (const auto& [text, n] : replaced)
-    imp.warnings.push_back(
-        std::to_string(n) + " flows and vehicles: departLane=\"" + text +
-        "\" replaced by sasim's lane choice (it can insert on a lane that does not follow the route, "
-        "and vehicles do not change lanes)");
-}
-
-}  // namespace
-
 SumoImport import_sumo(const SumoFiles& files, const SumoImportOptions& options) {
-  SumoImport imp = Importer(options).run(files);
-  keep_followable_depart_lanes(imp);
-  return imp;
+  return Importer(options).run(files);
 }
 
 ScenarioWriteOptions import_write_options(const SumoFiles& files, const SumoImport& imported,

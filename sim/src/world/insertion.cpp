@@ -31,6 +31,8 @@ void Simulation::Impl::create_vehicle(int flow, double depart_sched_s, std::size
     v.index_in_flow = flow_generated[static_cast<std::size_t>(flow)]++;
     v.key = VehicleKey::of_flow(static_cast<std::uint64_t>(flow), static_cast<std::uint64_t>(v.index_in_flow));
     type = sc.flows[static_cast<std::size_t>(flow)].type;
+    v.depart_speed_mps = sc.flows[static_cast<std::size_t>(flow)].depart_speed_mps;
+    v.depart_speed_max = sc.flows[static_cast<std::size_t>(flow)].depart_speed_max;
   } else {
     const VehicleSpec& spec = sc.vehicles[explicit_index];
     v.index_in_flow = static_cast<std::int64_t>(explicit_index);
@@ -164,11 +166,13 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
   if (leader >= 0) {
     lead_gap = back_on_lane(veh[static_cast<std::size_t>(leader)], lane) - depart_pos - v.min_gap_m;
   } else if (v.route.links.size() > 1) {
-    const int next = lane_at(v, 1);
-    const RtLane& nl = lanes[static_cast<std::size_t>(next)];
-    leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
-    if (leader >= 0)
-      lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+    // A lane that does not lead on (next < 0) has no leader beyond its end: the vehicle stops there.
+    if (const int next = lane_at(v, 1); next >= 0) {
+      const RtLane& nl = lanes[static_cast<std::size_t>(next)];
+      leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
+      if (leader >= 0)
+        lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+    }
   }
   if (leader >= 0 && lead_gap < 0) return false;
   if (leader >= 0 && depart_speed > 0) {

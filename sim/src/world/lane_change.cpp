@@ -242,7 +242,9 @@ void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<i
     };
     const auto follower_on = [&](int i) {
       const ChangerLane& t = el[static_cast<std::size_t>(i)];
-      const int f = closer_follower(v.pos_m, t.front(), t.hopped);
+      // getRealFollower: the closer of the next unprocessed and the hopped vehicle, then again
+      // against the lane's partial occupant (none here), which drops a candidate ahead of ego
+      const int f = closer_follower(v.pos_m, closer_follower(v.pos_m, t.front(), t.hopped), -1);
       if (f < 0) return consecutive_follower(ego, link.lanes[static_cast<std::size_t>(i)]);
       const RtVeh& w = veh[static_cast<std::size_t>(f)];
       return lc_neighbour(f, v.pos_m - v.length_m - w.pos_m - w.min_gap_m);
