@@ -18,7 +18,10 @@ double lane_start_to_line(const Network& net, int lane, int signal, int depth) {
   for (int c : ln.out) {
     const ConnectionInfo& rc = net.connections[static_cast<std::size_t>(c)];
     if (rc.signal == signal) return ln.length_m;
-    if (depth < 4) best = std::min(best, ln.length_m + lane_start_to_line(net, rc.to_lane, signal, depth + 1));
+    if (depth < 4) {
+      const double via = rc.via_lane >= 0 ? net.lanes[static_cast<std::size_t>(rc.via_lane)].length_m : 0.0;
+      best = std::min(best, ln.length_m + via + lane_start_to_line(net, rc.to_lane, signal, depth + 1));
+    }
   }
   return best;
 }
@@ -61,6 +64,55 @@ void place_sumo_detectors(Network& net, const SignalSpec& sig, int s) {
     net.detectors.push_back(info);
     for (int p : served) w.phase_detectors[static_cast<std::size_t>(p)].push_back(d);
   }
+}
+
+/// One internal lane per connection with a via, after all link lanes (so a scenario without vias
+/// numbers its lanes as before). Named as netconvert names them: ":<node>_<n>_<k>", n the
+/// position of the first of a run of movements between the same two links at that node, k the
+/// position in that run; they come first in SUMO's lane order, by node id.
+void add_internal_lanes(const Scenario& sc, Network& net) {
+  std::map<std::string, int> at_node;  // movements seen so far per node
+  std::vector<std::pair<std::string, int>> order;  // (node, n * 1000 + k) per internal lane
+  const ConnectionSpec* run_start = nullptr;
+  int run_n = 0, run_k = 0;
+  for (std::size_t i = 0; i < sc.connections.size(); ++i) {
+    const ConnectionSpec& c = sc.connections[i];
+    const std::string& node = sc.links[static_cast<std::size_t>(net.link_index.at(c.from_link))].to_node;
+    const int n = at_node[node]++;
+    const bool same_run = run_start && run_start->from_link == c.from_link && run_start->to_link == c.to_link;
+    if (!same_run) {
+      run_start = &c;
+      run_n = n;
+      run_k = 0;
+    } else {
+      ++run_k;
+    }
+    if (!c.via_length_m) continue;
+    ConnectionInfo& rc = net.connections[i];
+    const LaneInfo& from = net.lanes[static_cast<std::size_t>(rc.from_lane)];
+    LaneInfo lane;
+    lane.link = from.link;
+    lane.index = from.index;
+    lane.length_m = *c.via_length_m;
+    lane.speed_mps = *c.via_speed_mps;
+    lane.id = ":" + node + "_" + std::to_string(run_n) + "_" + std::to_string(run_k);
+    lane.internal = true;
+    lane.via_of = static_cast<int>(i);
+    rc.via_lane = static_cast<int>(net.lanes.size());
+    order.emplace_back(node, run_n * 1000 + run_k);
+    net.lanes.push_back(std::move(lane));
+  }
+  if (order.empty()) return;
+  const int first = static_cast<int>(net.lanes.size() - order.size());
+  std::vector<int> idx(order.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
+    return order[static_cast<std::size_t>(a)] < order[static_cast<std::size_t>(b)];
+  });
+  for (LaneInfo& l : net.lanes)
+    if (!l.internal) l.sumo_index += static_cast<int>(order.size());
+  for (std::size_t n = 0; n < idx.size(); ++n)
+    net.lanes[static_cast<std::size_t>(first + idx[n])].sumo_index = static_cast<int>(n);
 }
 
 void build_lanes_and_connections(const Scenario& sc, Network& net) {
@@ -109,6 +161,7 @@ void build_lanes_and_connections(const Scenario& sc, Network& net) {
     net.links[static_cast<std::size_t>(net.link_index.at(c.from_link))].sink = false;
     net.connections.push_back(std::move(rc));
   }
+  add_internal_lanes(sc, net);
   auto& conns = net.connections;
   for (std::size_t a = 0; a < conns.size(); ++a)
     for (std::size_t b = 0; b < conns.size(); ++b)

@@ -110,6 +110,17 @@ class Checker {
     return it == links_.end() ? nullptr : it->second;
   }
 
+  /// A via is given whole (length and speed) or not at all.
+  void check_via(const ConnectionSpec& c, const std::string& f) {
+    if (c.via_length_m.has_value() != c.via_speed_mps.has_value())
+      add(c.where, f + (c.via_length_m ? ".via_speed_mps" : ".via_length_m"),
+          "give both via_length_m and via_speed_mps, or neither");
+    if (c.via_length_m && (!(*c.via_length_m > 0) || !finite(*c.via_length_m)))
+      add(c.where, f + ".via_length_m", "must be positive and finite; got " + num(*c.via_length_m));
+    if (c.via_speed_mps && (!(*c.via_speed_mps > 0) || !finite(*c.via_speed_mps)))
+      add(c.where, f + ".via_speed_mps", "must be positive and finite; got " + num(*c.via_speed_mps));
+  }
+
   void check_connections() {
     std::set<std::tuple<std::string, int, std::string, int>> seen;
     for (std::size_t i = 0; i < s_.connections.size(); ++i) {
@@ -137,6 +148,7 @@ class Checker {
         signal_refs_.push_back(i);
       }
       if (a && b) successors_[a->id].insert(b->id);
+      check_via(c, f);
     }
     // Yielding is a relation between movements that meet at one junction.
     for (std::size_t i = 0; i < s_.connections.size(); ++i) {

@@ -122,7 +122,13 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
   const RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
   double seen = m.lanes[static_cast<std::size_t>(v.lane)].length_m - v.pos_m;
   int lane = v.lane;
-  for (int ri = v.ri; ri + 1 < static_cast<int>(v.route.links.size()) && seen <= horizon_m; ++ri) {
+  int from_ri = v.ri;
+  if (m.lanes[static_cast<std::size_t>(lane)].internal) {  // past the line, on the way through the junction
+    lane = m.lanes[static_cast<std::size_t>(lane)].via_to;
+    seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
+    ++from_ri;
+  }
+  for (int ri = from_ri; ri + 1 < static_cast<int>(v.route.links.size()) && seen <= horizon_m; ++ri) {
     // Read-only: a lane not chosen yet is not chosen here (asking must not change the run), so
     // follow any connection towards the next link; they all cross the same junction.
     int c = -1;
@@ -138,6 +144,8 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
     }
     if (c < 0) break;
     if (m.conns[static_cast<std::size_t>(c)].signal >= 0) return {m.conns[static_cast<std::size_t>(c)].signal, seen};
+    if (const int via = m.conns[static_cast<std::size_t>(c)].via; via >= 0)
+      seen += m.lanes[static_cast<std::size_t>(via)].length_m;
     lane = m.conns[static_cast<std::size_t>(c)].to_lane;
     seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
   }
@@ -200,7 +208,8 @@ const Simulation::Probe& Simulation::probe() const {
       }
       char ahead = '-';
       // Only a lane already chosen: probing must not change the run.
-      if (v.ri + 1 < static_cast<int>(v.route.links.size()) && v.route.lanes[static_cast<std::size_t>(v.ri + 1)] >= 0)
+      if (!ln.internal && v.ri + 1 < static_cast<int>(v.route.links.size()) &&
+          v.route.lanes[static_cast<std::size_t>(v.ri + 1)] >= 0)
         ahead = m.link_state(m.conn_between(static_cast<int>(l), v.route.lanes[static_cast<std::size_t>(v.ri + 1)]));
       m.probe.rows.push_back({v.key, static_cast<int>(l), v.pos_m, v.speed_mps, v.length_m, m.lane_max(v, v.lane),
                               leader_back, v.min_gap_m, ahead});

@@ -44,6 +44,7 @@ SumoFiles montgomery_files() {
 SumoImport import_montgomery() {
   SumoImportOptions o;
   o.junction_lane_changes = true;
+  o.junction_vias = false;  // as validation/montgomery/import.sh (--no-vias) made networks/montgomery.toml
   SumoImport imp = import_sumo(montgomery_files(), o);
   imp.scenario.name = "montgomery";
   imp.scenario.run.duration_s = 4500;
@@ -89,6 +90,33 @@ TEST_F(Montgomery, CommittedScenarioIsWhatTheImporterProducesToday) {
   }
   // And it is a valid scenario.
   EXPECT_NO_THROW(load_scenario_text(committed, "montgomery.toml"));
+}
+
+TEST_F(Montgomery, InternalLanesBecomeVias) {
+  SumoImportOptions o;
+  o.junction_lane_changes = true;
+  const Scenario s = import_sumo(montgomery_files(), o).scenario;
+  const auto via = [&](const std::string& from, const std::string& to) -> const ConnectionSpec& {
+    for (const ConnectionSpec& c : s.connections)
+      if (c.from_link == from && c.to_link == to) return c;
+    throw std::runtime_error("no connection " + from + " > " + to);
+  };
+  // Every movement of the network has internal lanes, and so a via (the added lane changes copy theirs).
+  for (const ConnectionSpec& c : s.connections) {
+    ASSERT_TRUE(c.via_length_m && c.via_speed_mps) << c.from_link << " > " << c.to_link;
+    EXPECT_GT(*c.via_length_m, 0);
+  }
+  const ConnectionSpec& left = via("-142865467", "-142865480");  // one internal lane
+  EXPECT_DOUBLE_EQ(*left.via_length_m, 9.30);
+  EXPECT_DOUBLE_EQ(*left.via_speed_mps, 5.56);
+  const ConnectionSpec& split = via("-5988429#2", "-143655135#1");  // waits at an internal junction
+  EXPECT_DOUBLE_EQ(*split.via_length_m, 4.69 + 11.33);
+  EXPECT_DOUBLE_EQ(*split.via_speed_mps, 9.72);
+  EXPECT_TRUE(validate(s).empty());
+  // Dropped on request.
+  o.junction_vias = false;
+  for (const ConnectionSpec& c : import_sumo(montgomery_files(), o).scenario.connections)
+    EXPECT_FALSE(c.via_length_m || c.via_speed_mps);
 }
 
 TEST_F(Montgomery, EverySignalIsTimeGapWithActuatedPhaseZeroAndOneCoordinatedLastGreen) {

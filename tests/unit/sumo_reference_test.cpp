@@ -87,7 +87,7 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   EXPECT_EQ(ours.size(), ref.size()) << "vehicle-steps differ";
   EXPECT_GT(compared, 100);
 
-  // tripinfo: depart, arrival, waiting time, time loss and fuel of every finished trip.
+  // tripinfo: depart, arrival, waiting time, time loss, route length and fuel of every finished trip.
   pugi::xml_document ti;
   ASSERT_TRUE(ti.load_file((dir / (std::string(c.run) + ".tripinfo.xml")).c_str()));
   std::map<std::string, const TripRecord*> trips;
@@ -107,6 +107,9 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
     EXPECT_EQ(t.waiting_count, x.attribute("waitingCount").as_int()) << id;
     EXPECT_NEAR(t.time_loss_s, x.attribute("timeLoss").as_double(), 6e-4) << id;
     EXPECT_NEAR(t.speed_factor, x.attribute("speedFactor").as_double(), 1e-9) << id;
+    // routeLength runs from the depart position to the end, internal lanes included.
+    EXPECT_NEAR(t.route_length_m - x.attribute("departPos").as_double(), x.attribute("routeLength").as_double(), 1e-6)
+        << id;
     const double fuel = x.child("emissions").attribute("fuel_abs").as_double();
     EXPECT_NEAR(t.fuel_mg, fuel, std::max(1e-6 * fuel, 6e-7)) << id;
   }
@@ -120,7 +123,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
                       Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                       Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
-                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"}),
+                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"},
+                      Case{"via_priority", "run"}, Case{"via_priority", "signal"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

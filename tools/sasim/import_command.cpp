@@ -19,6 +19,7 @@ Runner add_import_command(CLI::App& app) {
     std::optional<double> duration_s;
     std::optional<std::uint64_t> seed;
     bool junction_lane_changes = false;
+    bool no_vias = false;
     std::vector<std::string> time_gap;
   };
   auto opt = std::make_shared<Options>();
@@ -49,6 +50,9 @@ Runner add_import_command(CLI::App& app) {
                 "Connect lanes so that every turn of the next junction is reachable, as if vehicles changed lanes "
                 "right after a junction "
                 "(sasim has no lane changes within a link)");
+  cmd->add_flag("--no-vias", opt->no_vias,
+                "Drop the internal lanes: junctions without length (as SUMO with --no-internal-links) instead of "
+                "vias with the internal lanes' length and speed");
   cmd->add_option("--header", opt->header, "Text file written first in the scenario as a comment (provenance, licence)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--name", opt->name, "Scenario name (default: the network file's stem)");
@@ -65,6 +69,7 @@ Runner add_import_command(CLI::App& app) {
     if (!opt->signals.empty()) files.signals = opt->signals;
     sim::io::SumoImportOptions io;
     io.junction_lane_changes = opt->junction_lane_changes;
+    io.junction_vias = !opt->no_vias;
     io.time_gap_signals = opt->time_gap;
     sim::io::SumoImport imp = sim::io::import_sumo(files, io);
     if (!opt->name.empty()) imp.scenario.name = opt->name;

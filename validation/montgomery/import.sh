@@ -8,7 +8,7 @@ sasim=${SASIM:-$repo/build/tools/sasim}
 data=${SHARED:-$repo/../shared}/networks/montgomery
 "$sasim" import-sumo "$data/moco.sumo115.net.xml" \
   --flows "$data/moco.flows.xml" --turns "$data/moco.turn.xml" \
-  --signals "$data/actuated_signals_cfg.xml" --junction-lane-changes \
+  --signals "$data/actuated_signals_cfg.xml" --junction-lane-changes --no-vias \
   --name montgomery --duration 4500 --seed 42 \
   --header "$here/montgomery.header" \
   -o "$repo/networks/montgomery.toml"

@@ -5,7 +5,8 @@
 #
 # For each case directory:
 #   1. every <base>.nod.xml is turned into <base>.net.xml with netconvert --no-internal-links
-#      (inputs <base>.nod.xml, <base>.edg.xml and, when present, <base>.con.xml);
+#      (inputs <base>.nod.xml, <base>.edg.xml and, when present, <base>.con.xml); a case with a
+#      netconvert.opts file gets the options in it instead (an empty one: internal lanes built);
 #   2. every *.sumocfg in the directory is run; the outputs it names are written next to it and
 #      SUMO's warnings go to <run>.log;
 #   3. the "generated on" header comment (date, host paths) is removed from every generated file so
@@ -40,7 +41,9 @@ for c in "${cases[@]}"; do
       base="${nod%.nod.xml}"
       con=()
       [ -f "$base.con.xml" ] && con=(-x "$base.con.xml")
-      netconvert --no-internal-links -n "$nod" -e "$base.edg.xml" "${con[@]}" \
+      opts=(--no-internal-links)
+      if [ -f netconvert.opts ]; then read -ra opts < netconvert.opts || true; fi
+      netconvert "${opts[@]}" -n "$nod" -e "$base.edg.xml" "${con[@]}" \
         -o "$base.net.xml" --no-warnings >/dev/null
     done
     for cfg in *.sumocfg; do

@@ -13,7 +13,8 @@
 
 namespace sasim::sim {
 
-/// One lane. Lanes are numbered link by link in scenario order, lane 0 (rightmost) first.
+/// One lane. Lanes are numbered link by link in scenario order, lane 0 (rightmost) first; the
+/// internal lanes (one per connection with a via, in connection order) follow all of them.
 struct LaneInfo {
   int link = 0;
   int index = 0;  ///< within its link
@@ -22,7 +23,12 @@ struct LaneInfo {
   std::string id;        ///< link id + "_" + lane index (SUMO's lane id)
   std::vector<int> out;  ///< connections leaving this lane, in scenario order
   std::vector<int> in;   ///< lanes with a connection into this one, in scenario order
-  int sumo_index = 0;    ///< position in netconvert's lane order (edges sorted by id)
+  int sumo_index = 0;    ///< position in netconvert's lane order (internal edges first, edges sorted by id)
+  /// The way through a junction of connection `via_of` (SUMO's internal lane): not in its link's
+  /// lane list; `link` and `index` are those of the connection's from lane, `id` SUMO-like
+  /// (":<node>_<n>_<k>").
+  bool internal = false;
+  int via_of = -1;
 };
 
 struct LinkInfo {
@@ -40,6 +46,7 @@ struct ConnectionInfo {
   int signal_index = -1;         ///< position of the movement in the signal's state string
   std::vector<int> yields_to;    ///< priority movements a permissive one must find a gap in
   std::vector<int> merge_peers;  ///< other connections from another lane into the same lane
+  int via_lane = -1;             ///< its internal lane (LaneInfo::internal), -1 without a via
 };
 
 struct DetectorInfo {
@@ -67,7 +74,8 @@ struct Network {
   /// Lane number of lane `index` of link `link_id`; -1 when there is no such lane.
   int lane(const std::string& link_id, int index) const;
   /// Length from the start of `lane` to the next stop line of `signal` along the connections
-  /// (the shortest way, at most five links); infinity when none is reached.
+  /// (the shortest way, at most five links, vias of the junctions on the way included); infinity
+  /// when none is reached. A stop line is at the end of its approach lane, before any via.
   double lane_start_to_line_m(int lane, int signal) const;
 };
 

@@ -208,6 +208,8 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     t.str("from", c.from_link).integer("from_lane", c.from_lane).str("to", c.to_link).integer("to_lane", c.to_lane);
     if (!c.signal.empty()) t.str("signal", c.signal).integer("link_index", c.signal_index);
     t.str("dir", std::string(1, c.direction));
+    if (c.via_length_m) t.num("via_length_m", *c.via_length_m);
+    if (c.via_speed_mps) t.num("via_speed_mps", *c.via_speed_mps);
     if (!c.yields_to.empty()) {
       std::vector<std::string> names;
       for (int j : c.yields_to) {

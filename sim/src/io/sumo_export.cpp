@@ -211,9 +211,13 @@ class Exporter {
   std::string connections() {
     std::ostringstream os;
     os << "<connections>\n";
-    for (const ConnectionSpec& c : s_.connections)
+    for (const ConnectionSpec& c : s_.connections) {
       os << "    <connection" << attr("from", c.from_link) << attr("to", c.to_link)
-         << attr("fromLane", std::to_string(c.from_lane)) << attr("toLane", std::to_string(c.to_lane)) << "/>\n";
+         << attr("fromLane", std::to_string(c.from_lane)) << attr("toLane", std::to_string(c.to_lane));
+      // netconvert gives the internal lane exactly this length and speed limit.
+      if (c.via_length_m) os << attr("length", *c.via_length_m) << attr("speed", *c.via_speed_mps);
+      os << "/>\n";
+    }
     // A sink link has no movements in sasim; without these netconvert would invent some.
     std::map<std::string, std::vector<std::string>> leaving;
     for (const LinkSpec& l : s_.links) leaving[l.from_node].push_back(l.id);
@@ -510,6 +514,12 @@ class Exporter {
     return os.str();
   }
 
+  /// Internal lanes when asked for, and always for a scenario whose movements have vias.
+  bool internal_links() const {
+    return o_.internal_links || std::any_of(s_.connections.begin(), s_.connections.end(),
+                                            [](const ConnectionSpec& c) { return c.via_length_m.has_value(); });
+  }
+
   std::string netconvert_config() {
     const std::string b = out_.base;
     std::ostringstream os;
@@ -525,11 +535,14 @@ class Exporter {
     os << "    </output>\n    <processing>\n"
        << "        <offset.disable-normalization value=\"true\"/>\n"
        << "    </processing>\n    <junctions>\n"
-       << "        <no-internal-links" << attr("value", o_.internal_links ? "false" : "true") << "/>\n"
+       << "        <no-internal-links" << attr("value", internal_links() ? "false" : "true") << "/>\n"
        << "        <no-turnarounds value=\"true\"/>\n"
        << "    </junctions>\n</configuration>\n";
-    if (o_.internal_links)
-      warn("internal links requested: junction lanes add length and turning speeds that sasim does not model");
+    int without_via = 0;
+    for (const ConnectionSpec& c : s_.connections) without_via += !c.via_length_m;
+    if (internal_links() && without_via)
+      warn("internal links: netconvert gives " + std::to_string(without_via) +
+           " movements without a via a junction lane of its own length and turning speed, which sasim does not have");
     return os.str();
   }
 

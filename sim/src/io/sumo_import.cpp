@@ -224,6 +224,36 @@ class Importer {
   }
 
   // ------------------------------------------------------------------ network
+  /// Each movement's via from its internal lanes: a movement split at an internal junction
+  /// (a left turn waiting inside the junction) has several, summed in length; the lowest speed
+  /// limit stands for all of them.
+  void read_vias() {
+    int with_via = 0, several = 0;
+    for (std::size_t i = 0; i < out_.scenario.connections.size(); ++i) {
+      std::string lane = conn_via_[i];
+      double length = 0.0, speed = std::numeric_limits<double>::infinity();
+      int parts = 0;
+      while (!lane.empty() && parts < 16) {
+        auto it = internal_lanes_.find(lane);
+        if (it == internal_lanes_.end()) break;
+        length += it->second.first;
+        speed = std::min(speed, it->second.second);
+        ++parts;
+        auto next = internal_next_.find(lane);
+        lane = next == internal_next_.end() ? std::string() : next->second;
+      }
+      if (parts == 0 || !(length > 0) || !(speed > 0)) continue;
+      ConnectionSpec& c = out_.scenario.connections[i];
+      c.via_length_m = length;
+      c.via_speed_mps = speed;
+      ++with_via;
+      several += parts > 1;
+    }
+    note(std::to_string(internal_edges_) + " internal edges read as the vias of " + std::to_string(with_via) +
+         " movements (length and speed limit of SUMO's internal lanes; " + std::to_string(several) +
+         " movements cross an internal junction: lengths summed, the lowest limit kept)");
+  }
+
   void read_net(const fs::path& p) {
     XmlFile f(p);
     const pugi::xml_node net = f.doc.child("net");
@@ -256,6 +286,8 @@ class Importer {
         const std::string function = n.attribute("function").as_string();
         if (function == "internal") {
           ++internal_edges_;
+          for (const pugi::xml_node& ln : n.children("lane"))
+            internal_lanes_[ln.attribute("id").as_string()] = {attr_d(ln, "length", 0), attr_d(ln, "speed", 13.89)};
           continue;
         }
         if (!function.empty()) {
@@ -338,7 +370,9 @@ class Importer {
         ++skipped["<" + tag + ">"];
       }
     }
-    if (internal_edges_)
+    if (internal_edges_ && opt_.junction_vias)
+      read_vias();
+    else if (internal_edges_)
       warn(std::to_string(internal_edges_) +
            " internal edges dropped: junctions are crossed without internal lanes, each movement is a direct "
            "lane-to-lane connection");
@@ -1451,6 +1485,7 @@ class Importer {
   std::map<std::string, std::vector<int>> lane_map_;
   std::map<std::string, JunctionData> junctions_;
   std::map<std::string, std::string> internal_next_;
+  std::map<std::string, std::pair<double, double>> internal_lanes_;  // internal lane -> (length, speed)
   std::map<std::string, std::vector<std::string>> successor_order_;
   std::vector<std::string> conn_via_;
   std::vector<std::string> dropped_connections_;

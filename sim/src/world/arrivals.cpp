@@ -43,8 +43,10 @@ TripRecord Simulation::Impl::trip_record(const RtVeh& v, double arrival_s) const
   t.arrival_s = arrival_s;
   t.travel_time_s = arrival_s >= 0 ? arrival_s - v.trip.depart_s : 0.0;
   double len = 0.0;
-  for (std::size_t r = 0; r < v.route.lanes.size(); ++r)
+  for (std::size_t r = 0; r < v.route.lanes.size(); ++r) {
     if (v.route.lanes[r] >= 0) len += lanes[static_cast<std::size_t>(v.route.lanes[r])].length_m;
+    if (has_vias) len += via_after(v, static_cast<int>(r));  // tripinfo's routeLength counts internal lanes
+  }
   t.route_length_m = len;
   t.waiting_time_s = v.trip.waiting_s;
   t.waiting_count = v.trip.waiting_count;

@@ -149,11 +149,23 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
   if (leader >= 0) {
     lead_gap = back_on_lane(veh[static_cast<std::size_t>(leader)], lane) - depart_pos - v.min_gap_m;
   } else if (v.route.links.size() > 1) {
-    const int next = lane_at(v, 1);
+    int next = lane_at(v, 1);
+    double ahead_m = ln.length_m - depart_pos;
+    if (has_vias) {
+      // The via comes first; past an empty one the lane after it.
+      const int via = conns[static_cast<std::size_t>(conn_between(lane, next))].via;
+      if (via >= 0) {
+        const RtLane& vl = lanes[static_cast<std::size_t>(via)];
+        if (!vl.vehicles.empty() || vl.partial >= 0)
+          next = via;
+        else
+          ahead_m += vl.length_m;
+      }
+    }
     const RtLane& nl = lanes[static_cast<std::size_t>(next)];
     leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
     if (leader >= 0)
-      lead_gap = ln.length_m - depart_pos + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+      lead_gap = ahead_m + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
   }
   if (leader >= 0 && lead_gap < 0) return false;
   if (leader >= 0 && depart_speed > 0) {
@@ -169,13 +181,17 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
   const double new_back = depart_pos - v.length_m;
   for (const RtConn& c : conns) {
     if (c.to_lane != lane) continue;
-    const RtLane& pl = lanes[static_cast<std::size_t>(c.from_lane)];
+    // The nearest upstream vehicle: on the connection's via, or else at the front of its from lane.
+    const RtLane* via = c.via >= 0 ? &lanes[static_cast<std::size_t>(c.via)] : nullptr;
+    const bool on_via = via && !via->vehicles.empty();
+    const RtLane& pl = on_via ? *via : lanes[static_cast<std::size_t>(c.from_lane)];
     if (pl.vehicles.empty()) continue;
     const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
-    if (f.ri + 1 >= static_cast<int>(f.route.links.size()) ||
-        f.route.links[static_cast<std::size_t>(f.ri + 1)] != ln.link)
+    if (!on_via && (f.ri + 1 >= static_cast<int>(f.route.links.size()) ||
+                    f.route.links[static_cast<std::size_t>(f.ri + 1)] != ln.link))
       continue;
-    const double gap_back = (pl.length_m - f.pos_m) + new_back - f.min_gap_m;
+    const double to_lane_m = via && !on_via ? pl.length_m - f.pos_m + via->length_m : pl.length_m - f.pos_m;
+    const double gap_back = to_lane_m + new_back - f.min_gap_m;
     if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) return false;
   }
   return true;

@@ -18,10 +18,16 @@ void Simulation::Impl::build_network() {
     lane.out = l.out;
     lane.sumo_rng = l.sumo_index % kSumoLaneRngs;
     lane.sumo_index = l.sumo_index;
+    if (l.internal) {
+      lane.internal = true;
+      lane.via_conn = l.via_of;
+      lane.via_to = net.connections[static_cast<std::size_t>(l.via_of)].to_lane;
+      has_vias = true;
+    }
     lanes.push_back(std::move(lane));
   }
   for (const ConnectionInfo& c : net.connections)
-    conns.push_back({c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to});
+    conns.push_back({c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane});
 }
 
 void Simulation::Impl::build_detectors_and_signals() {
@@ -44,9 +50,34 @@ double Simulation::Impl::lane_max(const RtVeh& v, int lane) const {
 /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
 double Simulation::Impl::back_on_lane(const RtVeh& w, int lane) const {
   double back = w.pos_m - w.length_m;
-  for (int r = w.ri; r > 0 && w.route.lanes[static_cast<std::size_t>(r)] != lane; --r)
-    back += lanes[static_cast<std::size_t>(w.route.lanes[static_cast<std::size_t>(r - 1)])].length_m;
+  int r = w.ri;
+  for (int l = w.lane; l != lane;) {
+    l = path_prev(w, l, r);
+    if (l < 0) break;
+    back += lanes[static_cast<std::size_t>(l)].length_m;
+  }
   return back;
+}
+
+int Simulation::Impl::path_prev(const RtVeh& v, int lane, int& r) const {
+  if (lanes[static_cast<std::size_t>(lane)].internal) return v.route.lanes[static_cast<std::size_t>(r)];
+  if (r <= 0) return -1;
+  const int prev = v.route.lanes[static_cast<std::size_t>(--r)];
+  if (has_vias) {
+    const int c = conn_between(prev, lane);
+    if (c >= 0 && conns[static_cast<std::size_t>(c)].via >= 0) return conns[static_cast<std::size_t>(c)].via;
+  }
+  return prev;
+}
+
+double Simulation::Impl::via_after(const RtVeh& v, int r) const {
+  if (!has_vias || r + 1 >= static_cast<int>(v.route.lanes.size())) return 0.0;
+  const int from = v.route.lanes[static_cast<std::size_t>(r)], to = v.route.lanes[static_cast<std::size_t>(r + 1)];
+  if (from < 0 || to < 0) return 0.0;
+  const int c = conn_between(from, to);
+  return c >= 0 && conns[static_cast<std::size_t>(c)].via >= 0
+             ? lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].via)].length_m
+             : 0.0;
 }
 
 char Simulation::Impl::link_state(int conn) const {

@@ -58,14 +58,22 @@ void Simulation::Impl::move_all(std::int64_t k) {
       while (v.pos_m > lanes[static_cast<std::size_t>(v.lane)].length_m &&
              v.ri + 1 < static_cast<int>(v.route.links.size())) {
         const int from_lane = v.lane;
-        const double from_len = lanes[static_cast<std::size_t>(from_lane)].length_m;
-        const int next = lane_at(v, v.ri + 1);
-        record_crossing(v, conn_between(from_lane, next), k, from_len - old_local);
+        const RtLane& from = lanes[static_cast<std::size_t>(from_lane)];
+        const double from_len = from.length_m;
+        int next = from.internal ? from.via_to : lane_at(v, v.ri + 1);
+        if (!from.internal) {
+          const int conn = conn_between(from_lane, next);
+          record_crossing(v, conn, k, from_len - old_local);
+          // Onto the via first; the route index moves on when the vehicle leaves it.
+          if (conns[static_cast<std::size_t>(conn)].via >= 0) next = conns[static_cast<std::size_t>(conn)].via;
+        }
         v.pos_m -= from_len;
         old_local -= from_len;
         v.lane = next;
-        ++v.ri;
-        --lanes[static_cast<std::size_t>(next)].claims;
+        if (!lanes[static_cast<std::size_t>(next)].internal) {
+          ++v.ri;
+          --lanes[static_cast<std::size_t>(next)].claims;
+        }
         entries_between(s, next, old_local, v.pos_m, v.ri, k);
       }
       if (v.lane != static_cast<int>(l)) {
@@ -93,10 +101,16 @@ void Simulation::Impl::move_all(std::int64_t k) {
 /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
 double Simulation::Impl::local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const {
   double p = ref_pos;
-  for (int r = ref_ri; r < ri; ++r)
+  if (ref_ri == v.ri && lanes[static_cast<std::size_t>(v.lane)].internal)
+    p += lanes[static_cast<std::size_t>(v.route.lanes[static_cast<std::size_t>(ref_ri)])].length_m;
+  for (int r = ref_ri; r < ri; ++r) {
     p -= lanes[static_cast<std::size_t>(v.route.lanes[static_cast<std::size_t>(r)])].length_m;
-  for (int r = ri; r < ref_ri; ++r)
+    if (has_vias) p -= via_after(v, r);
+  }
+  for (int r = ri; r < ref_ri; ++r) {
     p += lanes[static_cast<std::size_t>(v.route.lanes[static_cast<std::size_t>(r)])].length_m;
+    if (has_vias) p += via_after(v, r);
+  }
   return p;
 }
 
@@ -155,10 +169,12 @@ void Simulation::Impl::update_partials() {
     const int s = ln.vehicles.back();
     const RtVeh& v = veh[static_cast<std::size_t>(s)];
     double back = v.pos_m - v.length_m;
-    for (int r = v.ri - 1; r >= 0 && back < 0; --r) {
-      const int prev = v.route.lanes[static_cast<std::size_t>(r)];
-      lanes[static_cast<std::size_t>(prev)].partial = s;
-      back += lanes[static_cast<std::size_t>(prev)].length_m;
+    int r = v.ri;
+    for (int l = v.lane; back < 0;) {
+      l = path_prev(v, l, r);
+      if (l < 0) break;
+      lanes[static_cast<std::size_t>(l)].partial = s;
+      back += lanes[static_cast<std::size_t>(l)].length_m;
     }
   }
 }

@@ -7,7 +7,7 @@
 namespace sasim::sim {
 
 /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
-/// and processLinkApproaches for a network without internal lanes).
+/// and processLinkApproaches; internal lanes are followed, their links open).
 double Simulation::Impl::plan(int slot, int leader) {
   RtVeh& e = veh[static_cast<std::size_t>(slot)];
   const KraussParams& kp = e.kp;
@@ -21,7 +21,31 @@ double Simulation::Impl::plan(int slot, int leader) {
   int ri = e.ri;
   double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
   double seen_non_internal = 0.0;
+  // planMoveInternal's look-ahead counts internal lanes apart and ends only past a link without a via.
+  double seen_internal = lanes[static_cast<std::size_t>(lane)].internal ? seen : 0.0;
+  bool had_non_internal = false;
   bool first = true;
+  // The look-ahead ends once far enough past a link without a via and no longer needed.
+  const auto look_further = [&](bool set_request) {
+    if (!had_non_internal || !(seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m + seen_internal)))
+      return true;
+    if (dist < 0) dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
+    return set_request && v > 0 && seen <= dist;
+  };
+  // Past a link: the speed limit ahead, and the last vehicle on (or partly on) the lane entered.
+  const auto move_on = [&](int next) {
+    lane = next;
+    lane_max_v = lane_max(e, lane);
+    // freeSpeed never returns less than its target, so a lane at least as fast cannot bind.
+    if (lane_max_v < v)
+      v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
+    const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
+    (nl.internal ? seen_internal : seen_non_internal) += nl.length_m;
+    leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
+    if (leader == slot) leader = -1;
+    seen += nl.length_m;
+    first = false;
+  };
   e.scratch.closed_at_lane_end = false;
   e.scratch.pass_min_mps = 0.0;
   // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
@@ -36,12 +60,24 @@ double Simulation::Impl::plan(int slot, int leader) {
       if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0)
         v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
     }
+    if (lanes[static_cast<std::size_t>(lane)].internal) {
+      // Leaving the junction: the way out is a major link, foes were dealt with on entering.
+      const int via_conn = lanes[static_cast<std::size_t>(lane)].via_conn;
+      if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(via_conn)].merge_peers.empty())
+        v = std::min(v, merge_speed(e, via_conn, seen));
+      had_non_internal = true;
+      if (!look_further(v > kNumericalEpsSpeed || first)) break;  // first: leavingCurrentIntersection
+      ++ri;
+      move_on(lanes[static_cast<std::size_t>(lane)].via_to);
+      continue;
+    }
     if (ri + 1 == static_cast<int>(e.route.links.size())) {
       // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
       break;
     }
     const int next_lane = lane_at(e, ri + 1);
     const int conn = conn_between(lane, next_lane);
+    const int via = conns[static_cast<std::size_t>(conn)].via;
     const char state = link_state(conn);
     const bool red = is_red(state);
     const bool yellow_or_red = red || is_yellow(state);
@@ -70,24 +106,12 @@ double Simulation::Impl::plan(int slot, int leader) {
       return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
     }
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
-      v = std::min(v, merge_speed(e, conn, seen));
+      v = std::min(v, merge_speed(e, conn, via < 0 ? seen : seen + lanes[static_cast<std::size_t>(via)].length_m));
     const bool set_request = v > kNumericalEpsSpeed;
-    if (seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m)) {
-      if (dist < 0) dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
-      if (!set_request || v <= 0 || seen > dist) break;
-    }
-    lane = next_lane;
-    ++ri;
-    lane_max_v = lane_max(e, lane);
-    // freeSpeed never returns less than its target, so a lane at least as fast cannot bind.
-    if (lane_max_v < v)
-      v = std::min(std::max(free_speed_mps(kp.decel_mps2, seen, lane_max_v, false, kDt), v_min_comf), v);
-    const RtLane& nl = lanes[static_cast<std::size_t>(lane)];
-    seen_non_internal += nl.length_m;
-    leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
-    if (leader == slot) leader = -1;
-    seen += nl.length_m;
-    first = false;
+    had_non_internal = had_non_internal || via < 0;
+    if (!look_further(set_request)) break;
+    if (via < 0) ++ri;  // onto a via the route index stays that of the from lane
+    move_on(via < 0 ? next_lane : via);
   }
   return v;
 }
@@ -103,7 +127,11 @@ bool Simulation::Impl::gap_available(int conn) const {
     const RtLane& fl = lanes[static_cast<std::size_t>(fc.from_lane)];
     if (fl.partial >= 0) {
       const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
-      if (w.lane == fc.to_lane) return false;  // a foe is still crossing
+      if (w.lane == fc.to_lane || (fc.via >= 0 && w.lane == fc.via)) return false;  // a foe is still crossing
+    }
+    if (fc.via >= 0) {
+      const RtLane& fv = lanes[static_cast<std::size_t>(fc.via)];
+      if (!fv.vehicles.empty() || fv.partial >= 0) return false;  // ... or on its way through the junction
     }
     for (int s : fl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
@@ -125,20 +153,28 @@ double Simulation::Impl::merge_speed(const RtVeh& e, int conn, double seen) cons
   double v = kInf;
   for (int peer : c.merge_peers) {
     const RtConn& pc = conns[static_cast<std::size_t>(peer)];
-    if (!is_go(link_state(peer))) continue;
     // A priority stream does not zip with a movement that has to yield to it.
     if (std::find(pc.yields_to.begin(), pc.yields_to.end(), conn) != pc.yields_to.end()) continue;
+    // Distances are to the merge point: the end of the peer's via, if it has one.
+    const double via_len = pc.via >= 0 ? lanes[static_cast<std::size_t>(pc.via)].length_m : 0.0;
+    const auto follow = [&](const RtVeh& w, double d) {
+      const bool ahead = d < seen || (d == seen && pc.from_lane < c.from_lane);
+      if (!ahead) return false;
+      const double gap = seen - d - w.length_m - e.min_gap_m;
+      v = std::min(v, follow_speed_mps(e.kp, e.speed_mps, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+      return true;  // the rest of that stream is behind w
+    };
+    if (pc.via >= 0 && !lanes[static_cast<std::size_t>(pc.via)].vehicles.empty()) {
+      const RtVeh& w = veh[static_cast<std::size_t>(lanes[static_cast<std::size_t>(pc.via)].vehicles.front())];
+      if (follow(w, via_len - w.pos_m)) continue;
+    }
+    if (!is_go(link_state(peer))) continue;
     const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
     for (int s : pl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
       if (w.ri + 1 >= static_cast<int>(w.route.links.size())) continue;
       if (w.route.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
-      const double d = pl.length_m - w.pos_m;
-      const bool ahead = d < seen || (d == seen && pc.from_lane < c.from_lane);
-      if (!ahead) continue;
-      const double gap = seen - d - w.length_m - e.min_gap_m;
-      v = std::min(v, follow_speed_mps(e.kp, e.speed_mps, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
-      break;  // the rest of that lane is behind w
+      if (follow(w, pc.via >= 0 ? pl.length_m - w.pos_m + via_len : pl.length_m - w.pos_m)) break;
     }
   }
   return v;

@@ -40,6 +40,7 @@ struct RtConn {
   int sig_index = -1;
   std::vector<int> merge_peers;  // other connections into the same lane
   std::vector<int> yields_to;    // priority movements this one must find a gap in
+  int via = -1;                  // its internal lane, -1 when it has no length
 };
 
 struct RtLane {
@@ -54,6 +55,12 @@ struct RtLane {
   int claims = 0;              // vehicles that chose this lane ahead of reaching it
   int sumo_rng = 0;
   int sumo_index = 0;  // position in netconvert's lane order
+  // A connection's way through the junction (SUMO's internal lane), in no link's lane list: a
+  // vehicle enters it from the connection's from lane and leaves it onto `via_to`, its route
+  // index that of the from lane meanwhile. Lane changing never starts or ends on it.
+  bool internal = false;
+  int via_conn = -1;
+  int via_to = -1;
 };
 
 struct RtLink {
@@ -158,6 +165,7 @@ struct Simulation::Impl {
   std::vector<RtLink> links;
   std::vector<RtLane> lanes;
   std::vector<RtConn> conns;
+  bool has_vias = false;  // some connection has an internal lane
   std::vector<LoopState> loop_state;
   std::vector<std::vector<OnDetector>> on_det;
   std::vector<std::unique_ptr<SignalController>> signals;
@@ -205,6 +213,12 @@ struct Simulation::Impl {
   double back_on_lane(const RtVeh& w, int lane) const;
   char link_state(int conn) const;
   int conn_between(int from_lane, int to_lane) const;
+  /// The lane behind `lane` on vehicle v's way (the via into it, or the route lane before), with
+  /// `r` the route index that goes with `lane` (updated); -1 before the route's first lane.
+  int path_prev(const RtVeh& v, int lane, int& r) const;
+  /// Length of the via between route lanes `r` and `r + 1` of vehicle v (0 without one, or when
+  /// the lane of `r + 1` is still open).
+  double via_after(const RtVeh& v, int r) const;
   // ---------------------------------------------------------------- routes.cpp
   void draw_route(RtVeh& v, const FlowSpec& f);
   /// Which lanes of each route link can continue the route to its end (backwards over the
@@ -217,7 +231,7 @@ struct Simulation::Impl {
   void release_claims(RtVeh& v, int from_ri);
   // ---------------------------------------------------------------- plan.cpp
   /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
-  /// and processLinkApproaches for a network without internal lanes).
+  /// and processLinkApproaches; internal lanes are followed, their links open).
   double plan(int slot, int leader);
   /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
   /// vehicles that would reach their stop line within the critical gap (and of vehicles still
@@ -225,6 +239,7 @@ struct Simulation::Impl {
   bool gap_available(int conn) const;
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
+  /// With vias the streams meet at the via end: `seen` is e's distance to that point.
   double merge_speed(const RtVeh& e, int conn, double seen) const;
   // ---------------------------------------------------------------- move.cpp
   double dawdle_draw(const RtVeh& v);
@@ -232,7 +247,8 @@ struct Simulation::Impl {
   /// vehicles, front to back.
   void finalize_lane(int l);
   void move_all(std::int64_t k);
-  /// Position of vehicle v's front before the move in the coordinates of route lane `ri`.
+  /// Position of vehicle v's front in the coordinates of route lane `ri`, `ref_pos` being its
+  /// position on its current lane (route index `ref_ri` = v.ri; on a via, the via's).
   double local_pos(const RtVeh& v, int ri, int ref_ri, double ref_pos) const;
   void record_crossing(RtVeh& v, int conn, std::int64_t k, double seen_old);
   void account(RtVeh& v, double old_speed, double booked_speed, std::int64_t k);

@@ -3,7 +3,9 @@
 // (nodes, edges, connections, traffic-light programs with sasim's link indices), vehicle types
 // with the same Krauss parameters, the demand as flows or routes, detectors as induction loops
 // at the same positions, a .sumocfg, and the netconvert configuration that builds the .net.xml
-// without internal links (so every lane keeps the length the corridor model gives it).
+// without internal links (so every lane keeps the length the corridor model gives it), or with
+// them when the scenario's movements have vias (each internal lane then has the via's length
+// and speed limit).
 //
 // File names depend only on the base name, and file contents only on the scenario and the
 // options, so an export can be compared with an earlier one byte for byte.
@@ -48,7 +50,9 @@ struct SumoExportOptions {
   bool tripinfo = true;         ///< tripinfo-output with emissions (fuel_abs in mg)
   bool tls_outputs = true;      ///< SaveTLSSwitchTimes and SaveTLSSwitchStates per signal
   int precision = 6;            ///< SUMO's --precision for the outputs
-  bool internal_links = false;  ///< netconvert with internal junction lanes (not the corridor model)
+  /// netconvert with internal junction lanes also for movements without a via (their lanes then
+  /// have netconvert's lengths, not the corridor model's); always on for a scenario with vias.
+  bool internal_links = false;
   /// SUMO's jam teleport (--time-to-teleport): sasim never teleports; < 0 disables it in SUMO.
   std::optional<double> time_to_teleport_s;
   std::string collision_action;  ///< SUMO's --collision.action; empty: SUMO's default (teleport)

@@ -63,6 +63,10 @@ struct SumoImportOptions {
   /// along the edge). Routes needing lane changes can then be followed; lanes used as in SUMO
   /// otherwise.
   bool junction_lane_changes = false;
+  /// Each movement's internal lanes (SUMO's `via`) become its via: their summed length and their
+  /// lowest speed limit. False drops them (junctions without length, as SUMO with
+  /// --no-internal-links). A network built without internal lanes has none either way.
+  bool junction_vias = true;
   /// Signals (tlLogic ids, or "all") made time_gap signals without a settings file: min and max
   /// green derived from the programme (DerivedActuation), the paper's detectors placed on the
   /// approaches of phase 0 (PaperDetectorPlacement), side phases actuated by stop-line loops.
