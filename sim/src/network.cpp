@@ -71,7 +71,7 @@ void place_sumo_detectors(Network& net, const SignalSpec& sig, int s) {
 /// position of the first of a run of movements between the same two links at that node, k the
 /// position in that run; they come first in SUMO's lane order, by node id.
 void add_internal_lanes(const Scenario& sc, Network& net) {
-  std::map<std::string, int> at_node;  // movements seen so far per node
+  std::map<std::string, int> at_node;              // movements seen so far per node
   std::vector<std::pair<std::string, int>> order;  // (node, n * 1000 + k) per internal lane
   const ConnectionSpec* run_start = nullptr;
   int run_n = 0, run_k = 0;

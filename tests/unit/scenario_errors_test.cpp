@@ -311,6 +311,27 @@ TEST(ScenarioErrors, UnknownLinkInAConnection) {
   check_error(text, {"connections[0].to", {line, header_before(text, line)}, "unknown link 'CX'"});
 }
 
+TEST(ScenarioErrors, NegativeViaLength) {
+  const std::string text = with(kBase, "link_index = 0\n", "link_index = 0\nvia_length_m = -4\nvia_speed_mps = 8\n");
+  const int line = line_of(text, "via_length_m = -4");
+  check_error(text, {"connections[0].via_length_m", {line, header_before(text, line)},
+                     "must be positive and finite; got -4"});
+}
+
+TEST(ScenarioErrors, InfiniteViaSpeed) {
+  const std::string text = with(kBase, "link_index = 0\n", "link_index = 0\nvia_length_m = 12\nvia_speed_mps = inf\n");
+  const int line = line_of(text, "via_speed_mps = inf");
+  check_error(text, {"connections[0].via_speed_mps", {line, header_before(text, line)},
+                     "must be positive and finite; got inf"});
+}
+
+TEST(ScenarioErrors, ViaLengthWithoutSpeed) {
+  const std::string text = with(kBase, "link_index = 0\n", "link_index = 0\nvia_length_m = 12\n");
+  const int line = line_of(text, "via_length_m = 12");
+  check_error(text, {"connections[0].via_speed_mps", {line, header_before(text, line)},
+                     "give both via_length_m and via_speed_mps, or neither"});
+}
+
 TEST(ScenarioErrors, MinAboveMaxInAPhase) {
   const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 50, max_s = 40");
   check_error(text, {"signals[0].phases[0].min_s", {line_of(text, "min_s = 50")}, "min 50 s exceeds max 40 s"});

@@ -123,8 +123,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flow_probability", "p010_seed42"}, Case{"flow_probability", "p033_seed23423"},
                       Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                       Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
-                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"},
-                      Case{"via_priority", "run"}, Case{"via_priority", "signal"}),
+                      Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"}, Case{"via_priority", "run"},
+                      Case{"via_priority", "signal"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

@@ -47,11 +47,12 @@ struct ConnectionSpec {
   int signal_index = -1;       ///< position of this movement in the signal's state string
   char direction = 's';        ///< r, s, l or t (turn-around); informational
   std::vector<int> yields_to;  ///< indices (into Scenario::connections) of the priority movements this one yields to
-  /// The movement's way through the junction (SUMO's internal lane): its length and speed limit.
-  /// Absent, the vehicle passes from the end of the from lane straight onto the to lane.
-  std::optional<double> via_length_m;
-  std::optional<double> via_speed_mps;
   SourceLocation where;
+  /// The movement's way through the junction (SUMO's internal lane): its length and speed limit.
+  /// Absent, the vehicle passes from the end of the from lane straight onto the to lane. (After
+  /// `where`, with initializers, so that brace-initialised connections need not list them.)
+  std::optional<double> via_length_m{};
+  std::optional<double> via_speed_mps{};
 };
 
 enum class ControllerKind : std::uint8_t {

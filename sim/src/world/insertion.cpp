@@ -164,8 +164,7 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
     }
     const RtLane& nl = lanes[static_cast<std::size_t>(next)];
     leader = nl.vehicles.empty() ? nl.partial : nl.vehicles.back();
-    if (leader >= 0)
-      lead_gap = ahead_m + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
+    if (leader >= 0) lead_gap = ahead_m + back_on_lane(veh[static_cast<std::size_t>(leader)], next) - v.min_gap_m;
   }
   if (leader >= 0 && lead_gap < 0) return false;
   if (leader >= 0 && depart_speed > 0) {

@@ -27,7 +27,8 @@ double Simulation::Impl::plan(int slot, int leader) {
   bool first = true;
   // The look-ahead ends once far enough past a link without a via and no longer needed.
   const auto look_further = [&](bool set_request) {
-    if (!had_non_internal || !(seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m + seen_internal)))
+    if (!had_non_internal ||
+        !(seen_non_internal > std::max(e.length_m * kLookAheadLengths, e.length_m + seen_internal)))
       return true;
     if (dist < 0) dist = max_v * kDt + brake_gap_m(max_v, kp.decel_mps2, kp.tau_s, kDt);
     return set_request && v > 0 && seen <= dist;
@@ -126,12 +127,11 @@ bool Simulation::Impl::gap_available(int conn) const {
     if (fs != 'G') continue;  // only a priority stream that currently has right of way
     const RtLane& fl = lanes[static_cast<std::size_t>(fc.from_lane)];
     if (fl.partial >= 0) {
+      // A foe is still crossing its stop line. Farther on its via it is taken to be past the
+      // conflict (SUMO resolves that point on the internal lanes; a queue standing on a via
+      // would otherwise block the movement for good).
       const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
-      if (w.lane == fc.to_lane || (fc.via >= 0 && w.lane == fc.via)) return false;  // a foe is still crossing
-    }
-    if (fc.via >= 0) {
-      const RtLane& fv = lanes[static_cast<std::size_t>(fc.via)];
-      if (!fv.vehicles.empty() || fv.partial >= 0) return false;  // ... or on its way through the junction
+      if (w.lane == fc.to_lane || w.lane == fc.via) return false;
     }
     for (int s : fl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
