@@ -4,12 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "sim/io/scenario_file.h"
 #include "sim/io/scenario_writer.h"
+#include "sim/io/sumo_export.h"
+#include "sim/io/sumo_import.h"
 #include "sim/network.h"
 #include "sim/world.h"
 
@@ -264,6 +269,38 @@ TEST(Via, ScenarioFilesCarryIt) {
   const Scenario plain =
       io::load_scenario_text(io::write_scenario_text(io::load_scenario_text(corridor(false, 5), "p")), "p");
   EXPECT_FALSE(plain.connections[0].via_length_m || plain.connections[0].via_speed_mps);
+}
+
+TEST(Via, SumoExportHasNetconvertBuildItAndTheImportReadsItBack) {
+  const Scenario sc = io::load_scenario_text(corridor(true, 5), "c.toml");
+  const io::SumoExport e = io::export_sumo(sc);
+  std::string con, cfg;
+  for (const io::SumoExportFile& f : e.files) {
+    if (f.name.ends_with(".con.xml")) con = f.content;
+    if (f.name == e.netconvert_config) cfg = f.content;
+  }
+  EXPECT_NE(con.find("length=\"20\" speed=\"5\""), std::string::npos) << con;
+  EXPECT_NE(cfg.find("<no-internal-links value=\"false\"/>"), std::string::npos) << cfg;
+  const io::SumoExport plain = io::export_sumo(io::load_scenario_text(corridor(false, 5), "p.toml"));
+  for (const io::SumoExportFile& f : plain.files) {
+    if (f.name == plain.netconvert_config) {
+      EXPECT_NE(f.content.find("<no-internal-links value=\"true\"/>"), std::string::npos);
+    }
+  }
+  if (!io::program_on_path("netconvert")) GTEST_SKIP() << "netconvert is not on PATH";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sasim-via-export-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  io::write_sumo_export(e, dir, true);
+  io::SumoFiles files;
+  files.net = dir / e.net_file;
+  const Scenario back = io::import_sumo(files).scenario;
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(back.connections.size(), 1u);
+  ASSERT_TRUE(back.connections[0].via_length_m && back.connections[0].via_speed_mps);
+  EXPECT_DOUBLE_EQ(*back.connections[0].via_length_m, kVia_m);
+  EXPECT_DOUBLE_EQ(*back.connections[0].via_speed_mps, kViaSpeed_mps);
+  for (const LinkSpec& l : back.links) EXPECT_DOUBLE_EQ(l.length_m, 300) << l.id;
 }
 
 }  // namespace
