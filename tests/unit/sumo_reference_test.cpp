@@ -112,7 +112,7 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
     EXPECT_EQ(our_changes.size(), sumo_changes.size());
   }
 
-  // tripinfo: depart, arrival, waiting time, time loss and fuel of every finished trip.
+  // tripinfo: depart, arrival, waiting time, time loss, route length and fuel of every finished trip.
   const fs::path ti_file = dir / (std::string(c.run) + ".tripinfo.xml");
   if (!fs::exists(ti_file)) return;  // lane-change cases record fcd and lane changes only
   pugi::xml_document ti;
@@ -134,6 +134,9 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
     EXPECT_EQ(t.waiting_count, x.attribute("waitingCount").as_int()) << id;
     EXPECT_NEAR(t.time_loss_s, x.attribute("timeLoss").as_double(), 6e-4) << id;
     EXPECT_NEAR(t.speed_factor, x.attribute("speedFactor").as_double(), 1e-9) << id;
+    // routeLength runs from the depart position to the end, internal lanes included.
+    EXPECT_NEAR(t.route_length_m - x.attribute("departPos").as_double(), x.attribute("routeLength").as_double(), 1e-6)
+        << id;
     if (const pugi::xml_node e = x.child("emissions")) {  // runs without an emission device have none
       const double fuel = e.attribute("fuel_abs").as_double();
       EXPECT_NEAR(t.fuel_mg, fuel, std::max(1e-6 * fuel, 6e-7)) << id;
@@ -150,8 +153,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"flow_probability", "p033_seed42"}, Case{"multi_flow", "run"},
                       Case{"two_signals_chain", "run"}, Case{"yellow_stop_pass", "run"}, Case{"actuated_single", "run"},
                       Case{"yellow_commit", "onset"}, Case{"yellow_commit", "staggered"}, Case{"depart_lanes", "run"},
-                      Case{"yellow_pass_leader", "run"}, Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"},
-                      Case{"lc_lane_drop", "stuck"}, Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"}),
+                      Case{"yellow_pass_leader", "run"}, Case{"via_priority", "run"}, Case{"via_priority", "signal"},
+                      Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"}, Case{"lc_lane_drop", "stuck"},
+                      Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

@@ -57,12 +57,18 @@ struct DerivedActuation {
 };
 
 struct SumoImportOptions {
-  /// sasim never changes lanes within a link. With this, a lane whose movement cannot reach, on
-  /// the link it enters, a lane towards some following link is also connected to the nearest lane
-  /// that can, as if vehicles changed lanes just after the junction (SUMO's vehicles change lanes
-  /// along the edge). Routes needing lane changes can then be followed; lanes used as in SUMO
-  /// otherwise.
+  /// For runs without lane changing (run.lane_changing = false): a lane whose movement cannot
+  /// reach, on the link it enters, a lane towards some following link is also connected to the
+  /// nearest lane that can, as if vehicles changed lanes just after the junction. Routes needing
+  /// lane changes can then be followed lane by lane. Not needed with lane changing.
   bool junction_lane_changes = false;
+  /// departLane for flows and vehicles that give none (jtrrouter writes its --departlane into the
+  /// routes it makes, not into the flows it reads); absent: sasim's own lane choice.
+  std::optional<DepartLane> depart_lane;
+  /// Each movement's internal lanes (SUMO's `via`) become its via: their summed length and their
+  /// lowest speed limit. False drops them (junctions without length, as SUMO with
+  /// --no-internal-links). A network built without internal lanes has none either way.
+  bool junction_vias = true;
   /// Signals (tlLogic ids, or "all") made time_gap signals without a settings file: min and max
   /// green derived from the programme (DerivedActuation), the paper's detectors placed on the
   /// approaches of phase 0 (PaperDetectorPlacement), side phases actuated by stop-line loops.
