@@ -27,7 +27,7 @@ const sim::Scenario& montgomery() {
 }
 
 /// Shortest distance from the start of (link, lane) to a stop line of `signal`, by Dijkstra over
-/// the scenario's connections (written from the scenario alone, not from the network description).
+/// the scenario's connections and their vias (written from the scenario alone, not from the network description).
 double start_to_line_m(const sim::Scenario& sc, const std::string& link, int lane, const std::string& signal) {
   std::map<std::string, double> length;
   for (const sim::LinkSpec& l : sc.links) length[l.id] = l.length_m;
@@ -43,7 +43,8 @@ double start_to_line_m(const sim::Scenario& sc, const std::string& link, int lan
     for (const sim::ConnectionSpec& c : sc.connections) {
       if (c.from_link != at.first || c.from_lane != at.second) continue;
       if (c.signal == signal) return d + length[at.first];
-      open.push({d + length[at.first], {c.to_link, c.to_lane}});
+      // a junction with length (a via) adds its length on the way
+      open.push({d + length[at.first] + c.via_length_m.value_or(0.0), {c.to_link, c.to_lane}});
     }
   }
   return std::numeric_limits<double>::infinity();
@@ -73,7 +74,8 @@ TEST(Network, TaiCountsTheWholeWayAlongTheLanesToTheStopLine) {
   EXPECT_GT(actuators, 50);
   EXPECT_GE(upstream, 15);  // actuators on a link upstream of a short approach
   const int act = net.detector_index.at("act_5982169#0_0");
-  EXPECT_EQ(net.wiring[0].detector_tai_s[static_cast<std::size_t>(act)], 3.0);
+  // its own link, the junction's via and the approach after it: 4 s (3 s before junctions had length)
+  EXPECT_EQ(net.wiring[0].detector_tai_s[static_cast<std::size_t>(act)], 4.0);
 }
 
 TEST(Network, WiresEveryActuatedPhaseWithItsActuators) {
