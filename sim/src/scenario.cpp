@@ -478,6 +478,10 @@ class Checker {
       for (const ConnectionSpec& c : s_.connections)
         if (c.from_link == route[i] && c.to_link == route[i + 1] && usable.count(c.to_lane)) prev.insert(c.from_lane);
       if (prev.empty()) return false;
+      // Vehicles that change lanes reach every lane of a link from any of its lanes.
+      const LinkSpec* here = link(route[i]);
+      if (changes_lanes_ && here)
+        for (int k = 0; k < here->lanes; ++k) prev.insert(k);
       usable = std::move(prev);
     }
     return true;
@@ -521,6 +525,11 @@ class Checker {
   }
 
   const Scenario& s_;
+  /// Lane changing is on and some vehicle type changes lanes (a route is then checked link by
+  /// link within multi-lane links, whichever types use it).
+  const bool changes_lanes_ =
+      s_.run.lane_changing && std::any_of(s_.vehicle_types.begin(), s_.vehicle_types.end(),
+                                          [](const VehicleTypeSpec& t) { return t.changes_lanes; });
   std::vector<ScenarioIssue> issues_;
   std::set<std::string> node_ids_, types_;
   std::map<std::string, const LinkSpec*> links_;

@@ -211,8 +211,11 @@ TEST_F(Montgomery, PublishedRoutesAreFollowableLaneByLane) {
   const SumoImport with = import_sumo(f, o);
   EXPECT_EQ(with.scenario.vehicles.size(), 4094u);
   EXPECT_TRUE(validate(with.scenario).empty());
-  // Without the junction lane changes many SUMO routes need a lane change sasim cannot make.
-  const SumoImport without = import_sumo(f);
+  // Without the junction lane changes many SUMO routes need a lane change within a link: valid
+  // with lane changing, refused without it.
+  SumoImport without = import_sumo(f);
+  EXPECT_TRUE(validate(without.scenario).empty());
+  without.scenario.run.lane_changing = false;
   int unfollowable = 0;
   for (const ScenarioIssue& i : validate(without.scenario))
     unfollowable += i.message.find("no sequence of connected lanes") != std::string::npos;
