@@ -11,9 +11,14 @@
 //    vehicle type has lane_changing = false.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <pugixml.hpp>
+#include <tuple>
 #include <initializer_list>
 #include <map>
 #include <set>
@@ -23,6 +28,7 @@
 #include <vector>
 
 #include "sim/io/scenario_file.h"
+#include "sim/io/sumo_export.h"
 #include "sim/lane_change.h"
 #include "sim/scenario.h"
 #include "sim/vehicle.h"
@@ -32,6 +38,8 @@ namespace sasim::sim {
 namespace {
 
 const std::string kThreeLane = std::string(SASIM_SOURCE_DIR) + "/validation/lane_changing/three-lane-approach.toml";
+const std::string kControl =
+    std::string(SASIM_SOURCE_DIR) + "/validation/lane_changing/three-lane-approach-control.toml";
 const std::string kMontgomery = std::string(SASIM_SOURCE_DIR) + "/networks/montgomery.toml";
 
 /// Counts violations of one kind and keeps the first, so a broken invariant gives one readable failure.
@@ -328,6 +336,53 @@ TEST(LaneChangeInvariants, RoutesNeedingChangesAreRefusedWithoutLaneChanging) {
   Scenario types_off = on;
   for (VehicleTypeSpec& t : types_off.vehicle_types) t.changes_lanes = false;
   EXPECT_EQ(unfollowable(types_off), 3);
+}
+
+// SUMO 1.15 itself on the control case of the three-lane approach, seed 9, over its first 58 s
+// (until a keepRight on E2 comes 2 s earlier in sasim, validation/lane_changing/README.md): the
+// same lane changes at the same steps. At t = 56, E1_straight.1 changes from M_0 onto M_1 first;
+// E1_left.0, behind it on M_0, then changes onto M_1 too (strategic|urgent), because SUMO's
+// getRealFollower does not take the vehicle that hopped ahead of it for its new follower.
+TEST(LaneChangeAgainstSumo, SameChangesAsSumoOnTheControlApproach) {
+  if (!io::program_on_path("sumo") || !io::program_on_path("netconvert"))
+    GTEST_SKIP() << "sumo or netconvert is not on PATH: comparison with SUMO skipped";
+  Scenario sc = io::load_scenario_file(kControl);
+  sc.run.duration_s = 58;
+  sc.run.seed = 9;
+  io::SumoExportOptions eo;
+  eo.tripinfo = false;
+  eo.tls_outputs = false;
+  const io::SumoExport ex = io::export_sumo(sc, eo);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sasim-lc-control-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  io::write_sumo_export(ex, dir, true);
+  const std::filesystem::path lc_file = dir / "lanechanges.xml";
+  const io::ProgramRun run =
+      io::run_program({"sumo", "-c", (dir / ex.sumo_config).string(), "--lanechange-output", lc_file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+
+  using Change = std::tuple<long, std::string, std::string, std::string, std::string>;
+  std::vector<Change> theirs, ours;
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(lc_file.c_str()));
+  for (const auto& c : doc.child("lanechanges").children("change"))
+    theirs.emplace_back(std::lround(c.attribute("time").as_double()), c.attribute("id").as_string(),
+                        c.attribute("from").as_string(), c.attribute("to").as_string(),
+                        c.attribute("reason").as_string());
+  std::filesystem::remove_all(dir);
+
+  RunOptions ro = options(9, RngMode::sumo);
+  ro.merge = MergeModel::none;
+  Simulation sim(sc, ro);
+  sim.run();
+  for (const LaneChangeRecord& c : sim.lane_changes())
+    ours.emplace_back(c.step, vehicle_id(sc, c.key), sim.lanes()[static_cast<std::size_t>(c.from_lane)].id,
+                      sim.lanes()[static_cast<std::size_t>(c.to_lane)].id, c.reason);
+  EXPECT_GT(theirs.size(), 5u);
+  EXPECT_EQ(ours, theirs);
+  EXPECT_NE(std::find(theirs.begin(), theirs.end(), Change{56, "E1_left.0", "M_0", "M_1", "strategic|urgent"}),
+            theirs.end());
 }
 
 }  // namespace

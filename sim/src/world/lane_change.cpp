@@ -202,6 +202,14 @@ void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<i
   }
   if (!any_changer) return;
   const auto pos = [&](int s) { return veh[static_cast<std::size_t>(s)].pos_m; };
+  // SUMO's lanes are sorted by position when the changer runs (MSLane::integrateNewVehicles). A
+  // lane entered from two links can have an entrant appended behind a vehicle it passed at the
+  // merge; unsorted, that vehicle would be skipped as `lead` and a changer behind it would judge
+  // its gap by the one further ahead.
+  const auto front_first = [&](int a, int b) { return pos(a) > pos(b); };
+  for (ChangerLane& e : el)
+    if (!std::is_sorted(e.queue.begin(), e.queue.end(), front_first))
+      std::stable_sort(e.queue.begin(), e.queue.end(), front_first);
   // getCloserFollower: of two candidates not ahead of max_pos, the one further forward
   const auto closer_follower = [&](double max_pos, int a, int b) {
     if (a < 0 || pos(a) > max_pos) return b;
@@ -242,7 +250,9 @@ void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<i
     };
     const auto follower_on = [&](int i) {
       const ChangerLane& t = el[static_cast<std::size_t>(i)];
-      const int f = closer_follower(v.pos_m, t.front(), t.hopped);
+      // The second pass (SUMO's against getPartialBehind, always null here) drops a candidate that
+      // is ahead: a vehicle that hopped onto the lane in front of the ego is its leader, not its follower.
+      const int f = closer_follower(v.pos_m, closer_follower(v.pos_m, t.front(), t.hopped), -1);
       if (f < 0) return consecutive_follower(ego, link.lanes[static_cast<std::size_t>(i)]);
       const RtVeh& w = veh[static_cast<std::size_t>(f)];
       return lc_neighbour(f, v.pos_m - v.length_m - w.pos_m - w.min_gap_m);
