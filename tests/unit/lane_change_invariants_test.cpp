@@ -123,39 +123,33 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
       const auto& list = on_lane[static_cast<std::size_t>(c.to_lane)];
       const std::size_t i = me->second.second;
       const Row& ego = *list[i];
-      const KraussParams& ego_cf = vehicle_type(sc, ego.key).krauss;
+      // MSLaneChanger::checkChange: the follower's secure gap behind the leader, from both speeds
+      // and the leader's maximum deceleration.
+      const auto check = [&](const Row& fol, const Row& lead, const char* side, const Row& other, Violations& out,
+                             std::int64_t& checked) {
+        const double gap = lead.pos_m - lead.length_m - fol.pos_m - fol.min_gap_m;
+        const double secure = secure_gap_m(vehicle_type(sc, fol.key).krauss, fol.speed_mps, lead.speed_mps,
+                                           vehicle_type(sc, lead.key).krauss.decel_mps2, 1.0);
+        ++checked;
+        if (gap < secure - 1e-9) {
+          std::ostringstream os;
+          os << where(sc, k, c.key) << " changed to " << to.id << " (" << c.reason << "): gap " << gap << " m " << side
+             << ' ' << vehicle_id(sc, other.key) << ", secure gap " << secure << " m";
+          out.add(os.str());
+        }
+      };
       // Neighbours that were there at the change: vehicles inserted in this step came later.
       const auto was_there = [&](const Row* r) { return lane_before.count(r->key) != 0; };
-      for (std::size_t j = i; j-- > 0;) {
-        if (!was_there(list[j])) continue;
-        const Row& lead = *list[j];
-        const double gap = lead.pos_m - lead.length_m - ego.pos_m - ego.min_gap_m;
-        const double secure =
-            secure_gap_m(ego_cf, ego.speed_mps, lead.speed_mps, vehicle_type(sc, lead.key).krauss.decel_mps2, 1.0);
-        ++st.front_checked;
-        if (gap < secure - 1e-9) {
-          std::ostringstream os;
-          os << where(sc, k, c.key) << " changed to " << to.id << " (" << c.reason << ") " << gap
-             << " m behind its leader " << vehicle_id(sc, lead.key) << ", secure gap " << secure << " m";
-          st.secure_front.add(os.str());
+      for (std::size_t j = i; j-- > 0;)
+        if (was_there(list[j])) {
+          check(ego, *list[j], "behind its leader", *list[j], st.secure_front, st.front_checked);
+          break;
         }
-        break;
-      }
-      for (std::size_t j = i + 1; j < list.size(); ++j) {
-        if (!was_there(list[j])) continue;
-        const Row& fol = *list[j];
-        const double gap = ego.pos_m - ego.length_m - fol.pos_m - fol.min_gap_m;
-        const double secure =
-            secure_gap_m(vehicle_type(sc, fol.key).krauss, fol.speed_mps, ego.speed_mps, ego_cf.decel_mps2, 1.0);
-        ++st.back_checked;
-        if (gap < secure - 1e-9) {
-          std::ostringstream os;
-          os << where(sc, k, c.key) << " changed to " << to.id << " (" << c.reason << ") " << gap
-             << " m ahead of its follower " << vehicle_id(sc, fol.key) << ", secure gap " << secure << " m";
-          st.secure_back.add(os.str());
+      for (std::size_t j = i + 1; j < list.size(); ++j)
+        if (was_there(list[j])) {
+          check(*list[j], ego, "ahead of its follower", *list[j], st.secure_back, st.back_checked);
+          break;
         }
-        break;
-      }
     }
 
     for (const auto& [lead, fol] : overlapping) {
