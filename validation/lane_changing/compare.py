@@ -135,15 +135,17 @@ def compare(work, seeds, out):
             out.append("| item | sasim | SUMO | difference | se | tolerance | result |")
             out.append("|---|---|---|---|---|---|---|")
             group = g
-        rel = (ma - mb) / mb if mb else float("inf")
-        se = math.sqrt(sa * sa / seeds + sb * sb / seeds) / mb if mb else float("nan")
+        rel = (ma - mb) / mb if mb else None
+        se = math.sqrt(sa * sa / seeds + sb * sb / seeds) / mb if mb else None
         if tol is None:
             res, tol_s = "(shown)", "—"
         else:
-            ok = abs(rel) <= tol
+            ok = rel is not None and abs(rel) <= tol
             fails += not ok
             res, tol_s = ("pass" if ok else "**FAIL**"), f"±{tol:.0%}"
-        out.append(f"| {item} | {ma:.2f} ± {sa:.2f} | {mb:.2f} ± {sb:.2f} | {rel:+.1%} | {se:.1%} | {tol_s} | {res} |")
+        rel_s = "—" if rel is None else f"{rel:+.1%}"
+        se_s = "—" if se is None else f"{se:.1%}"
+        out.append(f"| {item} | {ma:.2f} ± {sa:.2f} | {mb:.2f} ± {sb:.2f} | {rel_s} | {se_s} | {tol_s} | {res} |")
     criteria = sum(r[6] is not None for r in rows)
     out.append(f"\n{fails} of {criteria} criteria fail.\n")
     return fails, criteria
