@@ -377,7 +377,8 @@ class Checker {
           add(r.where, f + ".links", "no connection from '" + r.links[k - 1] + "' to '" + r.links[k] + "'");
         }
       }
-      if (!lanes_connect(r.links)) add(r.where, f + ".links", "no sequence of connected lanes follows this route");
+      if (!lanes_connect(r.links, !rigid_routes_.count(r.id)))
+        add(r.where, f + ".links", "no sequence of connected lanes follows this route");
     }
     for (std::size_t i = 0; i < s_.turns.size(); ++i) {
       const TurnSpec& t = s_.turns[i];
@@ -467,7 +468,8 @@ class Checker {
 
   /// Whether some lane sequence follows `route` through the connections (backwards: a lane is
   /// usable if it connects to a usable lane of the next link).
-  bool lanes_connect(const std::vector<std::string>& route) const {
+  /// `changes_lanes`: every vehicle on the route changes lanes within links.
+  bool lanes_connect(const std::vector<std::string>& route, bool changes_lanes) const {
     if (route.empty()) return false;
     const LinkSpec* last = link(route.back());
     if (!last) return true;  // reported elsewhere
@@ -480,7 +482,7 @@ class Checker {
       if (prev.empty()) return false;
       // Vehicles that change lanes reach every lane of a link from any of its lanes.
       const LinkSpec* here = link(route[i]);
-      if (changes_lanes_ && here)
+      if (changes_lanes && here)
         for (int k = 0; k < here->lanes; ++k) prev.insert(k);
       usable = std::move(prev);
     }
@@ -525,11 +527,21 @@ class Checker {
   }
 
   const Scenario& s_;
-  /// Lane changing is on and some vehicle type changes lanes (a route is then checked link by
-  /// link within multi-lane links, whichever types use it).
-  const bool changes_lanes_ =
-      s_.run.lane_changing && std::any_of(s_.vehicle_types.begin(), s_.vehicle_types.end(),
-                                          [](const VehicleTypeSpec& t) { return t.changes_lanes; });
+  /// Routes some vehicle drives without changing lanes (all of them when lane changing is off):
+  /// these must be followable lane by lane.
+  const std::set<std::string> rigid_routes_ = [this] {
+    std::set<std::string> rigid_types, out;
+    for (const VehicleTypeSpec& t : s_.vehicle_types)
+      if (!s_.run.lane_changing || !t.changes_lanes) rigid_types.insert(t.id);
+    for (const RouteSpec& r : s_.routes)
+      if (!s_.run.lane_changing) out.insert(r.id);
+    for (const FlowSpec& f : s_.flows)
+      if (rigid_types.count(f.type))
+        for (const auto& [route, weight] : f.routes) out.insert(route);
+    for (const VehicleSpec& v : s_.vehicles)
+      if (rigid_types.count(v.type)) out.insert(v.route);
+    return out;
+  }();
   std::vector<ScenarioIssue> issues_;
   std::set<std::string> node_ids_, types_;
   std::map<std::string, const LinkSpec*> links_;

@@ -330,6 +330,22 @@ TEST(LaneChangeInvariants, RoutesNeedingChangesAreRefusedWithoutLaneChanging) {
   Scenario types_off = on;
   for (VehicleTypeSpec& t : types_off.vehicle_types) t.changes_lanes = false;
   EXPECT_EQ(unfollowable(types_off), 3);
+  // A type that keeps its lane makes the routes it drives rigid, and only those.
+  Scenario mixed = on;
+  VehicleTypeSpec rigid = on.vehicle_types.front();
+  rigid.id = "rigid";
+  rigid.changes_lanes = false;
+  mixed.vehicle_types.push_back(rigid);
+  FlowSpec f = on.flows.front();
+  f.id = "rigid_left";
+  f.type = "rigid";
+  f.routes = {{"E1_left", 1.0}};
+  mixed.flows.push_back(f);
+  const std::vector<ScenarioIssue> issues = validate(mixed);
+  ASSERT_EQ(unfollowable(mixed), 1);
+  EXPECT_NE(
+      std::find_if(issues.begin(), issues.end(), [](const ScenarioIssue& i) { return i.field == "routes[2].links"; }),
+      issues.end());
 }
 
 // SUMO 1.15 itself on the control case of the three-lane approach, seed 9, over its first 58 s
