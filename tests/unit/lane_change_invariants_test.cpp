@@ -75,6 +75,7 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
   std::unordered_map<std::uint64_t, int> lane_before;  // vehicle -> lane after the previous step
   std::size_t records_seen = 0;
   using Row = Simulation::Probe::Row;
+  std::vector<std::vector<const Row*>> on_lane(lanes.size());
   while (!sim.done()) {
     const std::int64_t k = sim.next_step();
     sim.step();
@@ -82,15 +83,17 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
     const Simulation::Probe& probe = sim.probe();
 
     // Each lane's vehicles, front first, and where each vehicle stands in its lane's list.
-    std::vector<std::vector<const Row*>> on_lane(lanes.size());
+    for (auto& list : on_lane) list.clear();
     for (const Row& r : probe.rows) on_lane[static_cast<std::size_t>(r.lane)].push_back(&r);
+    // Where each vehicle stands, only needed to look up this step's changers.
+    const bool changes_now = records_seen < sim.lane_changes().size();
     std::unordered_map<std::uint64_t, std::pair<int, std::size_t>> at;
     std::vector<std::pair<const Row*, const Row*>> overlapping;  // (leader, follower)
     for (std::size_t l = 0; l < on_lane.size(); ++l) {
       auto& list = on_lane[l];
       std::stable_sort(list.begin(), list.end(), [](const Row* a, const Row* b) { return a->pos_m > b->pos_m; });
       for (std::size_t i = 0; i < list.size(); ++i) {
-        at[list[i]->key] = {static_cast<int>(l), i};
+        if (changes_now) at[list[i]->key] = {static_cast<int>(l), i};
         if (i == 0) continue;
         ++st.pairs_checked;
         const Row& lead = *list[i - 1];
