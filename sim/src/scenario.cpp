@@ -389,13 +389,8 @@ class Checker {
           add(r.where, f + ".links", "no connection from '" + r.links[k - 1] + "' to '" + r.links[k] + "'");
         }
       }
-      // With lane changing, a vehicle reaches a connecting lane of each link by changing lanes; a
-      // vehicle that keeps its lanes needs one sequence of connected lanes along the whole route.
-      if (keeps_lanes() && !lanes_connect(r.links))
-        add(r.where, f + ".links",
-            std::string("no sequence of connected lanes follows this route, and ") +
-                (s_.run.lane_changing ? "a vehicle type does not change lanes (lane_changing = false)"
-                                      : "lane changing is off (run.lane_changing = false)"));
+      if (!lanes_connect(r.links, !rigid_routes_.count(r.id)))
+        add(r.where, f + ".links", "no sequence of connected lanes follows this route");
     }
     for (std::size_t i = 0; i < s_.turns.size(); ++i) {
       const TurnSpec& t = s_.turns[i];
@@ -502,15 +497,16 @@ class Checker {
 
   /// Whether some lane sequence follows `route` through the connections (backwards: a lane is
   /// usable if it connects to a usable lane of the next link).
-  bool lanes_connect(const std::vector<std::string>& route) const {
+  /// `changes_lanes`: every vehicle on the route changes lanes within links.
+  bool lanes_connect(const std::vector<std::string>& route, bool changes_lanes) const {
     if (route.empty()) return false;
-    const std::optional<std::set<int>> usable = usable_lanes(route);
+    const std::optional<std::set<int>> usable = usable_lanes(route, changes_lanes);
     return !usable || !usable->empty();
   }
 
-  /// The lanes of route.front() from which some lane sequence follows `route`; nullopt when its
-  /// last link is unknown (reported elsewhere).
-  std::optional<std::set<int>> usable_lanes(const std::vector<std::string>& route) const {
+  /// The lanes of route.front() from which some lane sequence follows `route` (with lane changes
+  /// within links when `changes_lanes`); nullopt when its last link is unknown (reported elsewhere).
+  std::optional<std::set<int>> usable_lanes(const std::vector<std::string>& route, bool changes_lanes = false) const {
     const LinkSpec* last = link(route.back());
     if (!last) return std::nullopt;
     std::set<int> usable;
@@ -519,7 +515,11 @@ class Checker {
       std::set<int> prev;
       for (const ConnectionSpec& c : s_.connections)
         if (c.from_link == route[i] && c.to_link == route[i + 1] && usable.count(c.to_lane)) prev.insert(c.from_lane);
-      if (prev.empty()) return prev;
+      if (prev.empty()) return std::set<int>{};
+      // Vehicles that change lanes reach every lane of a link from any of its lanes.
+      const LinkSpec* here = link(route[i]);
+      if (changes_lanes && here)
+        for (int k = 0; k < here->lanes; ++k) prev.insert(k);
       usable = std::move(prev);
     }
     return usable;
@@ -620,6 +620,21 @@ class Checker {
   }
 
   const Scenario& s_;
+  /// Routes some vehicle drives without changing lanes (all of them when lane changing is off):
+  /// these must be followable lane by lane.
+  const std::set<std::string> rigid_routes_ = [this] {
+    std::set<std::string> rigid_types, out;
+    for (const VehicleTypeSpec& t : s_.vehicle_types)
+      if (!s_.run.lane_changing || !t.changes_lanes) rigid_types.insert(t.id);
+    for (const RouteSpec& r : s_.routes)
+      if (!s_.run.lane_changing) out.insert(r.id);
+    for (const FlowSpec& f : s_.flows)
+      if (rigid_types.count(f.type))
+        for (const auto& [route, weight] : f.routes) out.insert(route);
+    for (const VehicleSpec& v : s_.vehicles)
+      if (rigid_types.count(v.type)) out.insert(v.route);
+    return out;
+  }();
   std::vector<ScenarioIssue> issues_;
   std::set<std::string> node_ids_, types_;
   std::map<std::string, const LinkSpec*> links_;

@@ -114,7 +114,10 @@ int Simulation::Impl::lane_at(RtVeh& v, int ri) {
       }
     }
   }
-  if (best < 0) throw std::logic_error("route has no connected lane (scenario validation should have caught this)");
+  // No lane of the link is reached from the lane the vehicle is on: a route drawn by turning
+  // fractions that a vehicle keeping its lanes cannot follow. It stops at the end of its lane,
+  // as one that must change lanes does (listed routes are refused by validation instead).
+  if (best < 0) return -1;
   chosen = best;
   if (ri > v.ri || !v.inserted) ++lanes[static_cast<std::size_t>(best)].claims;
   return chosen;
