@@ -262,7 +262,8 @@ double best_lanes_max_brake_dist_m(double start_lane_length_m, const KraussParam
   return start_lane_length_m + cf.tau_s * cf.max_speed_mps + own_brake_gap_m(cf, cf.max_speed_mps, dt_s) + min_gap_m;
 }
 
-std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max_brake_dist_m) {
+std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max_brake_dist_m,
+                                 std::vector<std::vector<std::pair<int, int>>>* continuations) {
   if (route.empty()) return {};
   // One LaneQ per lane per looked-at edge, with its continuation as (edge, lane) pairs.
   struct Q {
@@ -461,6 +462,10 @@ std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max
                                    .lanes[static_cast<std::size_t>(q.cont.back().second)]
                                    .has_links;
     out.push_back(b);
+  }
+  if (continuations != nullptr) {
+    continuations->clear();
+    for (const Q& q : edges.front()) continuations->push_back(q.cont);
   }
   return out;
 }

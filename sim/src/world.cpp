@@ -13,6 +13,7 @@ Simulation::Impl::Impl(const Scenario& s, RunOptions o) : sc(s), opt(o), net(des
   const double dur = opt.duration_s >= 0 ? opt.duration_s : sc.run.duration_s;
   steps_total = static_cast<std::int64_t>(std::ceil(dur / kDt - 1e-9));
   lane_changing = sc.run.lane_changing;
+  brutto_m.assign(net.lanes.size(), 0.0);
   build_network();
   build_detectors_and_signals();
   flow_generated.assign(sc.flows.size(), 0);

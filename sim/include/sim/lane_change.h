@@ -136,7 +136,10 @@ double best_lanes_max_brake_dist_m(double start_lane_length_m, const KraussParam
 /// max(maxBrakeDist, 3000 m) or more than 8 cover max(maxBrakeDist, 200 m) (SUMO 1.15 has the
 /// maxBrakeDist term: tests/data/sumo/lc_lookahead); then the last edge's lanes get their offsets
 /// and a backward pass adds each lane's best connected continuation.
-std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max_brake_dist_m);
+/// `continuations`, when given, receives each lane's bestContinuations as (route edge, lane) pairs,
+/// the lane itself first.
+std::vector<BestLane> best_lanes(const std::vector<RouteEdge>& route, double max_brake_dist_m,
+                                 std::vector<std::vector<std::pair<int, int>>>* continuations = nullptr);
 
 /// MSVehicle::adaptBestLanesOccupation: during the changer pass, `dens_m` is the length + minGap sum
 /// of the vehicles already processed (ahead of the candidate) on that lane.
@@ -210,6 +213,14 @@ struct LaneChangeState {
   std::vector<double> accel_advices_mps2;  ///< myLCAccelerationAdvices, applied by patch_speed next step
   bool dont_brake = false;                 ///< myDontBrake
 };
+
+/// Nothing in the model's memory: on a link without a lane changer patch_speed then returns the
+/// wanted speed, and prepare_step changes nothing (so a caller may skip both).
+inline bool at_rest(const LaneChangeState& s) {
+  return s.own_state == 0 && s.speed_gain_probability == 0 && s.keep_right_probability == 0 &&
+         s.look_ahead_speed_mps == 0 && s.left_space_m == 0 && s.leading_blocker_length_m == 0 &&
+         s.accel_advices_mps2.empty() && !s.dont_brake;
+}
 
 /// MSLCM_LC2013::prepareStep, run at the end of each vehicle's move: keeps only a strategic wish,
 /// clears the reservations and advices, and truncates both probabilities up to 1e-5 as SUMO does

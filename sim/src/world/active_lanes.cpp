@@ -31,8 +31,7 @@ void Simulation::Impl::join_active_lanes() {
       if (lane_active[static_cast<std::size_t>(l)] == 1) continue;
       lane_active[static_cast<std::size_t>(l)] = 0;
       if (lanes[static_cast<std::size_t>(l)].vehicles.empty()) continue;
-      activate(active_lanes, lane_active, l,
-               links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(l)].link)].multi_lane);
+      activate(active_lanes, lane_active, l, has_lane_changer(l));
     }
     joining_lanes.clear();
   }
@@ -72,8 +71,7 @@ void Simulation::Impl::leave_active_lanes() {
   for (int l : entered) {
     if (lane_active[static_cast<std::size_t>(l)] == 1) continue;
     if (lanes[static_cast<std::size_t>(l)].vehicles.empty()) continue;
-    activate(active_lanes, lane_active, l,
-             links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(l)].link)].multi_lane);
+    activate(active_lanes, lane_active, l, has_lane_changer(l));
   }
 }
 

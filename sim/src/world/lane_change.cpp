@@ -94,7 +94,7 @@ void Simulation::Impl::route_edges(const RtVeh& v, int from_ri, std::vector<Rout
   }
 }
 
-std::vector<BestLane> Simulation::Impl::best_lanes_from(const RtVeh& v, int from_ri, int) const {
+std::vector<BestLane> Simulation::Impl::best_lanes_from(const RtVeh& v, int from_ri) const {
   std::vector<RouteEdge> route;
   route_edges(v, from_ri, route);
   const RtLink& first = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(from_ri)])];
@@ -102,11 +102,56 @@ std::vector<BestLane> Simulation::Impl::best_lanes_from(const RtVeh& v, int from
                                                        v.kp, v.min_gap_m, kDt));
 }
 
-/// The lane of route link `ri` a vehicle enters from `from_lane`: with lane changing, the link it
-/// takes is the one towards its best continuation (the longest, then the fewest changes away), as
-/// MSVehicle follows bestLanes; -1 when `from_lane` has no connection to that link.
+/// The vehicle's bestLanes on the link it is on (route index v.ri). Computed in full once per link
+/// (MSVehicle::updateBestLanes returns early while the edge is the same), afterwards only the
+/// occupancy of each lane's continuation is brought up to date (updateOccupancyAndCurrentBestLane).
+const std::vector<BestLane>& Simulation::Impl::best_lanes_here(const RtVeh& v) const {
+  if (v.best_ri != v.ri) {
+    std::vector<RouteEdge> route;
+    route_edges(v, v.ri, route);
+    const RtLink& here = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(v.ri)])];
+    std::vector<std::vector<std::pair<int, int>>> cont;
+    v.best = best_lanes(route,
+                        best_lanes_max_brake_dist_m(lanes[static_cast<std::size_t>(here.lanes.front())].length_m, v.kp,
+                                                    v.min_gap_m, kDt),
+                        &cont);
+    v.best_cont.assign(cont.size(), {});
+    for (std::size_t i = 0; i < cont.size(); ++i)
+      for (const auto& [edge, lane] : cont[i])
+        v.best_cont[i].push_back(links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(v.ri + edge)])]
+                                     .lanes[static_cast<std::size_t>(lane)]);
+    v.best_ri = v.ri;
+    return v.best;
+  }
+  for (std::size_t i = 0; i < v.best.size(); ++i) {
+    double next = 0;
+    for (std::size_t k = 1; k < v.best_cont[i].size(); ++k)
+      next += brutto_m[static_cast<std::size_t>(v.best_cont[i][k])];
+    v.best[i].next_occupation_m = next;
+    v.best[i].occupation_m = next;
+  }
+  return v.best;
+}
+
+/// The lane of route link `ri` a vehicle enters from `from_lane` (a lane of link ri - 1): with lane
+/// changing, the next lane of the best continuation (MSVehicle drives along
+/// getBestLanesContinuation) of its lane on the link it is on; -1 when the continuation of its
+/// own lane ends there (it must change lanes first). Beyond the continuation, the connected lane
+/// with the best continuation from `from_lane`.
 int Simulation::Impl::entered_lane(const RtVeh& v, int ri, int from_lane) const {
   const int to_link = v.route.links[static_cast<std::size_t>(ri)];
+  const int here = v.ri;  // not inserted yet: 0, and route.lanes[0] is the lane it is to enter on
+  const int cur = v.route.lanes[static_cast<std::size_t>(here)];
+  if (cur >= 0 && ri > here) {
+    best_lanes_here(v);
+    const int start = ri - 1 == here ? from_lane : cur;
+    const std::vector<int>& cont = v.best_cont[static_cast<std::size_t>(lanes[static_cast<std::size_t>(start)].index)];
+    const std::size_t k = static_cast<std::size_t>(ri - here);
+    if (k - 1 < cont.size() && cont[k - 1] == from_lane) {
+      if (k < cont.size()) return cont[k];
+      if (k == 1) return -1;
+    }
+  }
   int only = -1, count = 0;
   for (int c : lanes[static_cast<std::size_t>(from_lane)].out) {
     const int to = conns[static_cast<std::size_t>(c)].to_lane;
@@ -115,7 +160,7 @@ int Simulation::Impl::entered_lane(const RtVeh& v, int ri, int from_lane) const 
     ++count;
   }
   if (count <= 1) return only;
-  const std::vector<BestLane> next = best_lanes_from(v, ri, -1);
+  const std::vector<BestLane> next = best_lanes_from(v, ri);
   int best = -1;
   for (int c : lanes[static_cast<std::size_t>(from_lane)].out) {
     const int to = conns[static_cast<std::size_t>(c)].to_lane;
@@ -257,7 +302,7 @@ void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<i
       const RtVeh& w = veh[static_cast<std::size_t>(f)];
       return lc_neighbour(f, v.pos_m - v.length_m - w.pos_m - w.min_gap_m);
     };
-    std::vector<BestLane> preb = best_lanes_from(v, v.ri, v.lane);
+    std::vector<BestLane> preb = best_lanes_here(v);
     for (int i = 0; i < n; ++i)
       adapt_best_lanes_occupation(preb[static_cast<std::size_t>(i)], el[static_cast<std::size_t>(i)].dens_m);
     const LcNeighbour leader = leader_on(cl);
@@ -356,7 +401,7 @@ void Simulation::Impl::change_lanes(std::int64_t k) {
     std::vector<int> to_add;
     for (int l : active_lanes) {
       const int link = lanes[static_cast<std::size_t>(l)].link;
-      if (!links[static_cast<std::size_t>(link)].multi_lane) break;
+      if (!has_lane_changer(l)) break;
       if (changed_at[static_cast<std::size_t>(link)] == k) continue;
       changed_at[static_cast<std::size_t>(link)] = k;
       gained.clear();

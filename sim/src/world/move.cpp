@@ -25,9 +25,10 @@ void Simulation::Impl::finalize_lane(int l) {
     if (v.changes_lanes) {
       // MSCFModel::finalizeSpeed: the lane-change model patches the dawdled speed with last step's
       // advices (cooperation for blocked changes); a single-lane link clears its memory.
-      const RtLink& link = links[static_cast<std::size_t>(lanes[static_cast<std::size_t>(v.lane)].link)];
-      vn = patch_speed(sc.vehicle_types[static_cast<std::size_t>(v.type)].lane_change, v.lc, lc_view(s), b.min_mps, vn,
-                       b.max_mps, link.multi_lane, 0, kDt);
+      const bool changer = has_lane_changer(v.lane);
+      if (changer || !at_rest(v.lc))
+        vn = patch_speed(sc.vehicle_types[static_cast<std::size_t>(v.type)].lane_change, v.lc, lc_view(s), b.min_mps,
+                         vn, b.max_mps, changer, 0, kDt);
     }
     // The least speed to carry a vehicle over a yellow it cannot stop for never exceeds the safe
     // speed: a leader that has just crossed the line still binds, and the vehicle follows it
@@ -94,6 +95,8 @@ void Simulation::Impl::move_all(std::int64_t k) {
         if (!lanes[static_cast<std::size_t>(next)].internal) {
           ++v.ri;
           --lanes[static_cast<std::size_t>(next)].claims;
+          // A new link, new bestLanes: the lanes beyond it are chosen again from its continuation.
+          if (v.changes_lanes) release_claims(v, v.ri + 1);
         }
         entries_between(s, next, old_local, v.pos_m, v.ri, k);
       }
@@ -102,7 +105,8 @@ void Simulation::Impl::move_all(std::int64_t k) {
         entries.push_back({s, v.lane, v.pos_m});
       }
       account(v, old_speed, accounted_speed, k);
-      if (v.changes_lanes) prepare_step(v.lc);  // MSVehicle::executeMove ends with the model's prepareStep
+      if (v.changes_lanes && !at_rest(v.lc))
+        prepare_step(v.lc);  // MSVehicle::executeMove ends with the model's prepareStep
     }
     // Normally the leavers are the front of the lane; removing by lane keeps the list right
     // even when a conflict let a vehicle pass another.

@@ -145,6 +145,12 @@ struct RtVeh {
   // scenario switches it off; then the lane chosen at each link entry follows the route.
   bool changes_lanes = false;
   LaneChangeState lc;
+  // bestLanes of the link at route index best_ri, computed when the vehicle needs it there first and
+  // kept while it is on that link, as MSVehicle::updateBestLanes keeps it per edge; per lane of the
+  // link its continuation (the lanes it leads to along the route, itself first).
+  mutable int best_ri = -1;
+  mutable std::vector<BestLane> best;
+  mutable std::vector<std::vector<int>> best_cont;
 };
 
 struct MoveEntry {
@@ -307,9 +313,15 @@ struct Simulation::Impl {
   void change_lanes(std::int64_t k);
   void change_link(int link, std::int64_t k, std::vector<int>& gained);
   LcVehicle lc_view(int slot) const;
+  /// The lane's link has several lanes (SUMO's haveNeighbors; internal lanes have none).
+  bool has_lane_changer(int lane) const {
+    const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+    return !ln.internal && links[static_cast<std::size_t>(ln.link)].multi_lane;
+  }
   LcNeighbour lc_neighbour(int slot, double gap_m) const;
   void route_edges(const RtVeh& v, int from_ri, std::vector<RouteEdge>& out) const;
-  std::vector<BestLane> best_lanes_from(const RtVeh& v, int from_ri, int from_lane_hint) const;
+  std::vector<BestLane> best_lanes_from(const RtVeh& v, int from_ri) const;
+  const std::vector<BestLane>& best_lanes_here(const RtVeh& v) const;
   int entered_lane(const RtVeh& v, int ri, int from_lane) const;
   LcNeighbour consecutive_leader(int slot, int lane) const;
   LcNeighbour consecutive_follower(int slot, int lane) const;
