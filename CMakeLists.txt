@@ -33,6 +33,14 @@ if(SASIM_BUILD_FUZZERS)
   # Coverage for libFuzzer in every library the harnesses call; the harnesses add the driver.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# The simulator's step is cut into one file per stage (sim/src/world/); link-time optimisation lets
+# the compiler inline across them again (same results: no fused multiply-add, no fast math).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT SASIM_SANITIZE
+   AND NOT SASIM_BUILD_FUZZERS)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT sasim_ipo LANGUAGES CXX)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${sasim_ipo})
+endif()
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
