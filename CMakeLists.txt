@@ -40,6 +40,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" 
   include(CheckIPOSupported)
   check_ipo_supported(RESULT sasim_ipo LANGUAGES CXX)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${sasim_ipo})
+  # GCC 12 reports a std::string copy inlined across units at link time as a memcpy beyond
+  # PTRDIFF_MAX (-Wstringop-overflow), a false positive that -Werror would turn into a failure.
+  if(sasim_ipo)
+    add_link_options(-Wno-stringop-overflow)
+  endif()
 endif()
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
