@@ -90,6 +90,39 @@ TEST(TwinRuns, AdvisedTwinSavesFuelAndNeverRunsARed) {
   EXPECT_LT(m.replans, 10 * m.signals[0].labelled);
 }
 
+TEST(TwinRuns, DetailListsEveryEquippedCrossingBehindTheMismatchCount) {
+  const sim::Scenario sc = simple(0.3);
+  TwinConfig cfg;
+  cfg.seed = 3;
+  cfg.penetration = 0.5;
+  const RunRecord off = run_once(sc, cfg, false, {});
+  const RunRecord on = run_once(sc, cfg, true, {});
+  const TwinMeasures plain = compare(sc, on, off, served_signals(sc));
+  const TwinMeasures m = compare(sc, on, off, served_signals(sc), true);
+  ASSERT_EQ(m.signals.size(), 1u);
+  const SignalMeasures& s = m.signals[0];
+  EXPECT_TRUE(plain.signals[0].crossings.empty()) << "only with detail";
+  ASSERT_EQ(static_cast<std::int64_t>(s.crossings.size()), s.equipped_crossing);
+  std::int64_t later = 0, earlier = 0, labelled = 0, pass = 0;
+  for (const VehicleCrossing& v : s.crossings) {
+    later += v.cycle[0] > v.cycle[1];
+    earlier += v.cycle[0] < v.cycle[1];
+    labelled += v.label >= 0;
+    pass += v.label == 1;
+    if (v.label >= 0) {
+      EXPECT_TRUE(v.counted) << "a label is given at a counter";
+    }
+    if (v.cycle[0] > v.cycle[1]) {
+      EXPECT_GT(v.time_s[0], v.time_s[1]) << "a later cycle is a later time";
+    }
+  }
+  EXPECT_EQ(later, s.mismatches);
+  EXPECT_EQ(earlier, s.earlier);
+  EXPECT_EQ(labelled, s.labelled);
+  EXPECT_GT(pass, 0);
+  EXPECT_GT(s.mismatches, 0) << "at 0.3 veh/s some advised vehicles shift a cycle";
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream ss;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sim/io/results.h"
+#include "sim/vehicle.h"
 #include "study/study.h"
 
 namespace sasim::study {
@@ -299,6 +300,26 @@ void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& 
         for (const auto& y : s.pcd_cycles[twin])
           cycles << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(y[0], 1) << ',' << num(y[1], 1) << ','
                  << num(y[2], 1) << ',' << num(y[3], 1) << '\n';
+      }
+  }
+}
+
+/// Every equipped crossing behind the mismatch count of the detail replication, vehicle by vehicle.
+void write_twin_crossings(std::ostream& os, const StudyResult& r) {
+  os << "cell,replication,signal,vehicle,counted,label,label_cycle,label_issued_s,sas_cycle,sas_time_s,sas_phase,"
+        "sas_state,off_cycle,off_time_s,off_phase,off_state,outcome\n";
+  const std::size_t k = r.spec.detail_replication;
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    if (k >= r.measures[c].size()) continue;
+    for (const SignalMeasures& s : r.measures[c][k].signals)
+      for (const VehicleCrossing& v : s.crossings) {
+        os << c << ',' << k << ',' << s.signal << ',' << sim::vehicle_id(r.network, v.key) << ','
+           << static_cast<int>(v.counted) << ',' << (v.label < 0 ? "" : v.label ? "PASS" : "WAIT") << ',';
+        if (v.label >= 0) os << v.label_cycle << ',' << num(v.label_issued_s, 2);
+        else os << ',';
+        for (int w = 0; w < 2; ++w)
+          os << ',' << v.cycle[w] << ',' << num(v.time_s[w], 2) << ',' << v.phase[w] << ',' << v.state[w];
+        os << ',' << (v.cycle[0] > v.cycle[1] ? "later" : v.cycle[0] < v.cycle[1] ? "earlier" : "same") << '\n';
       }
   }
 }
@@ -870,6 +891,7 @@ void write_study(const StudyResult& r, const std::filesystem::path& dir, const s
     write_green_errors(files.open("green_errors.csv"), r);
     write_pog(files.open("pog.csv"), r);
     write_pcd(files.open("pcd.csv"), files.open("pcd_cycles.csv"), r);
+    write_twin_crossings(files.open("twin_crossings.csv"), r);
     std::ostream& pred = files.open("predictions.csv");
     for (std::size_t c = 0; c < r.cells.size(); ++c)
       write_predictions(pred, c < r.detail_spat.size() ? r.detail_spat[c] : std::vector<SpatRow>{}, r.signals, "cell,",

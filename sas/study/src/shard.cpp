@@ -19,12 +19,14 @@ namespace fs = std::filesystem;
 
 // The shard file carries every measure write_study reads. A member added to these structs must
 // be added to the field lists below as well, or a merged study would silently lose it.
-static_assert(sizeof(SignalMeasures) == 728,
+static_assert(sizeof(SignalMeasures) == 752,
               "SignalMeasures changed: add the new member to fields(SignalMeasures) in shard.cpp");
 static_assert(sizeof(TwinMeasures) == 368,
               "TwinMeasures changed: add the new member to fields(TwinMeasures) in shard.cpp");
 static_assert(sizeof(SpatRow) == 72, "SpatRow changed: check that it is still written whole in shard.cpp");
-static_assert(std::is_trivially_copyable_v<SpatRow> && std::is_trivially_copyable_v<FuelBySegment>,
+static_assert(sizeof(VehicleCrossing) == 72, "VehicleCrossing changed: check that it is still written whole");
+static_assert(std::is_trivially_copyable_v<SpatRow> && std::is_trivially_copyable_v<FuelBySegment> &&
+                  std::is_trivially_copyable_v<VehicleCrossing>,
               "written as raw bytes in shard.cpp");
 
 template <class Io, class S>
@@ -39,6 +41,7 @@ void fields(Io& io, S& s) {  // S: SignalMeasures or const SignalMeasures
   io(s.pog), io(s.pog_off);
   io(s.pog_projected), io(s.pog_projected_off);
   for (std::size_t t = 0; t < 2; ++t) io.vec(s.pcd_arrivals[t]), io.vec(s.pcd_cycles[t]);
+  io.vec(s.crossings);
   io.pod(s.spat_abs_err_s), io.pod(s.spat_n);
   io(s.mean_green_s), io(s.mean_green_off_s);
 }

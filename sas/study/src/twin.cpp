@@ -410,6 +410,14 @@ const sim::SignalCrossing* crossing_of(const sim::TripRecord& t, int signal) {
   return nullptr;
 }
 
+// The crossing the mismatch count compares: the last one at the signal (cycles_of in compare()).
+const sim::SignalCrossing* last_crossing_of(const sim::TripRecord& t, int signal) {
+  const sim::SignalCrossing* last = nullptr;
+  for (const sim::SignalCrossing& x : t.crossings)
+    if (x.signal == signal) last = &x;
+  return last;
+}
+
 }  // namespace
 
 TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off,
@@ -518,7 +526,34 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
       ++sm.equipped_crossing;
       sm.mismatches += a[i] > b[i];
       sm.earlier += a[i] < b[i];
+      if (detail) {
+        VehicleCrossing v;
+        v.key = t.key;
+        const sim::TripRecord* twins[2] = {&t, off_trip.at(t.key)};
+        for (int w = 0; w < 2; ++w) {
+          const sim::SignalCrossing* x = last_crossing_of(*twins[w], signal_of_served[i]);
+          v.cycle[w] = x->cycle;
+          v.time_s[w] = x->time_s;
+          v.phase[w] = x->phase;
+          v.state[w] = x->state;
+        }
+        v.counted = i < on.counted.size() && on.counted[i].count(t.key) ? 1 : 0;
+        sm.crossings.push_back(v);
+      }
     }
+  }
+  if (detail) {
+    // The final label of each listed vehicle (the last one the SAS twin gave it at that signal).
+    std::map<std::pair<std::uint64_t, std::size_t>, const sas::FinalLabel*> label_of;
+    for (const sas::FinalLabel& l : on.labels) label_of[{l.key, l.signal}] = &l;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (VehicleCrossing& v : m.signals[i].crossings) {
+        auto it = label_of.find({v.key, i});
+        if (it == label_of.end()) continue;
+        v.label = it->second->label == predictor::Label::pass ? 1 : 0;
+        v.label_cycle = it->second->cycle;
+        v.label_issued_s = it->second->issued_at_s;
+      }
   }
   if (m.equipped) {
     m.tt_equipped_sas_s = tt_e_on / static_cast<double>(m.equipped);

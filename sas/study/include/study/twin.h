@@ -82,6 +82,20 @@ struct RunRecord {
   std::int64_t vehicle_steps = 0;
 };
 
+/// One equipped vehicle that crossed a served signal in both twins, as the mismatch count sees it
+/// (its last crossing of the signal in each twin): twin_crossings.csv of the detail replication.
+struct VehicleCrossing {
+  std::uint64_t key = 0;
+  std::int64_t cycle[2] = {0, 0};  ///< [0] SAS twin, [1] no-SAS twin
+  double time_s[2] = {0.0, 0.0};
+  std::int32_t phase[2] = {0, 0};
+  char state[2] = {'G', 'G'};   ///< the vehicle's movement state when it crossed
+  std::int8_t counted = 0;      ///< crossed a counter of the signal in the SAS twin
+  std::int8_t label = -1;       ///< the SAS twin's final label: -1 none, 0 WAIT, 1 PASS
+  std::int64_t label_cycle = -1;
+  double label_issued_s = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// Measures of one twin pair at one served signal.
 struct SignalMeasures {
   std::string signal;
@@ -109,6 +123,8 @@ struct SignalMeasures {
   /// green end, yellow end} relative to the cycle start; [0] SAS twin, [1] no-SAS twin.
   std::array<std::vector<std::array<double, 3>>, 2> pcd_arrivals;
   std::array<std::vector<std::array<double, 4>>, 2> pcd_cycles;
+  /// Every equipped vehicle counted in `equipped_crossing` (only when compare() is asked for detail).
+  std::vector<VehicleCrossing> crossings;
   /// Error of Algorithm A's and B's likelyTime against the actual green end (SAS twin), by time
   /// to green end in bins of kSpatBin_s: sums of |error| and counts.
   std::array<std::array<double, 8>, 2> spat_abs_err_s{};
