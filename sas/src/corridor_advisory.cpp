@@ -34,6 +34,8 @@ void CorridorAdvisory::observe_signal(std::size_t s, const SignalObservation& ob
   SignalState& st = signals_.at(s);
   (void)now_s;
   st.cycle_start_s = obs.cycle_start_s;
+  st.phase = obs.phase;
+  st.phase_start_s = obs.phase_start_s;
   const bool green_now = obs.phase == st.setup.actuated_phase;
   if (st.in_green && (!green_now || obs.phase_start_s != st.green_start_s)) {
     // The green that was running has ended at the start of the phase now shown.
@@ -124,7 +126,8 @@ double CorridorAdvisory::predicted_green_s(const SignalState& st) const {
   return st.setup.phase.gap.min_dur_s;
 }
 
-std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, bool include_current) const {
+std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, int approach, bool include_current,
+                                                   double now_s) const {
   std::vector<GreenWindow> w;
   const double cycle = st.setup.phase.cycle_s;
   const double min_dur = st.setup.phase.gap.min_dur_s;
@@ -132,7 +135,85 @@ std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, bool i
   // The next actuated greens start on the cycle grid; they last at least minDur.
   double next = st.in_green ? st.green_start_s + cycle : st.cycle_start_s + cycle;
   for (int k = 0; k < 2; ++k, next += cycle) w.push_back({next, next + min_dur});
-  return w;
+  const std::vector<GreenWindow> more = serving_windows(st, static_cast<std::size_t>(approach), include_current, now_s);
+  if (more.empty()) return w;
+  w.insert(w.end(), more.begin(), more.end());
+  std::sort(w.begin(), w.end(), [](const GreenWindow& x, const GreenWindow& y) { return x.start_s < y.start_s; });
+  std::vector<GreenWindow> merged;
+  for (const GreenWindow& g : w) {
+    if (!merged.empty() && g.start_s <= merged.back().end_s)
+      merged.back().end_s = std::max(merged.back().end_s, g.end_s);
+    else
+      merged.push_back(g);
+  }
+  return merged;
+}
+
+std::vector<GreenWindow> CorridorAdvisory::serving_windows(const SignalState& st, std::size_t approach,
+                                                           bool include_current, double now_s) const {
+  const SignalSetup& su = st.setup;
+  const int n = static_cast<int>(su.phase_min_s.size());
+  const int p = su.actuated_phase;
+  std::vector<GreenWindow> out;
+  if (!options_.approach_greens || approach >= su.serving_phases.size() || su.serving_phases[approach].empty() ||
+      st.phase < 0 || st.phase >= n || p < 0 || p >= n)
+    return out;
+  const std::vector<int>& serve = su.serving_phases[approach];
+  struct Segment {
+    double start_s, end_s;
+    double reach_end_s;  ///< the latest the phase may end: what a vehicle may still try to reach
+    bool green, other;   ///< the approach may cross; in one of its other greens
+  };
+  // The phases from the one shown to the end of the next cycle, each at its shortest from now; a
+  // cycle starts with the actuated green on the grid, and its coordinated phase takes the rest.
+  std::vector<Segment> segments;
+  for (int c = 0; c < 2; ++c) {
+    const double cycle_end_s = st.cycle_start_s + (c + 1) * su.phase.cycle_s;
+    double t = st.cycle_start_s + c * su.phase.cycle_s;
+    int coordinated = -1;
+    for (int r = c == 0 ? (st.phase - p + n) % n : 0; r < n; ++r) {
+      const int q = (p + r) % n;
+      const bool shown = c == 0 && q == st.phase;
+      const double start_s = shown ? st.phase_start_s : t;
+      double end_s = start_s + su.phase_min_s[static_cast<std::size_t>(q)];
+      if (shown) end_s = std::max(now_s, q == p && st.in_green ? st.green_start_s + predicted_green_s(st) : end_s);
+      const bool other = std::find(serve.begin(), serve.end(), q) != serve.end();
+      // The running actuated green is left out when the vehicle was told it will miss it.
+      const bool green = other || (q == p && !(shown && st.in_green && !include_current));
+      if (q == su.coordinated_phase) coordinated = static_cast<int>(segments.size());
+      const double reach_end_s =
+          std::max(end_s, start_s + (static_cast<std::size_t>(q) < su.phase_max_s.size()
+                                         ? su.phase_max_s[static_cast<std::size_t>(q)]
+                                         : 0.0));
+      segments.push_back({start_s, end_s, q == p ? end_s : reach_end_s, green, other});
+      t = end_s;
+    }
+    const double slack_s = cycle_end_s - t;
+    if (coordinated >= 0 && slack_s > 0) {
+      Segment& co = segments[static_cast<std::size_t>(coordinated)];
+      co.end_s += slack_s;
+      co.reach_end_s = std::max(co.reach_end_s, co.end_s);
+      for (std::size_t k = static_cast<std::size_t>(coordinated) + 1; k < segments.size(); ++k)
+        segments[k].start_s += slack_s, segments[k].end_s += slack_s, segments[k].reach_end_s += slack_s;
+    }
+  }
+  // Runs of green phases that hold one of the approach's other greens (the actuated greens alone
+  // are windows already).
+  std::optional<GreenWindow> run;
+  bool holds_other = false;
+  for (const Segment& g : segments) {
+    if (g.green) {
+      if (!run) run = GreenWindow{g.start_s, g.reach_end_s};
+      run->end_s = std::max(g.end_s, g.reach_end_s);
+      holds_other = holds_other || g.other;
+      continue;
+    }
+    if (run && holds_other) out.push_back(*run);
+    run.reset();
+    holds_other = false;
+  }
+  if (run && holds_other) out.push_back(*run);
+  return out;
 }
 
 predictor::Label CorridorAdvisory::label_for(const SignalState& st, std::uint64_t key, double distance_m,
@@ -234,7 +315,7 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     view.decel_mps2 = v.decel_mps2;
     // Only a WAIT about the running green rules that green out; a vehicle labelled in an
     // earlier cycle, or not at all, may use it.
-    std::vector<GreenWindow> w = windows(st, advice != Advice::wait);
+    std::vector<GreenWindow> w = windows(st, t.approach, advice != Advice::wait, now_s);
     if (advice != Advice::pass) {
       // Aim behind the queue ahead: its vehicles leave the stop line one discharge headway apart.
       const double delay = queue_delay_s(st, t);

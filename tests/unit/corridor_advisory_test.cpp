@@ -110,5 +110,69 @@ TEST(CorridorAdvisory, AQueueAheadDelaysTheTargetOfALaterGreen) {
   EXPECT_LT(a[0].speed_mps, p[0].speed_mps);
 }
 
+// The program of simple_setup() as at Farm Haven on the Montgomery corridor: after the actuated
+// E-W green (0) and the N-S green (2), the approach gets a lagging green of its own (4, actuated,
+// 5-15 s), then the coordinated phase (6) ends the 90 s cycle.
+SignalSetup lagging_green_setup() {
+  SignalSetup s = simple_setup();
+  s.phase_min_s = {39, 6, 10, 3, 5, 3, 10};
+  s.phase_max_s = {48, 6, 20, 3, 15, 3, 30};
+  s.coordinated_phase = 6;
+  s.serving_phases = {{4}};
+  return s;
+}
+
+TEST(CorridorAdvisory, AVehicleThatCanMakeTheApproachsLaggingGreenIsNotSlowedForTheNextCycle) {
+  AdvisoryOptions one_green;
+  one_green.approach_greens = false;
+  CorridorAdvisory all({lagging_green_setup()}, {}), paper({lagging_green_setup()}, {}, {}, one_green);
+  for (CorridorAdvisory* l : {&all, &paper}) {
+    l->observe_signal(0, {2, 45.0, 0, 0.0}, 50.0);  // N-S green since 45 s
+    l->on_counter(0, 0, 3, 50.0, 13.89, 2.5, true);
+  }
+  // 250 m at the limit: at the line at 68 s, within the lagging green (from 58 s at the
+  // earliest, 10 + 3 s after 45 s, until 73 s at the latest).
+  const std::vector<ApproachingVehicle> vs = {at(3, 250.0, 13.89)};
+  EXPECT_TRUE(all.advise(50.0, vs).empty()) << "drives on to the lagging green";
+  const auto slowed = paper.advise(50.0, vs);
+  ASSERT_EQ(slowed.size(), 1u) << "with one green per cycle it aims at 90 s";
+  EXPECT_LT(slowed[0].speed_mps, 13.89);
+}
+
+TEST(CorridorAdvisory, AGreenThatRunsIntoTheNextCyclesActuatedGreenIsOneWindow) {
+  // Westbound at Farm Haven: the coordinated phase closing the cycle is green for the approach
+  // too, so its light stays green from that phase into the next cycle's actuated green.
+  SignalSetup s = lagging_green_setup();
+  s.serving_phases = {{6}};
+  AdvisoryOptions one_green;
+  one_green.approach_greens = false;
+  CorridorAdvisory all({s}, {}), paper({s}, {}, {}, one_green);
+  for (CorridorAdvisory* l : {&all, &paper}) {
+    l->observe_signal(0, {6, 75.0, 0, 0.0}, 80.0);
+    l->on_counter(0, 0, 4, 80.0, 13.89, 2.5, true);
+  }
+  const std::vector<ApproachingVehicle> vs = {at(4, 100.0, 13.89)};  // at the line at ~87.2 s
+  EXPECT_TRUE(all.advise(80.0, vs).empty()) << "its light is green now and stays green";
+  const auto slowed = paper.advise(80.0, vs);
+  ASSERT_EQ(slowed.size(), 1u) << "the paper's model aims at the actuated green's start, 90 s";
+  EXPECT_LT(slowed[0].speed_mps, 13.89);
+}
+
+TEST(CorridorAdvisory, ALaggingGreenOutOfReachLeavesTheAdviceAsBefore) {
+  AdvisoryOptions one_green;
+  one_green.approach_greens = false;
+  CorridorAdvisory all({lagging_green_setup()}, {}), paper({lagging_green_setup()}, {}, {}, one_green);
+  for (CorridorAdvisory* l : {&all, &paper}) {
+    l->observe_signal(0, {2, 45.0, 0, 0.0}, 50.0);
+    l->on_counter(0, 0, 5, 50.0, 13.89, 2.5, true);
+  }
+  // 400 m: at the line at ~78.8 s at the earliest, after the lagging green's latest end (73 s).
+  const std::vector<ApproachingVehicle> vs = {at(5, 400.0, 13.89)};
+  const auto a = all.advise(50.0, vs), p = paper.advise(50.0, vs);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_DOUBLE_EQ(a[0].speed_mps, p[0].speed_mps);
+}
+
 }  // namespace
 }  // namespace sasim::sas

@@ -134,5 +134,34 @@ TEST(ServedApproach, AQueueIsNotCountedWhenCountedVehiclesCanLeaveUnseen) {
   EXPECT_FALSE(served[0].setup.counts_queue[0]);
 }
 
+// widening(3) with another program: the actuated green, its yellow, then `later` (the state of
+// a phase closing the cycle).
+std::string with_closing_phase(const std::string& later) {
+  std::string s = widening(3);
+  const std::string old = R"({ state = "rrr", min_s = 27, max_s = 47, role = "coordinated" },)";
+  s.replace(s.find(old), old.size(),
+            R"({ state = "rrr", min_s = 17, max_s = 37, role = "actuated", actuators = ["act_0"] },
+  { state = ")" + later + R"(", min_s = 5, max_s = 10, role = "coordinated" },)");
+  return s;
+}
+
+TEST(ServedApproach, APhaseGreenForAllTheApproachsMovementsServesItToo) {
+  const std::vector<Served> served = served_of(with_closing_phase("GGg"));
+  ASSERT_EQ(served.size(), 1u);
+  const sas::SignalSetup& setup = served[0].setup;
+  ASSERT_EQ(setup.serving_phases.size(), 1u);
+  EXPECT_EQ(setup.serving_phases[0], std::vector<int>{3});
+  EXPECT_EQ(setup.phase_min_s, (std::vector<double>{10, 3, 17, 5}));
+  EXPECT_EQ(setup.phase_max_s, (std::vector<double>{30, 3, 37, 10}));
+  EXPECT_EQ(setup.coordinated_phase, 3);
+}
+
+TEST(ServedApproach, APhaseWithOneOfTheApproachsMovementsRedDoesNotServeIt) {
+  const std::vector<Served> served = served_of(with_closing_phase("GGr"));
+  ASSERT_EQ(served.size(), 1u);
+  ASSERT_EQ(served[0].setup.serving_phases.size(), 1u);
+  EXPECT_TRUE(served[0].setup.serving_phases[0].empty());
+}
+
 }  // namespace
 }  // namespace sasim::study

@@ -176,6 +176,26 @@ TEST(Study, RejectsAStudyWithAnUnknownPredictor) {
   fs::remove_all(tmp);
 }
 
+TEST(Study, SasGreensNamesWhichGreensTheAdvisoryOffers) {
+  const fs::path tmp = fs::temp_directory_path() / ("sasim_study_greens_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string net = (fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string();
+  auto load = [&](const std::string& value) {
+    std::ofstream(tmp / "s.toml") << "[study]\nnetwork = \"" << net << "\"\n[sas]\ngreens = \"" << value << "\"\n";
+    return load_study(tmp / "s.toml");
+  };
+  EXPECT_TRUE(load("approach").advisory.approach_greens);
+  EXPECT_FALSE(load("actuated").advisory.approach_greens);
+  try {
+    load("all");
+    ADD_FAILURE() << "accepted greens = all";
+  } catch (const sim::io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.toml:4: sas.greens: must be approach or actuated"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(tmp);
+}
+
 // Every study the project ships loads, names a network that loads, and numbers only signals
 // that the study serves, so a typo in a study file fails here rather than after a long run.
 TEST(Study, EveryShippedStudyLoadsAndNumbersServedSignals) {

@@ -36,6 +36,11 @@ struct AdvisoryOptions {
   bool queue_aware_targets = true;
   double startup_lost_s = 2.0;       ///< before the first queued vehicle crosses
   double discharge_headway_s = 2.0;  ///< between queued vehicles crossing the stop line
+  /// Offer a vehicle every green its approach gets (SignalSetup::serving_phases: a lagging or
+  /// leading green of the same road), timed at the shortest the program allows, besides the
+  /// actuated one. Off, the paper's model: one green per cycle, so a vehicle that misses the
+  /// actuated green is slowed for the next cycle's even while its own light shows green.
+  bool approach_greens = true;
 };
 
 /// One actuated signal served by the layer.
@@ -46,6 +51,14 @@ struct SignalSetup {
   /// Per approach: whether the host reports stop-line crossings (a stop-bar loop), so that the
   /// vehicles standing between counter and stop line can be counted for the queue model.
   std::vector<bool> counts_queue;
+  /// Per phase of the signal's program, its shortest and longest duration (a fixed phase: its
+  /// duration both), and the phase that takes the rest of the cycle (-1: none); they time
+  /// `serving_phases`.
+  std::vector<double> phase_min_s, phase_max_s;
+  int coordinated_phase = -1;
+  /// Per approach: the phases other than the actuated one in which every movement the approach
+  /// has in the actuated green is green as well, in program order (empty: none).
+  std::vector<std::vector<int>> serving_phases;
   std::vector<double> prior_green_s;   ///< Algorithm B's prior (past green lengths)
   std::vector<double> oracle_green_s;  ///< by cycle: the greens of the no-SAS twin (oracle only)
 };
@@ -172,6 +185,8 @@ class CorridorAdvisory {
     std::unique_ptr<predictor::OraclePredictor> oracle;
     bool in_green = false;
     double green_start_s = 0.0;
+    int phase = -1;  ///< the phase shown, and since when
+    double phase_start_s = 0.0;
     std::int64_t cycle = -1;
     double cycle_start_s = 0.0;
     double b_prediction_s = 0.0;              ///< at the chosen eta, for the running green
@@ -182,7 +197,13 @@ class CorridorAdvisory {
 
   /// Predicted length of the running green of signal s.
   double predicted_green_s(const SignalState& st) const;
-  std::vector<GreenWindow> windows(const SignalState& st, bool include_current) const;
+  /// The greens a vehicle of approach `approach` may aim at, in time order: the actuated ones (the
+  /// running one only with `include_current`) and, with AdvisoryOptions::approach_greens, the
+  /// approach's other greens of this cycle and the next.
+  std::vector<GreenWindow> windows(const SignalState& st, int approach, bool include_current, double now_s) const;
+  /// The approach's other greens alone (merged with actuated greens they run into).
+  std::vector<GreenWindow> serving_windows(const SignalState& st, std::size_t approach, bool include_current,
+                                           double now_s) const;
   /// Time after a green's start until the vehicles now ahead of `t` have crossed the stop line.
   double queue_delay_s(const SignalState& st, const Tracked& t) const;
   predictor::Label label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,

@@ -9,7 +9,7 @@ AdvisoryDriver::AdvisoryDriver(std::vector<Served> served, const TwinConfig& cfg
     : served_(std::move(served)),
       cfg_(cfg),
       advise_(advise),
-      layer_(advisory_setups(served_, cfg, packed_oracle), cfg.predictor, cfg.sas) {
+      layer_(advisory_setups(served_, cfg, packed_oracle), cfg.predictor, cfg.sas, cfg.advisory) {
   arrivals_.resize(served_.size());
   counted_.resize(served_.size());
   cycle_starts_.resize(served_.size());

@@ -262,7 +262,16 @@ StudySpec load_study(const fs::path& file) {
     s.prior_green_s = numbers(f, *p, "greens_s", "prior");
   }
   if (const toml::table* p = root["sas"].as_table()) {
-    only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps", "shape_choice"});
+    only(f, *p, "sas", {"glide_decel_mps2", "arrival_margin_s", "min_cruise_speed_mps", "shape_choice", "greens"});
+    if (const toml::node* n = p->get("greens")) {
+      const std::string v = n->value_or(std::string());
+      if (v == "approach")
+        s.advisory.approach_greens = true;
+      else if (v == "actuated")
+        s.advisory.approach_greens = false;
+      else
+        fail(f, n, "sas.greens", "must be approach or actuated");
+    }
     if (const toml::node* n = p->get("shape_choice")) {
       const std::string v = n->value_or(std::string());
       if (v == "paper_order")
@@ -449,6 +458,7 @@ StudyResult run_study(const StudySpec& spec, unsigned jobs, const Progress& prog
         cfg.accel = spec.acceleration[it.accel];
         cfg.accel_settings = spec.accel;
         cfg.sas = spec.sas;
+        cfg.advisory = spec.advisory;
         cfg.prior_green_by_signal_s = prior;
         cfg.duration_s = spec.duration_s;
         const bool detail = it.rep == spec.detail_replication;

@@ -30,6 +30,49 @@ double TwinMeasures::saving_pct(double with, double without) {
   return 100.0 * (1.0 - with / without);
 }
 
+namespace {
+
+bool is_green(char c) { return c == 'G' || c == 'g'; }
+
+}  // namespace
+
+std::vector<int> serving_phases(const sim::SignalSpec& sig, const sim::Network& net, int signal, int actuated_phase,
+                                const std::vector<int>& actuators) {
+  // The approach's movements: the signal's connections reached from the actuator lanes, down
+  // unsignalised links (an actuator may sit a link or two upstream of the stop line).
+  std::vector<int> lanes, movements;
+  for (int a : actuators) lanes.push_back(net.detectors[static_cast<std::size_t>(a)].lane);
+  for (int depth = 0; depth < 4 && !lanes.empty(); ++depth) {
+    std::vector<int> next;
+    for (int l : lanes)
+      for (int c : net.lanes[static_cast<std::size_t>(l)].out) {
+        const sim::ConnectionInfo& con = net.connections[static_cast<std::size_t>(c)];
+        if (con.signal == signal && con.signal_index >= 0)
+          movements.push_back(con.signal_index);
+        else if (con.signal < 0 && std::find(next.begin(), next.end(), con.to_lane) == next.end())
+          next.push_back(con.to_lane);
+      }
+    lanes = std::move(next);
+  }
+  const std::string& axis = sig.phases[static_cast<std::size_t>(actuated_phase)].state;
+  std::vector<int> green;  // those the actuated green serves
+  for (int m : movements)
+    if (static_cast<std::size_t>(m) < axis.size() && is_green(axis[static_cast<std::size_t>(m)]) &&
+        std::find(green.begin(), green.end(), m) == green.end())
+      green.push_back(m);
+  std::vector<int> out;
+  if (green.empty()) return out;
+  for (std::size_t q = 0; q < sig.phases.size(); ++q) {
+    if (static_cast<int>(q) == actuated_phase) continue;
+    const std::string& state = sig.phases[q].state;
+    if (std::all_of(green.begin(), green.end(), [&](int m) {
+          return static_cast<std::size_t>(m) < state.size() && is_green(state[static_cast<std::size_t>(m)]);
+        }))
+      out.push_back(static_cast<int>(q));
+  }
+  return out;
+}
+
 /// The counter of an actuator is on the actuator's lane, or on a lane leading into it (for short links).
 std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
   std::vector<Served> out;
@@ -60,6 +103,13 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
       sv.setup.phase.gap = {ph.min_dur_s, std::min(ph.max_dur_s, std::max(ph.min_dur_s, budget_s)), sig.min_gap_s,
                             sig.green_end_rule};
       sv.setup.phase.cycle_s = sim::effective_cycle_s(sig);
+      for (std::size_t q = 0; q < sig.phases.size(); ++q) {
+        const sim::PhaseSpec& x = sig.phases[q];
+        sv.setup.phase_min_s.push_back(x.role == sim::PhaseRole::fixed ? x.duration_s : x.min_dur_s);
+        sv.setup.phase_max_s.push_back(x.role == sim::PhaseRole::fixed ? x.duration_s : x.max_dur_s);
+        if (x.role == sim::PhaseRole::coordinated && sv.setup.coordinated_phase < 0)
+          sv.setup.coordinated_phase = static_cast<int>(q);
+      }
       // Which counters feed which actuators: a counter upstream on the actuator's own lane (the
       // first such), else the counters on the lanes leading into it (for short links).
       struct Feed {
@@ -161,6 +211,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         sv.setup.phase.approaches.push_back(spec);
         sv.setup.counter_to_stopline_m.push_back(nearest->to_actuator_m + act_to_line);
         sv.setup.counts_queue.push_back(counts_queue);
+        sv.setup.serving_phases.push_back(serving_phases(sig, net, sv.signal, static_cast<int>(p), ap.actuators));
         sv.approaches.push_back(std::move(ap));
       }
       if (!sv.approaches.empty()) out.push_back(std::move(sv));

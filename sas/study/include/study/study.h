@@ -46,6 +46,7 @@ struct StudySpec {
   std::vector<std::string> predictor_names;
   AccelSettings accel;
   sas::SasParams sas;
+  sas::AdvisoryOptions advisory;  ///< `[sas] greens`
   /// Algorithm B's prior: greens of a no-SAS run at this demand (same network and seed).
   double prior_demand_per_s = 0.1;
   std::vector<double> prior_green_s;  ///< explicit prior; overrides the pre-run when not empty

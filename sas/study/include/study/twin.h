@@ -40,6 +40,7 @@ struct TwinConfig {
   AccelSettings accel_settings;
   sas::PredictorChoice predictor;
   sas::SasParams sas;
+  sas::AdvisoryOptions advisory;
   std::vector<double> prior_green_s;  ///< Algorithm B's prior (empty: minDur only)
   /// Per served signal (in discovery order): its own prior, used instead of the pooled one.
   std::vector<std::vector<double>> prior_green_by_signal_s;
@@ -184,6 +185,12 @@ TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg);
 /// Compares two records (SAS twin, no-SAS twin).
 TwinMeasures compare(const sim::Scenario& sc, const RunRecord& sas_on, const RunRecord& sas_off,
                      const std::vector<std::string>& signal_names, bool detail = false);
+
+/// The phases other than `actuated_phase` of signal `sig` (the simulator's signal index `signal`)
+/// in which every movement that the actuated green gives the approach of these actuator
+/// detectors is green as well: SignalSetup::serving_phases of the approach.
+std::vector<int> serving_phases(const sim::SignalSpec& sig, const sim::Network& net, int signal, int actuated_phase,
+                                const std::vector<int>& actuators);
 
 /// Names of the signals the advisory serves in a scenario (actuated signals with counters).
 std::vector<std::string> served_signals(const sim::Scenario& sc);
