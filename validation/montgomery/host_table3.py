@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Table III on both hosts: the paper's PASS accuracy beside sasim's simulator and the SUMO host's
-variants, from the study folders host-study.sh wrote.
+variants, from the study folders host-study.sh wrote (WORK/<study>/<variant>/), then the notes.
 
-usage: host_table3.py WORK TABLE3_STUDY.toml OUT.md
+usage: host_table3.py WORK TABLE3_STUDY.toml OUT.md [NOTES.md]
 """
 import json
 import os
@@ -10,102 +10,124 @@ import sys
 import tomllib
 
 work, study_file, out = sys.argv[1:4]
+notes = sys.argv[4] if len(sys.argv) > 4 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                           "host-report-notes.md")
 with open(study_file, "rb") as f:
-    study = tomllib.load(f)
-paper = study["paper"]
+    paper = tomllib.load(f)["paper"]
 inter = paper["intersections"]
-pens = paper["table3_penetration"]
-accs = paper["table3_acceleration"]
-hosts = [("native", "sasim (native, no lane changes)")] + [
-    (d, "SUMO " + d[len("sumo-"):]) for d in ("sumo-published", "sumo-repository", "sumo-idm")]
-hosts = [(d, name) for d, name in hosts if os.path.exists(os.path.join(work, d, "summary.json"))]
+ORDER = ["native", "published", "repository", "idm", "best"]
 
 
-def load(d):
-    with open(os.path.join(work, d, "summary.json")) as f:
-        s = json.load(f)
-    cells = {}
-    for c in s["cells"]:
-        for sig in c["signals"]:
-            cells[(round(c["penetration"], 2), c["acceleration"], sig["signal"])] = sig
-    wall = None
-    p = os.path.join(work, d + ".wall_s")
-    if os.path.exists(p):
-        wall = float(open(p).read())
-    return s, cells, wall
+def variant_key(v):
+    parts = v.split("+")
+    return (0 if v == "native" else 1, [ORDER.index(p) if p in ORDER else len(ORDER) for p in parts], v)
 
 
-data = {d: load(d) for d, _ in hosts}
+def label(v):
+    return "sasim (native)" if v == "native" else "SUMO " + v
 
 
-def acc(d, pen, a, sig):
-    c = data[d][1].get((round(pen, 2), a, sig))
-    return None if c is None else c["mismatch_accuracy_pct"]["mean"]
-
-
-def ci(d, pen, a, sig):
-    c = data[d][1].get((round(pen, 2), a, sig))
-    return None if c is None else c["mismatch_accuracy_pct"]["ci95"]
+def paper_pct(i, pen, acc):
+    try:
+        return paper["table3_pct"][i][paper["table3_acceleration"].index(acc)][
+            [round(p, 2) for p in paper["table3_penetration"]].index(round(pen, 2))]
+    except ValueError:
+        return None
 
 
 def fmt(x, w=None):
-    return "–" if x is None else f"{x:.1f}" + (f" ± {w:.1f}" if w is not None else "")
+    return "–" if x is None else f"{x:.1f}" + (f" ± {w:.1f}" if w is not None and w > 0 else "")
 
 
 lines = ["# Table III on both hosts", "",
-         "PASS accuracy as the paper measures it, 1 − mismatches / equipped crossings (%), Algorithm A, "
-         "mean over replications ± 95 % interval; `validation/montgomery/host-study.sh` "
-         "(study `validation/montgomery/table3.toml`). sasim runs `networks/montgomery.toml` (no lane "
-         "changes within links, junctions without length); the SUMO host runs sasim's controllers, "
-         "predictor and advisory on SUMO 1.15 with the original network (`moco.sumo115.net.xml`: "
-         "internal lanes, SUMO's lane changing) and jtrrouter's routes of the published flows "
-         "(`moco_jtr.rou.xml`), with loops where the scenario's detectors are.", ""]
-reps = {d: data[d][0]["replications"] for d, _ in hosts}
-lines.append("| host | replications | wall time s |")
-lines.append("|---|---|---|")
-for d, name in hosts:
-    w = data[d][2]
-    lines.append(f"| {name} | {reps[d]} | {'–' if w is None else f'{w:.0f}'} |")
-lines.append("")
-head = "| # | intersection | acceleration | SAS % | paper | " + " | ".join(n for _, n in hosts) + " |"
-lines += [head, "|" + "---|" * (5 + len(hosts))]
-summary = {d: [] for d, _ in hosts}
-paper_all = []
-for i, sig in enumerate(inter):
-    for ai, a in enumerate(accs):
-        for pi, pen in enumerate(pens):
-            p = paper["table3_pct"][i][ai][pi]
-            paper_all.append(p)
-            row = [str(i + 1), f"`{sig}`", a, f"{pen * 100:.0f}", f"{p:.1f}"]
-            for d, _ in hosts:
-                x = acc(d, pen, a, sig)
+         "PASS accuracy as the paper measures it, 1 − mismatches / equipped crossings (%), mean over "
+         "replications (± the 95 % interval when there are several). Written by "
+         "`validation/montgomery/host-study.sh` (this table by `host_table3.py`, the notes below from "
+         "`host-report-notes.md`). sasim runs `networks/montgomery.toml` (no lane changes within links, "
+         "junctions without length); the SUMO host runs sasim's controllers, predictors and advisory on "
+         "SUMO 1.15 with the original network (`moco.sumo115.net.xml`: internal lanes, SUMO's lane "
+         "changing) and jtrrouter's routes of the published flows (`moco_jtr.rou.xml`), with loops where "
+         "the scenario's detectors are. Variants are described in `host-study.sh`.", ""]
+
+studies = sorted(d for d in os.listdir(work) if os.path.isdir(os.path.join(work, d)))
+runs_rows = []
+tables = []
+for st in studies:
+    folder = os.path.join(work, st)
+    variants = sorted((v for v in os.listdir(folder) if os.path.exists(os.path.join(folder, v, "summary.json"))),
+                      key=variant_key)
+    if not variants:
+        continue
+    data = {}
+    for v in variants:
+        with open(os.path.join(folder, v, "summary.json")) as f:
+            s = json.load(f)
+        host = {}
+        if os.path.exists(os.path.join(folder, v, "host.json")):
+            with open(os.path.join(folder, v, "host.json")) as f:
+                host = json.load(f)
+        wall = None
+        if os.path.exists(os.path.join(folder, v + ".wall_s")):
+            wall = float(open(os.path.join(folder, v + ".wall_s")).read())
+        data[v] = (s, host, wall)
+        sumo = host.get("sumo")
+        n = host.get("runs", 0)
+        tele = f"{sumo['teleports'] / n:.0f}" if sumo and n else "–"
+        flow = f"{sumo['inserted'] / n:.0f} / {sumo['arrived'] / n:.0f}" if sumo and n else "–"
+        runs_rows.append(f"| `{st}` | {label(v)} | {s['replications']} | {len(s['cells'])} | {n if sumo else '–'} | "
+                         f"{'–' if wall is None else f'{wall:.0f}'} | {tele} | {flow} |")
+    cells = []
+    for c in data[variants[0]][0]["cells"]:
+        cells.append((round(c["penetration"], 2), c["acceleration"], c.get("predictor", "A")))
+    rows = [f"### `{st}`", "",
+            "| # | intersection | acceleration | SAS % | predictor | paper | " +
+            " | ".join(label(v) for v in variants) + " |",
+            "|" + "---|" * (6 + len(variants))]
+    means = {(v, c[2]): [] for v in variants for c in cells}
+    paper_means = {c[2]: [] for c in cells}
+    per_inter = {(v, c[2]): {} for v in variants for c in cells}
+    for i, sig in enumerate(inter):
+        for pen, acc, pred in cells:
+            p = paper_pct(i, pen, acc) if pred == "A" else None
+            if p is not None:
+                paper_means[pred].append(p)
+            row = [str(i + 1), f"`{sig}`", acc, f"{pen * 100:.0f}", pred, fmt(p)]
+            for v in variants:
+                x = w = None
+                for c in data[v][0]["cells"]:
+                    if (round(c["penetration"], 2), c["acceleration"], c.get("predictor", "A")) != (pen, acc, pred):
+                        continue
+                    for sg in c["signals"]:
+                        if sg["signal"] == sig:
+                            x = sg["mismatch_accuracy_pct"]["mean"]
+                            w = sg["mismatch_accuracy_pct"]["ci95"]
                 if x is not None:
-                    summary[d].append((i, x))
-                row.append(fmt(x, ci(d, pen, a, sig)))
-            lines.append("| " + " | ".join(row) + " |")
-lines.append("")
-lines.append("| | paper | " + " | ".join(n for _, n in hosts) + " |")
-lines.append("|---|---|" + "---|" * len(hosts))
+                    means[(v, pred)].append(x)
+                    per_inter[(v, pred)].setdefault(i, []).append(x)
+                row.append(fmt(x, w))
+            rows.append("| " + " | ".join(row) + " |")
+    rows += ["", "| predictor | | paper | " + " | ".join(label(v) for v in variants) + " |",
+             "|---|---|---|" + "---|" * len(variants)]
+    for pred in dict.fromkeys(c[2] for c in cells):
+        pm = paper_means[pred]
+        r1 = [pred, f"mean of the {len(means[(variants[0], pred)])} cells",
+              fmt(sum(pm) / len(pm) if pm else None)]
+        r2 = [pred, "worst intersection (its mean)", "–"]
+        for v in variants:
+            m = means[(v, pred)]
+            r1.append(fmt(sum(m) / len(m) if m else None))
+            pi = {i: sum(x) / len(x) for i, x in per_inter[(v, pred)].items()}
+            r2.append("–" if not pi else f"{min(pi.values()):.1f} (#{min(pi, key=pi.get) + 1})")
+        rows += ["| " + " | ".join(r1) + " |", "| " + " | ".join(r2) + " |"]
+    tables += rows + [""]
 
-
-def per_inter(vals):
-    by = {}
-    for i, x in vals:
-        by.setdefault(i, []).append(x)
-    return {i: sum(v) / len(v) for i, v in by.items()}
-
-
-pm = sum(paper_all) / len(paper_all)
-row_mean = ["mean of the 54 cells", f"{pm:.1f}"]
-row_min = ["worst intersection (its mean)", f"{min(sum(paper['table3_pct'][i][a][p] for a in range(3) for p in range(2)) / 6 for i in range(len(inter))):.1f}"]
-for d, _ in hosts:
-    v = [x for _, x in summary[d]]
-    row_mean.append("–" if not v else f"{sum(v) / len(v):.1f}")
-    pi = per_inter(summary[d])
-    row_min.append("–" if not pi else f"{min(pi.values()):.1f} (#{min(pi, key=pi.get) + 1})")
-lines.append("| " + " | ".join(row_mean) + " |")
-lines.append("| " + " | ".join(row_min) + " |")
-lines.append("")
+lines += ["## Runs", "",
+          "| study | host | replications | cells | SUMO runs | wall time s | teleports per SUMO run | "
+          "inserted / arrived per SUMO run |", "|---|---|---|---|---|---|---|---|"] + runs_rows + [""]
+lines += ["## Accuracy", ""] + tables
+if os.path.exists(notes):
+    with open(notes) as f:
+        lines += [f.read().rstrip("\n"), ""]
 with open(out, "w") as f:
     f.write("\n".join(lines))
 print("wrote", out)
