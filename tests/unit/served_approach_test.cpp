@@ -163,5 +163,19 @@ TEST(ServedApproach, APhaseWithOneOfTheApproachsMovementsRedDoesNotServeIt) {
   EXPECT_TRUE(served[0].setup.serving_phases[0].empty());
 }
 
+TEST(ServedApproach, ALaneWhoseMovementsTheActuatedGreenLeavesRedIsNotAdvised) {
+  // Lane 2 of the approach turns only in the closing phase, as the protected lefts beside the
+  // actuated through lanes at Towne Rd / Montrose Pkwy do.
+  std::string text = with_closing_phase("rrG");
+  const std::string axis = R"({ state = "GGG", min_s = 10)";
+  text.replace(text.find(axis), axis.size(), R"({ state = "GGr", min_s = 10)");
+  const sim::Scenario sc = sim::io::load_scenario_text(text, "widening.toml");
+  const sim::Network net = sim::describe_network(sc);
+  const std::vector<Served> served = discover(sc, net);
+  ASSERT_EQ(served.size(), 1u);
+  EXPECT_EQ(served[0].unserved_lanes, std::vector<int>{net.lane("in", 2)});
+  EXPECT_TRUE(served_of(with_closing_phase("rrG"))[0].unserved_lanes.empty()) << "GGG serves every lane";
+}
+
 }  // namespace
 }  // namespace sasim::study

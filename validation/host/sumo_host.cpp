@@ -341,6 +341,7 @@ class SteppedSumoRun {
       study::EquippedVehicle ev;
       ev.key = v.key;
       ev.handle = static_cast<int>(handles_.size());
+      ev.lane = net_.lane(v.route[static_cast<std::size_t>(v.route_index)], v.lane_index);
       if (!next.empty() && next.front().dist <= study::kAdviceHorizon_m) {
         ev.next_signal = signal_index(next.front().id);
         ev.distance_m = next.front().dist;

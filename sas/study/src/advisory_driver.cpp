@@ -1,5 +1,6 @@
 #include "study/advisory_driver.h"
 
+#include <algorithm>
 #include <string>
 
 namespace sasim::study {
@@ -78,6 +79,11 @@ std::vector<sas::SpeedCommand> AdvisoryDriver::advise(double now_s, std::span<co
     }
     if (!serving) continue;
     heading_[v.key] = it->second;
+    // On a lane of another phase's movements (a protected left beside the actuated through
+    // lanes), it is no vehicle of the actuated green: advice aimed at that green would hold it
+    // at its own green, for good.
+    const std::vector<int>& unserved = served_[it->second].unserved_lanes;
+    if (v.lane >= 0 && std::binary_search(unserved.begin(), unserved.end(), v.lane)) continue;
     // Its speed now is the one it drove in the last step.
     layer_.report_driven(v.key, v.speed_mps);
     sas::ApproachingVehicle av;

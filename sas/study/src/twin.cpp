@@ -110,6 +110,17 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         if (x.role == sim::PhaseRole::coordinated && sv.setup.coordinated_phase < 0)
           sv.setup.coordinated_phase = static_cast<int>(q);
       }
+      {
+        std::map<int, bool> served_lane;  // lane -> one of its movements is green in the actuated phase
+        for (const sim::ConnectionInfo& con : net.connections) {
+          if (con.signal != sv.signal || con.signal_index < 0) continue;
+          bool& g = served_lane[con.from_lane];
+          g = g || (static_cast<std::size_t>(con.signal_index) < ph.state.size() &&
+                    is_green(ph.state[static_cast<std::size_t>(con.signal_index)]));
+        }
+        for (const auto& [lane, g] : served_lane)
+          if (!g) sv.unserved_lanes.push_back(lane);
+      }
       // Which counters feed which actuators: a counter upstream on the actuator's own lane (the
       // first such), else the counters on the lanes leading into it (for short links).
       struct Feed {
@@ -290,7 +301,8 @@ class NativeHook final : public sim::StepHook {
     for (const sim::VehicleView& v : sim.vehicles()) {
       if (!v.equipped) continue;
       const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
-      equipped_.push_back({v.key, v.slot, sig, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
+      equipped_.push_back(
+          {v.key, v.slot, sig, v.lane, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
     }
     for (const sas::SpeedCommand& cmd : driver_.advise(now, equipped_)) sim.command_speed(cmd.handle, cmd.speed_mps);
   }

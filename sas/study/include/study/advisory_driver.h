@@ -23,6 +23,7 @@ struct EquippedVehicle {
   std::uint64_t key = 0;
   int handle = 0;           ///< the host's handle for a speed command
   int next_signal = -1;     ///< host index of the next signalised stop line within the advice horizon, -1 none
+  int lane = -1;            ///< the scenario lane it is on (-1: not known, e.g. inside a junction)
   double distance_m = 0.0;  ///< to that stop line
   double speed_mps = 0.0;
   double limit_mps = 0.0;  ///< lane limit times the vehicle's speed factor

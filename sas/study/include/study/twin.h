@@ -220,6 +220,10 @@ struct Served {
   int actuated_phase = 0;
   std::vector<ServedApproach> approaches;  ///< keyed 0..n-1 as in `setup.phase` (distances and limits there)
   sas::SignalSetup setup;
+  /// Lanes ending at the signal none of whose movements the actuated green serves (e.g. a
+  /// left-turn lane of a protected left phase on an approach of the actuated one): their vehicles
+  /// are not the actuated phase's, so the advisory lets them go (sorted).
+  std::vector<int> unserved_lanes;
 };
 
 /// Finds, for each time-gap signal, its actuated phase and the approaches (counters feeding actuators) of it.
