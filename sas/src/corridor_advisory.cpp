@@ -181,10 +181,9 @@ std::vector<GreenWindow> CorridorAdvisory::serving_windows(const SignalState& st
       // The running actuated green is left out when the vehicle was told it will miss it.
       const bool green = other || (q == p && !(shown && st.in_green && !include_current));
       if (q == su.coordinated_phase) coordinated = static_cast<int>(segments.size());
-      const double reach_end_s =
-          std::max(end_s, start_s + (static_cast<std::size_t>(q) < su.phase_max_s.size()
-                                         ? su.phase_max_s[static_cast<std::size_t>(q)]
-                                         : 0.0));
+      const double reach_end_s = std::max(end_s, start_s + (static_cast<std::size_t>(q) < su.phase_max_s.size()
+                                                                ? su.phase_max_s[static_cast<std::size_t>(q)]
+                                                                : 0.0));
       segments.push_back({start_s, end_s, q == p ? end_s : reach_end_s, green, other});
       t = end_s;
     }

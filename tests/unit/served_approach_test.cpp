@@ -141,7 +141,8 @@ std::string with_closing_phase(const std::string& later) {
   const std::string old = R"({ state = "rrr", min_s = 27, max_s = 47, role = "coordinated" },)";
   s.replace(s.find(old), old.size(),
             R"({ state = "rrr", min_s = 17, max_s = 37, role = "actuated", actuators = ["act_0"] },
-  { state = ")" + later + R"(", min_s = 5, max_s = 10, role = "coordinated" },)");
+  { state = ")" +
+                later + R"(", min_s = 5, max_s = 10, role = "coordinated" },)");
   return s;
 }
 

@@ -283,45 +283,55 @@ void write_pog(std::ostream& os, const StudyResult& r) {
       }
 }
 
+/// Calls f(cell, replication, measures) for every served signal of every cell's detail replication.
+template <class F>
+void for_detail_signals(const StudyResult& r, F f) {
+  const std::size_t k = r.spec.detail_replication;
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    if (k >= r.measures[c].size()) continue;
+    for (const SignalMeasures& s : r.measures[c][k].signals) f(c, k, s);
+  }
+}
+
 /// Purdue Coordination Diagram of the detail replication: arrivals, and per cycle the bands.
 void write_pcd(std::ostream& arrivals, std::ostream& cycles, const StudyResult& r) {
   arrivals << "cell,replication,signal,twin,cycle_start_s,arrival_in_cycle_s,on_green\n";
   cycles << "cell,replication,signal,twin,cycle_start_s,green_start_in_cycle_s,green_end_in_cycle_s,yellow_end_in_"
             "cycle_s\n";
-  const std::size_t k = r.spec.detail_replication;
-  for (std::size_t c = 0; c < r.cells.size(); ++c) {
-    if (k >= r.measures[c].size()) continue;
-    for (const SignalMeasures& s : r.measures[c][k].signals)
-      for (std::size_t twin = 0; twin < 2; ++twin) {
-        const char* name = twin == 0 ? "sas" : "off";
-        for (const auto& a : s.pcd_arrivals[twin])
-          arrivals << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(a[0], 1) << ',' << num(a[1], 2)
-                   << ',' << (a[2] > 0 ? 1 : 0) << '\n';
-        for (const auto& y : s.pcd_cycles[twin])
-          cycles << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(y[0], 1) << ',' << num(y[1], 1) << ','
-                 << num(y[2], 1) << ',' << num(y[3], 1) << '\n';
-      }
-  }
+  for_detail_signals(r, [&](std::size_t c, std::size_t k, const SignalMeasures& s) {
+    for (std::size_t twin = 0; twin < 2; ++twin) {
+      const char* name = twin == 0 ? "sas" : "off";
+      for (const auto& a : s.pcd_arrivals[twin])
+        arrivals << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(a[0], 1) << ',' << num(a[1], 2) << ','
+                 << (a[2] > 0 ? 1 : 0) << '\n';
+      for (const auto& y : s.pcd_cycles[twin])
+        cycles << c << ',' << k << ',' << s.signal << ',' << name << ',' << num(y[0], 1) << ',' << num(y[1], 1) << ','
+               << num(y[2], 1) << ',' << num(y[3], 1) << '\n';
+    }
+  });
 }
 
 /// Every equipped crossing behind the mismatch count of the detail replication, vehicle by vehicle.
 void write_twin_crossings(std::ostream& os, const StudyResult& r) {
   os << "cell,replication,signal,vehicle,counted,label,label_cycle,label_issued_s,sas_cycle,sas_time_s,sas_phase,"
         "sas_state,off_cycle,off_time_s,off_phase,off_state,outcome\n";
-  const std::size_t k = r.spec.detail_replication;
-  for (std::size_t c = 0; c < r.cells.size(); ++c) {
-    if (k >= r.measures[c].size()) continue;
-    for (const SignalMeasures& s : r.measures[c][k].signals)
-      for (const VehicleCrossing& v : s.crossings) {
-        os << c << ',' << k << ',' << s.signal << ',' << sim::vehicle_id(r.network, v.key) << ','
-           << static_cast<int>(v.counted) << ',' << (v.label < 0 ? "" : v.label ? "PASS" : "WAIT") << ',';
-        if (v.label >= 0) os << v.label_cycle << ',' << num(v.label_issued_s, 2);
-        else os << ',';
-        for (int w = 0; w < 2; ++w)
-          os << ',' << v.cycle[w] << ',' << num(v.time_s[w], 2) << ',' << v.phase[w] << ',' << v.state[w];
-        os << ',' << (v.cycle[0] > v.cycle[1] ? "later" : v.cycle[0] < v.cycle[1] ? "earlier" : "same") << '\n';
-      }
-  }
+  for_detail_signals(r, [&](std::size_t c, std::size_t k, const SignalMeasures& s) {
+    for (const VehicleCrossing& v : s.crossings) {
+      os << c << ',' << k << ',' << s.signal << ',' << sim::vehicle_id(r.network, v.key) << ','
+         << static_cast<int>(v.counted) << ','
+         << (v.label < 0 ? ""
+             : v.label   ? "PASS"
+                         : "WAIT")
+         << ',';
+      if (v.label >= 0)
+        os << v.label_cycle << ',' << num(v.label_issued_s, 2);
+      else
+        os << ',';
+      for (int w = 0; w < 2; ++w)
+        os << ',' << v.cycle[w] << ',' << num(v.time_s[w], 2) << ',' << v.phase[w] << ',' << v.state[w];
+      os << ',' << (v.cycle[0] > v.cycle[1] ? "later" : v.cycle[0] < v.cycle[1] ? "earlier" : "same") << '\n';
+    }
+  });
 }
 
 void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std::vector<Agg>>& aggs) {

@@ -90,9 +90,9 @@ struct VehicleCrossing {
   std::int64_t cycle[2] = {0, 0};  ///< [0] SAS twin, [1] no-SAS twin
   double time_s[2] = {0.0, 0.0};
   std::int32_t phase[2] = {0, 0};
-  char state[2] = {'G', 'G'};   ///< the vehicle's movement state when it crossed
-  std::int8_t counted = 0;      ///< crossed a counter of the signal in the SAS twin
-  std::int8_t label = -1;       ///< the SAS twin's final label: -1 none, 0 WAIT, 1 PASS
+  char state[2] = {'G', 'G'};  ///< the vehicle's movement state when it crossed
+  std::int8_t counted = 0;     ///< crossed a counter of the signal in the SAS twin
+  std::int8_t label = -1;      ///< the SAS twin's final label: -1 none, 0 WAIT, 1 PASS
   std::int64_t label_cycle = -1;
   double label_issued_s = std::numeric_limits<double>::quiet_NaN();
 };
