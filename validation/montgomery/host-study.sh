@@ -11,8 +11,9 @@
 #   idm          the repository's options with deterministic drivers (IDM, no speed deviation), the
 #                stock model nearest the repository's own IIDM, so that the twins differ only by advice;
 #   best         departLane="best" (moco_jtr_best.rou.xml: jtrrouter's same routes with --departlane best);
-#   demandNN     the published routes thinned evenly within each flow to NN % (scale_routes.py);
-# e.g. VARIANTS="published repository best demand60 repository+best".
+#   demandNN     the published routes thinned evenly within each flow to NN % (scale_routes.py); with
+#                native, the scenario's flows scaled to NN % (scale_flows.py);
+# e.g. VARIANTS="published repository best demand60 repository+best native+demand60".
 # Environment: STUDY (default table3.toml; table3-quick.toml is its fixed-acceleration 100 % cell,
 # table3-predictors.toml that cell with A, B0.8, B0.1 and the oracle), VARIANTS (default
 # "native published repository idm"), REPS (default: the study's), JOBS (default 1: one SUMO run at
@@ -57,15 +58,22 @@ run() {  # variant
       *) echo "unknown variant part '$part' in '$name'" >&2; return 2 ;;
     esac
   done
-  if [ -n "$share" ]; then
+  native=false
+  case "+$name+" in *+native+*) native=true ;; esac
+  run_study=$study
+  if [ -n "$share" ] && $native; then
+    python3 "$here/scale_flows.py" "$study" "$out/$name.input" "$(echo "$share" | awk '{print $1 / 100}')" \
+      > "$out/$name.routes.log"
+    run_study="$out/$name.input/$(basename "$study")"
+  elif [ -n "$share" ]; then
     scaled="$out/$name.rou.xml"
     python3 "$here/scale_routes.py" "$routes" "$scaled" "$(echo "$share" | awk '{print $1 / 100}')" > "$out/$name.routes.log"
     routes=$scaled
   fi
   start=$(date +%s)
-  if [ "$name" = native ]; then
+  if $native; then
     # shellcheck disable=SC2086
-    nice -n "$nice" "$build/tools/sasim" study "$study" $reps --jobs 1 -q --out "$out/native" > "$out/native.log" 2>&1
+    nice -n "$nice" "$build/tools/sasim" study "$run_study" $reps --jobs 1 -q --out "$out/$name" > "$out/$name.log" 2>&1
   else
     # shellcheck disable=SC2086
     nice -n "$nice" "$host" study "$study" $reps -q --net "$net" --routes "$routes" --out "$out/$name" $opts \

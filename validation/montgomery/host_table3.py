@@ -20,11 +20,15 @@ ORDER = ["native", "published", "repository", "idm", "best"]
 
 def variant_key(v):
     parts = v.split("+")
-    return (0 if v == "native" else 1, [ORDER.index(p) if p in ORDER else len(ORDER) for p in parts], v)
+    return (0 if "native" in parts else 1, [ORDER.index(p) if p in ORDER else len(ORDER) for p in parts], v)
 
 
 def label(v):
-    return "sasim (native)" if v == "native" else "SUMO " + v
+    parts = v.split("+")
+    if "native" not in parts:
+        return "SUMO " + v
+    rest = "+".join(p for p in parts if p != "native")
+    return "sasim (native" + (", " + rest if rest else "") + ")"
 
 
 def paper_pct(i, pen, acc):
@@ -121,10 +125,56 @@ for st in studies:
         rows += ["| " + " | ".join(r1) + " |", "| " + " | ".join(r2) + " |"]
     tables += rows + [""]
 
+
+
+def mismatch_classes(path):
+    """Counts of twin_crossings.csv: crossings, and mismatches by where the twins crossed (the
+    actuated green is phase 0 at every signal of this network), per signal."""
+    import csv
+    out = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["cell"] != "0":
+                continue
+            c = out.setdefault(r["signal"], {"n": 0, "later": 0, "a-a": 0, "o-a": 0, "o-o": 0, "rest": 0})
+            c["n"] += 1
+            if r["outcome"] != "later":
+                continue
+            c["later"] += 1
+            off, sas = r["off_phase"], r["sas_phase"]
+            c["a-a" if off == sas == "0" else "o-a" if sas == "0" else "o-o" if off == sas else "rest"] += 1
+    return out
+
+
+class_rows = []
+for st in studies:
+    if "table3-quick" in studies and st != "table3-quick":
+        continue  # its first cell is every study's first cell
+    folder = os.path.join(work, st)
+    for v in sorted(os.listdir(folder), key=variant_key):
+        path = os.path.join(folder, v, "twin_crossings.csv")
+        if not os.path.exists(path):
+            continue
+        classes = mismatch_classes(path)
+        for i, sig in enumerate(inter):
+            c = classes.get(sig)
+            if c:
+                class_rows.append(f"| `{st}` | {label(v)} | {i + 1} | {c['n']} | {c['later']} | {c['a-a']} | "
+                                  f"{c['o-a']} | {c['o-o']} | {c['rest']} |")
+
 lines += ["## Runs", "",
           "| study | host | replications | cells | SUMO runs | wall time s | teleports per SUMO run | "
           "inserted / arrived per SUMO run |", "|---|---|---|---|---|---|---|---|"] + runs_rows + [""]
 lines += ["## Accuracy", ""] + tables
+if class_rows:
+    lines += ["## Where the mismatches are (first cell, detail replication: `twin_crossings.csv`)", "",
+              "Equipped crossings of each intersection and the mismatches among them by the phase each twin "
+              "crossed in: *actuated → actuated*, both in the actuated green (phase 0), the SAS twin a cycle or "
+              "more later; *other → actuated*, the no-SAS twin in another phase, the SAS twin in a later "
+              "actuated green; *same other phase*, both in the same non-actuated phase (vehicles of other "
+              "approaches, never advised at this signal); *rest*, the others.", "",
+              "| study | host | # | crossings | mismatches | actuated → actuated | other → actuated | "
+              "same other phase | rest |", "|---|---|---|---|---|---|---|---|---|"] + class_rows + [""]
 if os.path.exists(notes):
     with open(notes) as f:
         lines += [f.read().rstrip("\n"), ""]
