@@ -163,6 +163,9 @@ for st in studies:
                                   f"{c['o-a']} | {c['o-o']} | {c['rest']} |")
 
 lines += ["## Runs", "",
+          "Wall times are of one process each on a shared two-core machine; a study's SUMO runs include "
+          "Algorithm B's prior run where the study has none given. Teleports and arrivals are SUMO's "
+          "(`host.json`).", "",
           "| study | host | replications | cells | SUMO runs | wall time s | teleports per SUMO run | "
           "inserted / arrived per SUMO run |", "|---|---|---|---|---|---|---|---|"] + runs_rows + [""]
 lines += ["## Accuracy", ""] + tables
