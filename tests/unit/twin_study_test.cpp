@@ -93,15 +93,12 @@ TEST(TwinRuns, AdvisedTwinSavesFuelAndNeverRunsARed) {
 TEST(TwinRuns, DetailListsEveryEquippedCrossingBehindTheMismatchCount) {
   const sim::Scenario sc = simple(0.3);
   TwinConfig cfg;
-  cfg.seed = 3;
-  cfg.penetration = 0.5;
-  const RunRecord off = run_once(sc, cfg, false, {});
+  cfg.seed = 3, cfg.penetration = 0.5;
   const RunRecord on = run_once(sc, cfg, true, {});
-  const TwinMeasures plain = compare(sc, on, off, served_signals(sc));
-  const TwinMeasures m = compare(sc, on, off, served_signals(sc), true);
+  const TwinMeasures m = compare(sc, on, run_once(sc, cfg, false, {}), served_signals(sc), true);
   ASSERT_EQ(m.signals.size(), 1u);
   const SignalMeasures& s = m.signals[0];
-  EXPECT_TRUE(plain.signals[0].crossings.empty()) << "only with detail";
+  EXPECT_TRUE(compare(sc, on, on, served_signals(sc)).signals[0].crossings.empty()) << "only with detail";
   ASSERT_EQ(static_cast<std::int64_t>(s.crossings.size()), s.equipped_crossing);
   std::int64_t later = 0, earlier = 0, labelled = 0, pass = 0;
   for (const VehicleCrossing& v : s.crossings) {
