@@ -90,6 +90,36 @@ TEST(TwinRuns, AdvisedTwinSavesFuelAndNeverRunsARed) {
   EXPECT_LT(m.replans, 10 * m.signals[0].labelled);
 }
 
+TEST(TwinRuns, DetailListsEveryEquippedCrossingBehindTheMismatchCount) {
+  const sim::Scenario sc = simple(0.3);
+  TwinConfig cfg;
+  cfg.seed = 3, cfg.penetration = 0.5;
+  const RunRecord on = run_once(sc, cfg, true, {});
+  const TwinMeasures m = compare(sc, on, run_once(sc, cfg, false, {}), served_signals(sc), true);
+  ASSERT_EQ(m.signals.size(), 1u);
+  const SignalMeasures& s = m.signals[0];
+  EXPECT_TRUE(compare(sc, on, on, served_signals(sc)).signals[0].crossings.empty()) << "only with detail";
+  ASSERT_EQ(static_cast<std::int64_t>(s.crossings.size()), s.equipped_crossing);
+  std::int64_t later = 0, earlier = 0, labelled = 0, pass = 0;
+  for (const VehicleCrossing& v : s.crossings) {
+    later += v.cycle[0] > v.cycle[1];
+    earlier += v.cycle[0] < v.cycle[1];
+    labelled += v.label >= 0;
+    pass += v.label == 1;
+    if (v.label >= 0) {
+      EXPECT_TRUE(v.counted) << "a label is given at a counter";
+    }
+    if (v.cycle[0] > v.cycle[1]) {
+      EXPECT_GT(v.time_s[0], v.time_s[1]) << "a later cycle is a later time";
+    }
+  }
+  EXPECT_EQ(later, s.mismatches);
+  EXPECT_EQ(earlier, s.earlier);
+  EXPECT_EQ(labelled, s.labelled);
+  EXPECT_GT(pass, 0);
+  EXPECT_GT(s.mismatches, 0) << "at 0.3 veh/s some advised vehicles shift a cycle";
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream ss;
@@ -138,6 +168,26 @@ TEST(Study, RejectsAStudyWithAnUnknownPredictor) {
   } catch (const sim::io::ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.toml:4: grid.predictor: must be A, Aq, Ac, Aqc, B<eta> or oracle"),
               std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(tmp);
+}
+
+TEST(Study, SasGreensNamesWhichGreensTheAdvisoryOffers) {
+  const fs::path tmp = fs::temp_directory_path() / ("sasim_study_greens_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string net = (fs::path(SASIM_SOURCE_DIR) / "networks/simple-intersection.toml").string();
+  auto load = [&](const std::string& value) {
+    std::ofstream(tmp / "s.toml") << "[study]\nnetwork = \"" << net << "\"\n[sas]\ngreens = \"" << value << "\"\n";
+    return load_study(tmp / "s.toml");
+  };
+  EXPECT_TRUE(load("approach").advisory.approach_greens);
+  EXPECT_FALSE(load("actuated").advisory.approach_greens);
+  try {
+    load("all");
+    ADD_FAILURE() << "accepted greens = all";
+  } catch (const sim::io::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.toml:4: sas.greens: must be approach or actuated"), std::string::npos)
         << e.what();
   }
   fs::remove_all(tmp);

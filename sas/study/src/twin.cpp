@@ -30,6 +30,49 @@ double TwinMeasures::saving_pct(double with, double without) {
   return 100.0 * (1.0 - with / without);
 }
 
+namespace {
+
+bool is_green(char c) { return c == 'G' || c == 'g'; }
+
+}  // namespace
+
+std::vector<int> serving_phases(const sim::SignalSpec& sig, const sim::Network& net, int signal, int actuated_phase,
+                                const std::vector<int>& actuators) {
+  // The approach's movements: the signal's connections reached from the actuator lanes, down
+  // unsignalised links (an actuator may sit a link or two upstream of the stop line).
+  std::vector<int> lanes, movements;
+  for (int a : actuators) lanes.push_back(net.detectors[static_cast<std::size_t>(a)].lane);
+  for (int depth = 0; depth < 4 && !lanes.empty(); ++depth) {
+    std::vector<int> next;
+    for (int l : lanes)
+      for (int c : net.lanes[static_cast<std::size_t>(l)].out) {
+        const sim::ConnectionInfo& con = net.connections[static_cast<std::size_t>(c)];
+        if (con.signal == signal && con.signal_index >= 0)
+          movements.push_back(con.signal_index);
+        else if (con.signal < 0 && std::find(next.begin(), next.end(), con.to_lane) == next.end())
+          next.push_back(con.to_lane);
+      }
+    lanes = std::move(next);
+  }
+  const std::string& axis = sig.phases[static_cast<std::size_t>(actuated_phase)].state;
+  std::vector<int> green;  // those the actuated green serves
+  for (int m : movements)
+    if (static_cast<std::size_t>(m) < axis.size() && is_green(axis[static_cast<std::size_t>(m)]) &&
+        std::find(green.begin(), green.end(), m) == green.end())
+      green.push_back(m);
+  std::vector<int> out;
+  if (green.empty()) return out;
+  for (std::size_t q = 0; q < sig.phases.size(); ++q) {
+    if (static_cast<int>(q) == actuated_phase) continue;
+    const std::string& state = sig.phases[q].state;
+    if (std::all_of(green.begin(), green.end(), [&](int m) {
+          return static_cast<std::size_t>(m) < state.size() && is_green(state[static_cast<std::size_t>(m)]);
+        }))
+      out.push_back(static_cast<int>(q));
+  }
+  return out;
+}
+
 /// The counter of an actuator is on the actuator's lane, or on a lane leading into it (for short links).
 std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
   std::vector<Served> out;
@@ -60,6 +103,24 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
       sv.setup.phase.gap = {ph.min_dur_s, std::min(ph.max_dur_s, std::max(ph.min_dur_s, budget_s)), sig.min_gap_s,
                             sig.green_end_rule};
       sv.setup.phase.cycle_s = sim::effective_cycle_s(sig);
+      for (std::size_t q = 0; q < sig.phases.size(); ++q) {
+        const sim::PhaseSpec& x = sig.phases[q];
+        sv.setup.phase_min_s.push_back(x.role == sim::PhaseRole::fixed ? x.duration_s : x.min_dur_s);
+        sv.setup.phase_max_s.push_back(x.role == sim::PhaseRole::fixed ? x.duration_s : x.max_dur_s);
+        if (x.role == sim::PhaseRole::coordinated && sv.setup.coordinated_phase < 0)
+          sv.setup.coordinated_phase = static_cast<int>(q);
+      }
+      {
+        std::map<int, bool> served_lane;  // lane -> one of its movements is green in the actuated phase
+        for (const sim::ConnectionInfo& con : net.connections) {
+          if (con.signal != sv.signal || con.signal_index < 0) continue;
+          bool& g = served_lane[con.from_lane];
+          g = g || (static_cast<std::size_t>(con.signal_index) < ph.state.size() &&
+                    is_green(ph.state[static_cast<std::size_t>(con.signal_index)]));
+        }
+        for (const auto& [lane, g] : served_lane)
+          if (!g) sv.unserved_lanes.push_back(lane);
+      }
       // Which counters feed which actuators: a counter upstream on the actuator's own lane (the
       // first such), else the counters on the lanes leading into it (for short links).
       struct Feed {
@@ -161,6 +222,7 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         sv.setup.phase.approaches.push_back(spec);
         sv.setup.counter_to_stopline_m.push_back(nearest->to_actuator_m + act_to_line);
         sv.setup.counts_queue.push_back(counts_queue);
+        sv.setup.serving_phases.push_back(serving_phases(sig, net, sv.signal, static_cast<int>(p), ap.actuators));
         sv.approaches.push_back(std::move(ap));
       }
       if (!sv.approaches.empty()) out.push_back(std::move(sv));
@@ -239,7 +301,8 @@ class NativeHook final : public sim::StepHook {
     for (const sim::VehicleView& v : sim.vehicles()) {
       if (!v.equipped) continue;
       const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
-      equipped_.push_back({v.key, v.slot, sig, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
+      equipped_.push_back(
+          {v.key, v.slot, sig, v.lane, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
     }
     for (const sas::SpeedCommand& cmd : driver_.advise(now, equipped_)) sim.command_speed(cmd.handle, cmd.speed_mps);
   }
@@ -410,6 +473,14 @@ const sim::SignalCrossing* crossing_of(const sim::TripRecord& t, int signal) {
   return nullptr;
 }
 
+// The crossing the mismatch count compares: the last one at the signal (cycles_of in compare()).
+const sim::SignalCrossing* last_crossing_of(const sim::TripRecord& t, int signal) {
+  const sim::SignalCrossing* last = nullptr;
+  for (const sim::SignalCrossing& x : t.crossings)
+    if (x.signal == signal) last = &x;
+  return last;
+}
+
 }  // namespace
 
 TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunRecord& off,
@@ -518,7 +589,34 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
       ++sm.equipped_crossing;
       sm.mismatches += a[i] > b[i];
       sm.earlier += a[i] < b[i];
+      if (detail) {
+        VehicleCrossing v;
+        v.key = t.key;
+        const sim::TripRecord* twins[2] = {&t, off_trip.at(t.key)};
+        for (int w = 0; w < 2; ++w) {
+          const sim::SignalCrossing* x = last_crossing_of(*twins[w], signal_of_served[i]);
+          v.cycle[w] = x->cycle;
+          v.time_s[w] = x->time_s;
+          v.phase[w] = x->phase;
+          v.state[w] = x->state;
+        }
+        v.counted = i < on.counted.size() && on.counted[i].count(t.key) ? 1 : 0;
+        sm.crossings.push_back(v);
+      }
     }
+  }
+  if (detail) {
+    // The final label of each listed vehicle (the last one the SAS twin gave it at that signal).
+    std::map<std::pair<std::uint64_t, std::size_t>, const sas::FinalLabel*> label_of;
+    for (const sas::FinalLabel& l : on.labels) label_of[{l.key, l.signal}] = &l;
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (VehicleCrossing& v : m.signals[i].crossings) {
+        auto it = label_of.find({v.key, i});
+        if (it == label_of.end()) continue;
+        v.label = it->second->label == predictor::Label::pass ? 1 : 0;
+        v.label_cycle = it->second->cycle;
+        v.label_issued_s = it->second->issued_at_s;
+      }
   }
   if (m.equipped) {
     m.tt_equipped_sas_s = tt_e_on / static_cast<double>(m.equipped);

@@ -40,6 +40,7 @@ struct TwinConfig {
   AccelSettings accel_settings;
   sas::PredictorChoice predictor;
   sas::SasParams sas;
+  sas::AdvisoryOptions advisory;
   std::vector<double> prior_green_s;  ///< Algorithm B's prior (empty: minDur only)
   /// Per served signal (in discovery order): its own prior, used instead of the pooled one.
   std::vector<std::vector<double>> prior_green_by_signal_s;
@@ -82,6 +83,20 @@ struct RunRecord {
   std::int64_t vehicle_steps = 0;
 };
 
+/// One equipped vehicle that crossed a served signal in both twins, as the mismatch count sees it
+/// (its last crossing of the signal in each twin): twin_crossings.csv of the detail replication.
+struct VehicleCrossing {
+  std::uint64_t key = 0;
+  std::int64_t cycle[2] = {0, 0};  ///< [0] SAS twin, [1] no-SAS twin
+  double time_s[2] = {0.0, 0.0};
+  std::int32_t phase[2] = {0, 0};
+  char state[2] = {'G', 'G'};  ///< the vehicle's movement state when it crossed
+  std::int8_t counted = 0;     ///< crossed a counter of the signal in the SAS twin
+  std::int8_t label = -1;      ///< the SAS twin's final label: -1 none, 0 WAIT, 1 PASS
+  std::int64_t label_cycle = -1;
+  double label_issued_s = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// Measures of one twin pair at one served signal.
 struct SignalMeasures {
   std::string signal;
@@ -109,6 +124,8 @@ struct SignalMeasures {
   /// green end, yellow end} relative to the cycle start; [0] SAS twin, [1] no-SAS twin.
   std::array<std::vector<std::array<double, 3>>, 2> pcd_arrivals;
   std::array<std::vector<std::array<double, 4>>, 2> pcd_cycles;
+  /// Every equipped vehicle counted in `equipped_crossing` (only when compare() is asked for detail).
+  std::vector<VehicleCrossing> crossings;
   /// Error of Algorithm A's and B's likelyTime against the actual green end (SAS twin), by time
   /// to green end in bins of kSpatBin_s: sums of |error| and counts.
   std::array<std::array<double, 8>, 2> spat_abs_err_s{};
@@ -169,6 +186,12 @@ TwinMeasures run_twin(const sim::Scenario& sc, const TwinConfig& cfg);
 TwinMeasures compare(const sim::Scenario& sc, const RunRecord& sas_on, const RunRecord& sas_off,
                      const std::vector<std::string>& signal_names, bool detail = false);
 
+/// The phases other than `actuated_phase` of signal `sig` (the simulator's signal index `signal`)
+/// in which every movement that the actuated green gives the approach of these actuator
+/// detectors is green as well: SignalSetup::serving_phases of the approach.
+std::vector<int> serving_phases(const sim::SignalSpec& sig, const sim::Network& net, int signal, int actuated_phase,
+                                const std::vector<int>& actuators);
+
 /// Names of the signals the advisory serves in a scenario (actuated signals with counters).
 std::vector<std::string> served_signals(const sim::Scenario& sc);
 
@@ -197,6 +220,10 @@ struct Served {
   int actuated_phase = 0;
   std::vector<ServedApproach> approaches;  ///< keyed 0..n-1 as in `setup.phase` (distances and limits there)
   sas::SignalSetup setup;
+  /// Lanes ending at the signal none of whose movements the actuated green serves (e.g. a
+  /// left-turn lane of a protected left phase on an approach of the actuated one): their vehicles
+  /// are not the actuated phase's, so the advisory lets them go (sorted).
+  std::vector<int> unserved_lanes;
 };
 
 /// Finds, for each time-gap signal, its actuated phase and the approaches (counters feeding actuators) of it.
