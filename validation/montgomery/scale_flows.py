@@ -19,7 +19,7 @@ with open(study, "rb") as f:
     network = tomllib.load(f)["study"]["network"]
 src = os.path.join(os.path.dirname(os.path.abspath(study)), network)
 flow = re.compile(r"(\s*\{ id = \"[^\"]+\", .*period_s = )([0-9.]+)(, begin_s = ([0-9.]+), end_s = ([0-9.]+), "
-                  r"number = )(\d+)( \},?)$")
+                  r"number = )(\d+)((?:, depart_lane = [^}]*)? \},?)$")
 lines, scaled = [], 0
 with open(src) as f:
     for line in f.read().split("\n"):
