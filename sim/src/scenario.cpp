@@ -345,15 +345,9 @@ class Checker {
       if (!within(t.krauss.sigma, 0, 1)) add(t.where, f + ".sigma", "must lie in [0, 1]; got " + num(t.krauss.sigma));
       // validate(LaneChangeParams) starts each problem with SUMO's attribute name (lcStrategic: ...).
       const LaneChangeParams& lc = t.lane_change;
-      for (const auto& [x, name] :
-           {std::pair{lc.strategic, "lc_strategic"}, std::pair{lc.cooperative, "lc_cooperative"},
-            std::pair{lc.speed_gain, "lc_speed_gain"}, std::pair{lc.keep_right, "lc_keep_right"},
-            std::pair{lc.assertive, "lc_assertive"}, std::pair{lc.lookahead_left, "lc_lookahead_left"},
-            std::pair{lc.speed_gain_right, "lc_speed_gain_right"},
-            std::pair{lc.keep_right_acceptance_time_s, "lc_keep_right_acceptance_time_s"},
-            std::pair{lc.overtake_delta_speed_factor, "lc_overtake_delta_speed_factor"},
-            std::pair{lc.cooperative_speed, "lc_cooperative_speed"}})
-        if (!within(x, -1e6, 1e6)) add(t.where, f + "." + name, "must be a finite number; got " + num(x));
+      for (const LaneChangeKey& k : kLaneChangeKeys)
+        if (!within(lc.*k.field, -1e6, 1e6))
+          add(t.where, f + "." + k.key, "must be a finite number; got " + num(lc.*k.field));
       for (const std::string& problem : validate(lc)) add(t.where, f + ".lane_change", problem);
       if (!within(t.speed_factor_dev, 0, 100))
         add(t.where, f + ".speed_factor_dev", "must lie in [0, 100]; got " + num(t.speed_factor_dev));

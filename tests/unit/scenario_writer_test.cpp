@@ -303,6 +303,40 @@ TEST(ScenarioWriter, ExampleNetworkRoundTrips) {
   EXPECT_EQ(write_scenario_text(back), text);
 }
 
+TEST(ScenarioWriter, LaneChangeSettingsRoundTripAndOnlyNonDefaultsAreWritten) {
+  const fs::path file = fs::path(SASIM_SOURCE_DIR) / "networks" / "simple-intersection.toml";
+  Scenario s = load_scenario_file(file);
+  const std::string plain = write_scenario_text(s);
+  EXPECT_EQ(plain.find("lane_changing"), std::string::npos);  // defaults stay unwritten
+  EXPECT_EQ(plain.find("lc_"), std::string::npos);
+  s.run.lane_changing = false;
+  s.vehicle_types.front().changes_lanes = false;
+  s.vehicle_types.front().lane_change.strategic = -1;
+  s.vehicle_types.front().lane_change.keep_right_acceptance_time_s = 2.5;
+  const std::string text = write_scenario_text(s);
+  const Scenario back = load_scenario_text(text, "lc.toml");
+  EXPECT_FALSE(back.run.lane_changing);
+  EXPECT_FALSE(back.vehicle_types.front().changes_lanes);
+  EXPECT_EQ(back.vehicle_types.front().lane_change.strategic, -1.0);
+  EXPECT_EQ(back.vehicle_types.front().lane_change.keep_right_acceptance_time_s, 2.5);
+  EXPECT_EQ(back.vehicle_types.front().lane_change.cooperative, LaneChangeParams{}.cooperative);
+  EXPECT_EQ(write_scenario_text(back), text);
+}
+
+TEST(ScenarioWriter, InvalidLaneChangeParameterNamesTheField) {
+  const fs::path file = fs::path(SASIM_SOURCE_DIR) / "networks" / "simple-intersection.toml";
+  Scenario s = load_scenario_file(file);
+  s.vehicle_types.front().lane_change.assertive = 0;
+  std::string text = write_scenario_text(s);
+  try {
+    (void)load_scenario_text(text, "bad.toml");
+    FAIL() << "lc_assertive = 0 was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("lane_change: lcAssertive: must be > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioWriter, TurnFractionsAreWrittenInLinkOrder) {
   // The loader reads a TOML table back in key order, so that is the order written.
   Scenario s = awkward();

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario as plain data: network, signals, detectors, vehicle types, demand and run settings.
 // Loaders (sim_io) fill it from files; the simulator only reads it.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -142,6 +143,25 @@ struct VehicleTypeSpec {
   SourceLocation where;
 };
 
+/// The lc_* keys of a vehicle type and the LaneChangeParams field each sets (one list for the
+/// reader, the writer and validation).
+struct LaneChangeKey {
+  const char* key;
+  double LaneChangeParams::*field;
+};
+inline constexpr std::array<LaneChangeKey, 10> kLaneChangeKeys{{
+    {"lc_strategic", &LaneChangeParams::strategic},
+    {"lc_cooperative", &LaneChangeParams::cooperative},
+    {"lc_speed_gain", &LaneChangeParams::speed_gain},
+    {"lc_keep_right", &LaneChangeParams::keep_right},
+    {"lc_assertive", &LaneChangeParams::assertive},
+    {"lc_lookahead_left", &LaneChangeParams::lookahead_left},
+    {"lc_speed_gain_right", &LaneChangeParams::speed_gain_right},
+    {"lc_keep_right_acceptance_time_s", &LaneChangeParams::keep_right_acceptance_time_s},
+    {"lc_overtake_delta_speed_factor", &LaneChangeParams::overtake_delta_speed_factor},
+    {"lc_cooperative_speed", &LaneChangeParams::cooperative_speed},
+}};
+
 struct RouteSpec {
   std::string id;
   std::vector<std::string> links;
@@ -169,7 +189,7 @@ struct FlowSpec {
   std::optional<std::int64_t> number;                  ///< period mode: stop after this many vehicles
   std::vector<std::pair<std::string, double>> routes;  ///< (route id, weight); empty: draw by turning fractions
   SourceLocation where;
-  DepartLane depart_lane{};  ///< lane on the entry link (SUMO's departLane)
+  DepartLane depart_lane{};   ///< lane on the entry link (SUMO's departLane)
   double depart_speed_mps{};  ///< speed at insertion (SUMO's departSpeed)
   bool depart_speed_max{};    ///< insert at the highest safe speed up to the lane's limit
 };

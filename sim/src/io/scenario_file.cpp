@@ -399,17 +399,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     v.body.width_m = r.num(t, p, "width_m", v.body.width_m);
     v.body.height_m = r.num(t, p, "height_m", v.body.height_m);
     v.changes_lanes = r.boolean(t, p, "lane_changing", v.changes_lanes);
-    LaneChangeParams& lc = v.lane_change;
-    lc.strategic = r.num(t, p, "lc_strategic", lc.strategic);
-    lc.cooperative = r.num(t, p, "lc_cooperative", lc.cooperative);
-    lc.speed_gain = r.num(t, p, "lc_speed_gain", lc.speed_gain);
-    lc.keep_right = r.num(t, p, "lc_keep_right", lc.keep_right);
-    lc.assertive = r.num(t, p, "lc_assertive", lc.assertive);
-    lc.lookahead_left = r.num(t, p, "lc_lookahead_left", lc.lookahead_left);
-    lc.speed_gain_right = r.num(t, p, "lc_speed_gain_right", lc.speed_gain_right);
-    lc.keep_right_acceptance_time_s = r.num(t, p, "lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s);
-    lc.overtake_delta_speed_factor = r.num(t, p, "lc_overtake_delta_speed_factor", lc.overtake_delta_speed_factor);
-    lc.cooperative_speed = r.num(t, p, "lc_cooperative_speed", lc.cooperative_speed);
+    for (const LaneChangeKey& k : kLaneChangeKeys) v.lane_change.*k.field = r.num(t, p, k.key, v.lane_change.*k.field);
     s.vehicle_types.push_back(v);
   });
   r.each(root, "routes", [&](const toml::table& t, const std::string& p) {

@@ -262,21 +262,9 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     // Lane-change settings only where they differ from SUMO's defaults, so a scenario without them
     // reads back unchanged.
     if (!v.changes_lanes) t.boolean("lane_changing", false);
-    const LaneChangeParams d;
-    const LaneChangeParams& lc = v.lane_change;
-    for (const auto& [key, value, def] :
-         {std::tuple{"lc_strategic", lc.strategic, d.strategic},
-          std::tuple{"lc_cooperative", lc.cooperative, d.cooperative},
-          std::tuple{"lc_speed_gain", lc.speed_gain, d.speed_gain},
-          std::tuple{"lc_keep_right", lc.keep_right, d.keep_right},
-          std::tuple{"lc_assertive", lc.assertive, d.assertive},
-          std::tuple{"lc_lookahead_left", lc.lookahead_left, d.lookahead_left},
-          std::tuple{"lc_speed_gain_right", lc.speed_gain_right, d.speed_gain_right},
-          std::tuple{"lc_keep_right_acceptance_time_s", lc.keep_right_acceptance_time_s,
-                     d.keep_right_acceptance_time_s},
-          std::tuple{"lc_overtake_delta_speed_factor", lc.overtake_delta_speed_factor, d.overtake_delta_speed_factor},
-          std::tuple{"lc_cooperative_speed", lc.cooperative_speed, d.cooperative_speed}})
-      if (value != def) t.num(key, value);
+    const LaneChangeParams defaults;
+    for (const LaneChangeKey& k : kLaneChangeKeys)
+      if (v.lane_change.*k.field != defaults.*k.field) t.num(k.key, v.lane_change.*k.field);
     return t;
   });
   array(os, "routes", s.routes, [](const RouteSpec& r) { return Inline().str("id", r.id).strings("links", r.links); });
