@@ -14,6 +14,7 @@ Simulation::Impl::Impl(const Scenario& s, RunOptions o) : sc(s), opt(o), net(des
   steps_total = static_cast<std::int64_t>(std::ceil(dur / kDt - 1e-9));
   lane_changing = sc.run.lane_changing;
   brutto_m.assign(net.lanes.size(), 0.0);
+  changed_at.assign(net.links.size(), -1);
   build_network();
   build_detectors_and_signals();
   flow_generated.assign(sc.flows.size(), 0);
@@ -58,9 +59,9 @@ void Simulation::Impl::do_step() {
   arrivals(k);
   if (opt.rng == RngMode::sumo) leave_active_lanes();
   // 6. Lane changes within links.
-  const std::int64_t changes_before = count.lane_changes;
+  const std::size_t changes_before = lane_changes.size();
   change_lanes(k);
-  if (count.lane_changes != changes_before) update_partials();
+  if (lane_changes.size() != changes_before) update_partials();
   // 7. Insertion.
   insertion(k);
   // 8. Outputs.
@@ -196,6 +197,7 @@ Simulation::Counters Simulation::counters() const {
   c.running = 0;
   for (const RtLane& l : impl_->lanes) c.running += static_cast<std::int64_t>(l.vehicles.size());
   c.waiting_to_enter = impl_->pending_count;
+  c.lane_changes = static_cast<std::int64_t>(impl_->lane_changes.size());
   return c;
 }
 

@@ -56,14 +56,19 @@ LcNeighbour Simulation::Impl::lc_neighbour(int slot, double gap_m) const {
   return n;
 }
 
+/// bestLanes' forward look-ahead bound for a vehicle on the link at route index `ri`.
+double Simulation::Impl::max_brake_dist_at(const RtVeh& v, int ri) const {
+  const RtLink& link = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(ri)])];
+  return best_lanes_max_brake_dist_m(lanes[static_cast<std::size_t>(link.lanes.front())].length_m, v.kp, v.min_gap_m,
+                                     kDt);
+}
+
 /// The route from route index `from_ri` on as bestLanes reads it, up to where its forward pass
 /// stops (the same bound as best_lanes, so nothing built goes unused).
 void Simulation::Impl::route_edges(const RtVeh& v, int from_ri, std::vector<RouteEdge>& out) const {
   out.clear();
   const int n = static_cast<int>(v.route.links.size());
-  const RtLink& first = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(from_ri)])];
-  const double mbd = best_lanes_max_brake_dist_m(lanes[static_cast<std::size_t>(first.lanes.front())].length_m, v.kp,
-                                                 v.min_gap_m, kDt);
+  const double mbd = max_brake_dist_at(v, from_ri);
   double seen_length = 0.0;
   for (int r = from_ri; r < n; ++r) {
     const RtLink& link = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(r)])];
@@ -97,9 +102,7 @@ void Simulation::Impl::route_edges(const RtVeh& v, int from_ri, std::vector<Rout
 std::vector<BestLane> Simulation::Impl::best_lanes_from(const RtVeh& v, int from_ri) const {
   std::vector<RouteEdge> route;
   route_edges(v, from_ri, route);
-  const RtLink& first = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(from_ri)])];
-  return best_lanes(route, best_lanes_max_brake_dist_m(lanes[static_cast<std::size_t>(first.lanes.front())].length_m,
-                                                       v.kp, v.min_gap_m, kDt));
+  return best_lanes(route, max_brake_dist_at(v, from_ri));
 }
 
 /// The vehicle's bestLanes on the link it is on (route index v.ri). Computed in full once per link
@@ -109,12 +112,8 @@ const std::vector<BestLane>& Simulation::Impl::best_lanes_here(const RtVeh& v) c
   if (v.best_ri != v.ri) {
     std::vector<RouteEdge> route;
     route_edges(v, v.ri, route);
-    const RtLink& here = links[static_cast<std::size_t>(v.route.links[static_cast<std::size_t>(v.ri)])];
     std::vector<std::vector<std::pair<int, int>>> cont;
-    v.best = best_lanes(route,
-                        best_lanes_max_brake_dist_m(lanes[static_cast<std::size_t>(here.lanes.front())].length_m, v.kp,
-                                                    v.min_gap_m, kDt),
-                        &cont);
+    v.best = best_lanes(route, max_brake_dist_at(v, v.ri), &cont);
     v.best_cont.assign(cont.size(), {});
     for (std::size_t i = 0; i < cont.size(); ++i)
       for (const auto& [edge, lane] : cont[i])
@@ -351,7 +350,6 @@ void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<i
         const int from_lane = v.lane;
         lane_changes.push_back(
             {k, v.key, link_index, from_lane, target_lane, v.pos_m, v.speed_mps, lane_change_reason(state)});
-        ++count.lane_changes;
         te.hopped = ego;
         te.dens_m += v.length_m + v.min_gap_m;
         te.after.push_back(ego);
@@ -393,7 +391,6 @@ void Simulation::Impl::change_lanes(std::int64_t k) {
   for (std::size_t l = 0; l < lanes.size(); ++l)
     for (int s : lanes[l].vehicles)
       brutto_m[l] += veh[static_cast<std::size_t>(s)].length_m + veh[static_cast<std::size_t>(s)].min_gap_m;
-  if (changed_at.empty()) changed_at.assign(links.size(), -1);
   std::vector<int> gained;
   if (opt.rng == RngMode::sumo) {
     // SUMO walks its active lanes, whose front holds the lanes of multi-lane edges, and changes

@@ -319,6 +319,7 @@ struct Simulation::Impl {
     return !ln.internal && links[static_cast<std::size_t>(ln.link)].multi_lane;
   }
   LcNeighbour lc_neighbour(int slot, double gap_m) const;
+  double max_brake_dist_at(const RtVeh& v, int ri) const;
   void route_edges(const RtVeh& v, int from_ri, std::vector<RouteEdge>& out) const;
   std::vector<BestLane> best_lanes_from(const RtVeh& v, int from_ri) const;
   const std::vector<BestLane>& best_lanes_here(const RtVeh& v) const;
