@@ -126,8 +126,17 @@ double CorridorAdvisory::predicted_green_s(const SignalState& st) const {
   return st.setup.phase.gap.min_dur_s;
 }
 
-std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, int approach, bool include_current,
-                                                   double now_s) const {
+const std::vector<int>& CorridorAdvisory::serving(const SignalState& st, int approach, int movement) const {
+  const SignalSetup& su = st.setup;
+  if (movement >= 0 && static_cast<std::size_t>(movement) < su.movement_phases.size())
+    return su.movement_phases[static_cast<std::size_t>(movement)];
+  static const std::vector<int> none;
+  const auto a = static_cast<std::size_t>(approach);
+  return a < su.serving_phases.size() ? su.serving_phases[a] : none;
+}
+
+std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, const std::vector<int>& serve,
+                                                   bool include_current, double now_s) const {
   std::vector<GreenWindow> w;
   const double cycle = st.setup.phase.cycle_s;
   const double min_dur = st.setup.phase.gap.min_dur_s;
@@ -135,7 +144,7 @@ std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, int ap
   // The next actuated greens start on the cycle grid; they last at least minDur.
   double next = st.in_green ? st.green_start_s + cycle : st.cycle_start_s + cycle;
   for (int k = 0; k < 2; ++k, next += cycle) w.push_back({next, next + min_dur});
-  const std::vector<GreenWindow> more = serving_windows(st, static_cast<std::size_t>(approach), include_current, now_s);
+  const std::vector<GreenWindow> more = serving_windows(st, serve, include_current, now_s);
   if (more.empty()) return w;
   w.insert(w.end(), more.begin(), more.end());
   std::sort(w.begin(), w.end(), [](const GreenWindow& x, const GreenWindow& y) { return x.start_s < y.start_s; });
@@ -149,16 +158,13 @@ std::vector<GreenWindow> CorridorAdvisory::windows(const SignalState& st, int ap
   return merged;
 }
 
-std::vector<GreenWindow> CorridorAdvisory::serving_windows(const SignalState& st, std::size_t approach,
+std::vector<GreenWindow> CorridorAdvisory::serving_windows(const SignalState& st, const std::vector<int>& serve,
                                                            bool include_current, double now_s) const {
   const SignalSetup& su = st.setup;
   const int n = static_cast<int>(su.phase_min_s.size());
   const int p = su.actuated_phase;
   std::vector<GreenWindow> out;
-  if (!options_.approach_greens || approach >= su.serving_phases.size() || su.serving_phases[approach].empty() ||
-      st.phase < 0 || st.phase >= n || p < 0 || p >= n)
-    return out;
-  const std::vector<int>& serve = su.serving_phases[approach];
+  if (!options_.approach_greens || serve.empty() || st.phase < 0 || st.phase >= n || p < 0 || p >= n) return out;
   struct Segment {
     double start_s, end_s;
     double reach_end_s;  ///< the latest the phase may end: what a vehicle may still try to reach
@@ -314,7 +320,7 @@ std::vector<SpeedCommand> CorridorAdvisory::advise(double now_s, std::span<const
     view.decel_mps2 = v.decel_mps2;
     // Only a WAIT about the running green rules that green out; a vehicle labelled in an
     // earlier cycle, or not at all, may use it.
-    std::vector<GreenWindow> w = windows(st, t.approach, advice != Advice::wait, now_s);
+    std::vector<GreenWindow> w = windows(st, serving(st, t.approach, v.movement), advice != Advice::wait, now_s);
     if (advice != Advice::pass) {
       // Aim behind the queue ahead: its vehicles leave the stop line one discharge headway apart.
       const double delay = queue_delay_s(st, t);

@@ -124,7 +124,7 @@ void Simulation::command_speed(int slot, double speed_mps) {
   impl_->veh.at(static_cast<std::size_t>(slot)).scratch.command = std::max(0.0, speed_mps);
 }
 
-std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const {
+NextSignal Simulation::next_signal(int slot, double horizon_m) const {
   const Impl& m = *impl_;
   const RtVeh& v = m.veh.at(static_cast<std::size_t>(slot));
   double seen = m.lanes[static_cast<std::size_t>(v.lane)].length_m - v.pos_m;
@@ -135,28 +135,38 @@ std::pair<int, double> Simulation::next_signal(int slot, double horizon_m) const
     seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
     ++from_ri;
   }
-  for (int ri = from_ri; ri + 1 < static_cast<int>(v.route.links.size()) && seen <= horizon_m; ++ri) {
-    // Read-only: a lane not chosen yet is not chosen here (asking must not change the run), so
-    // follow any connection towards the next link; they all cross the same junction.
-    int c = -1;
+  // Read-only: a lane not chosen yet is not chosen here (asking must not change the run), so
+  // follow any connection towards the next link; they all cross the same junction.
+  auto toward = [&](int from_lane, int ri) {
     const int decided = v.route.lanes[static_cast<std::size_t>(ri + 1)];
-    for (int x : m.lanes[static_cast<std::size_t>(lane)].out) {
+    for (int x : m.lanes[static_cast<std::size_t>(from_lane)].out) {
       const int to = m.conns[static_cast<std::size_t>(x)].to_lane;
       if (decided >= 0
               ? to == decided
-              : m.lanes[static_cast<std::size_t>(to)].link == v.route.links[static_cast<std::size_t>(ri + 1)]) {
-        c = x;
-        break;
-      }
+              : m.lanes[static_cast<std::size_t>(to)].link == v.route.links[static_cast<std::size_t>(ri + 1)])
+        return x;
+    }
+    return -1;
+  };
+  for (int ri = from_ri; ri + 1 < static_cast<int>(v.route.links.size()) && seen <= horizon_m; ++ri) {
+    int c = toward(lane, ri);
+    if (c < 0 && ri == from_ri) {
+      // Not from this lane: the vehicle has yet to change lanes, to the nearest lane of its link
+      // that leads on (SUMO's getNextTLS follows the best lanes the same way).
+      const std::vector<int>& side = m.net.links[static_cast<std::size_t>(m.lanes[static_cast<std::size_t>(lane)].link)].lanes;
+      const int here = m.lanes[static_cast<std::size_t>(lane)].index;
+      for (int d = 1; c < 0 && d < static_cast<int>(side.size()); ++d)
+        for (int k : {here - d, here + d})
+          if (c < 0 && k >= 0 && k < static_cast<int>(side.size())) c = toward(side[static_cast<std::size_t>(k)], ri);
     }
     if (c < 0) break;
-    if (m.conns[static_cast<std::size_t>(c)].signal >= 0) return {m.conns[static_cast<std::size_t>(c)].signal, seen};
-    if (const int via = m.conns[static_cast<std::size_t>(c)].via; via >= 0)
-      seen += m.lanes[static_cast<std::size_t>(via)].length_m;
-    lane = m.conns[static_cast<std::size_t>(c)].to_lane;
+    const RtConn& con = m.conns[static_cast<std::size_t>(c)];
+    if (con.signal >= 0) return {con.signal, seen, con.sig_index};
+    if (con.via >= 0) seen += m.lanes[static_cast<std::size_t>(con.via)].length_m;
+    lane = con.to_lane;
     seen += m.lanes[static_cast<std::size_t>(lane)].length_m;
   }
-  return {-1, std::numeric_limits<double>::infinity()};
+  return {};
 }
 
 const Network& Simulation::network() const { return impl_->net; }

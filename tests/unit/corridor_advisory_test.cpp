@@ -174,5 +174,29 @@ TEST(CorridorAdvisory, ALaggingGreenOutOfReachLeavesTheAdviceAsBefore) {
   EXPECT_DOUBLE_EQ(a[0].speed_mps, p[0].speed_mps);
 }
 
+TEST(CorridorAdvisory, AVehicleIsTimedByTheGreensOfItsOwnMovement) {
+  // Two movements share the approach's lane: 0, the through movement of the actuated green alone,
+  // and 1, a turn that the lagging green (4) shows as well. The approach as a whole has no other
+  // green; a vehicle known to take the turn has.
+  SignalSetup s = lagging_green_setup();
+  s.serving_phases = {{}};
+  s.movement_actuated = {true, true};
+  s.movement_phases = {{}, {4}};
+  CorridorAdvisory layer({s}, {});
+  layer.observe_signal(0, {2, 45.0, 0, 0.0}, 50.0);  // N-S green since 45 s
+  for (std::uint64_t k : {6, 7, 8}) layer.on_counter(0, 0, k, 50.0, 13.89, 2.5, true);
+  // 250 m at the limit: at the line at 68 s, within the lagging green (58 to 73 s).
+  ApproachingVehicle turning = at(6, 250.0, 13.89), through = at(7, 250.0, 13.89), unknown = at(8, 250.0, 13.89);
+  turning.movement = 1;
+  through.movement = 0;
+  const std::vector<ApproachingVehicle> vs = {turning, through, unknown};
+  const auto cmds = layer.advise(50.0, vs);
+  ASSERT_EQ(cmds.size(), 2u) << "only the turning vehicle drives on to the lagging green";
+  for (const SpeedCommand& c : cmds) {
+    EXPECT_NE(c.handle, turning.handle);
+    EXPECT_LT(c.speed_mps, 13.89);
+  }
+}
+
 }  // namespace
 }  // namespace sasim::sas

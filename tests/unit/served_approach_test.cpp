@@ -178,5 +178,19 @@ TEST(ServedApproach, ALaneWhoseMovementsTheActuatedGreenLeavesRedIsNotAdvised) {
   EXPECT_TRUE(served_of(with_closing_phase("rrG"))[0].unserved_lanes.empty()) << "GGG serves every lane";
 }
 
+TEST(ServedApproach, EachMovementKnowsThePhasesThatShowItGreen) {
+  // Movement 2 is green again in the closing phase (3); movements 0 and 1 only in the actuated
+  // green, so the approach as a whole has no other green.
+  const std::vector<Served> served = served_of(with_closing_phase("rrG"));
+  ASSERT_EQ(served.size(), 1u);
+  const sas::SignalSetup& setup = served[0].setup;
+  EXPECT_TRUE(setup.serving_phases[0].empty());
+  EXPECT_EQ(setup.movement_actuated, (std::vector<bool>{true, true, true}));
+  ASSERT_EQ(setup.movement_phases.size(), 3u);
+  EXPECT_TRUE(setup.movement_phases[0].empty());
+  EXPECT_TRUE(setup.movement_phases[1].empty());
+  EXPECT_EQ(setup.movement_phases[2], std::vector<int>{3});
+}
+
 }  // namespace
 }  // namespace sasim::study

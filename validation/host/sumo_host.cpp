@@ -345,6 +345,7 @@ class SteppedSumoRun {
       if (!next.empty() && next.front().dist <= study::kAdviceHorizon_m) {
         ev.next_signal = signal_index(next.front().id);
         ev.distance_m = next.front().dist;
+        ev.movement = next.front().tlIndex;
       }
       ev.speed_mps = v.speed_mps;
       ev.limit_mps = libsumo::Vehicle::getAllowedSpeed(v.id);

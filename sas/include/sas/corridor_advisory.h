@@ -59,6 +59,13 @@ struct SignalSetup {
   /// Per approach: the phases other than the actuated one in which every movement the approach
   /// has in the actuated green is green as well, in program order (empty: none).
   std::vector<std::vector<int>> serving_phases;
+  /// Per movement of the signal (its link index, the position in the phase state strings):
+  /// whether the actuated green serves it, and the other phases in which it is green, in program
+  /// order. A vehicle whose movement the host reports is timed by its own movement's greens
+  /// rather than by its approach's `serving_phases` (one lane may carry a through movement of the
+  /// actuated green and a turn that is green in every phase). Empty: movements not known.
+  std::vector<bool> movement_actuated;
+  std::vector<std::vector<int>> movement_phases;
   std::vector<double> prior_green_s;   ///< Algorithm B's prior (past green lengths)
   std::vector<double> oracle_green_s;  ///< by cycle: the greens of the no-SAS twin (oracle only)
 };
@@ -81,6 +88,7 @@ struct ApproachingVehicle {
   double speed_limit_mps = 13.89;  ///< the limit the vehicle drives to (lane limit times its speed factor)
   double max_accel_mps2 = 2.5;
   double decel_mps2 = 4.5;
+  int movement = -1;  ///< its movement at the signal (SignalSetup::movement_phases), -1 not known
 };
 
 struct SpeedCommand {
@@ -197,13 +205,17 @@ class CorridorAdvisory {
 
   /// Predicted length of the running green of signal s.
   double predicted_green_s(const SignalState& st) const;
-  /// The greens a vehicle of approach `approach` may aim at, in time order: the actuated ones (the
-  /// running one only with `include_current`) and, with AdvisoryOptions::approach_greens, the
-  /// approach's other greens of this cycle and the next.
-  std::vector<GreenWindow> windows(const SignalState& st, int approach, bool include_current, double now_s) const;
-  /// The approach's other greens alone (merged with actuated greens they run into).
-  std::vector<GreenWindow> serving_windows(const SignalState& st, std::size_t approach, bool include_current,
+  /// The greens a vehicle may aim at, in time order: the actuated ones (the running one only with
+  /// `include_current`) and, with AdvisoryOptions::approach_greens, the other greens `serve` of
+  /// this cycle and the next.
+  std::vector<GreenWindow> windows(const SignalState& st, const std::vector<int>& serve, bool include_current,
+                                   double now_s) const;
+  /// The other greens `serve` (phases of the program) alone, merged with actuated greens they run into.
+  std::vector<GreenWindow> serving_windows(const SignalState& st, const std::vector<int>& serve, bool include_current,
                                            double now_s) const;
+  /// The phases other than the actuated one that let vehicle `v` of approach `approach` cross:
+  /// its movement's when known, else its approach's.
+  const std::vector<int>& serving(const SignalState& st, int approach, int movement) const;
   /// Time after a green's start until the vehicles now ahead of `t` have crossed the stop line.
   double queue_delay_s(const SignalState& st, const Tracked& t) const;
   predictor::Label label_for(const SignalState& st, std::uint64_t key, double distance_m, double speed_mps,

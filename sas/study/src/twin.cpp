@@ -225,6 +225,14 @@ std::vector<Served> discover(const sim::Scenario& sc, const sim::Network& net) {
         sv.setup.serving_phases.push_back(serving_phases(sig, net, sv.signal, static_cast<int>(p), ap.actuators));
         sv.approaches.push_back(std::move(ap));
       }
+      for (std::size_t m = 0; m < ph.state.size(); ++m) {
+        sv.setup.movement_actuated.push_back(is_green(ph.state[m]));
+        std::vector<int> greens;
+        for (std::size_t q = 0; q < sig.phases.size(); ++q)
+          if (q != p && m < sig.phases[q].state.size() && is_green(sig.phases[q].state[m]))
+            greens.push_back(static_cast<int>(q));
+        sv.setup.movement_phases.push_back(std::move(greens));
+      }
       if (!sv.approaches.empty()) out.push_back(std::move(sv));
       break;  // the paper's model: one actuated axis per signal
     }
@@ -300,9 +308,9 @@ class NativeHook final : public sim::StepHook {
     equipped_.clear();
     for (const sim::VehicleView& v : sim.vehicles()) {
       if (!v.equipped) continue;
-      const auto [sig, dist] = sim.next_signal(v.slot, kAdviceHorizon_m);
-      equipped_.push_back(
-          {v.key, v.slot, sig, v.lane, dist, v.speed_mps, v.lane_max_mps, v.max_accel_mps2, v.decel_mps2});
+      const sim::NextSignal next = sim.next_signal(v.slot, kAdviceHorizon_m);
+      equipped_.push_back({v.key, v.slot, next.signal, v.lane, next.distance_m, v.speed_mps, v.lane_max_mps,
+                           v.max_accel_mps2, v.decel_mps2, next.link_index});
     }
     for (const sas::SpeedCommand& cmd : driver_.advise(now, equipped_)) sim.command_speed(cmd.handle, cmd.speed_mps);
   }

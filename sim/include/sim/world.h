@@ -97,6 +97,15 @@ struct VehicleView {
   FuelSoFar fuel_mg{};  ///< burnt since departure, up to the end of the last step
 };
 
+/// A vehicle's next signalised stop line.
+struct NextSignal {
+  int signal = -1;  ///< signal index, -1 none
+  double distance_m = std::numeric_limits<double>::infinity();  ///< from the vehicle's front to the stop line
+  /// The movement the vehicle takes there: its connection's position in the signal's state
+  /// strings (SUMO's link index), -1 unknown.
+  int link_index = -1;
+};
+
 /// Called by the simulator during each step, for the predictor and advisory layers.
 class StepHook {
  public:
@@ -132,9 +141,9 @@ class Simulation {
   /// mode 31: the command is kept within safe speed, max acceleration and max deceleration,
   /// and the vehicle does not dawdle. Only valid inside before_plan.
   void command_speed(int slot, double speed_mps);
-  /// Distance from the vehicle's front to the next signalised stop line on its route and that
-  /// signal's index; {-1, inf} when none is ahead within `horizon_m`.
-  std::pair<int, double> next_signal(int slot, double horizon_m) const;
+  /// The next signalised stop line on the vehicle's route within `horizon_m` (what SUMO's
+  /// Vehicle::getNextTLS reports): signal -1 when there is none.
+  NextSignal next_signal(int slot, double horizon_m) const;
 
   /// The network the run steps over (built once by describe_network).
   const Network& network() const;

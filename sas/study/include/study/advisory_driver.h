@@ -29,6 +29,9 @@ struct EquippedVehicle {
   double limit_mps = 0.0;  ///< lane limit times the vehicle's speed factor
   double max_accel_mps2 = 0.0;
   double decel_mps2 = 0.0;
+  /// The movement it takes at that signal: the position in the signal's state strings (SUMO's
+  /// link index), -1 not known.
+  int movement = -1;
 };
 
 /// What the driver needs of a vehicle seen at a counter: its draws, and the fuel it has burnt
