@@ -100,11 +100,14 @@ TEST(TwinRuns, DetailListsEveryEquippedCrossingBehindTheMismatchCount) {
   const SignalMeasures& s = m.signals[0];
   EXPECT_TRUE(compare(sc, on, on, served_signals(sc)).signals[0].crossings.empty()) << "only with detail";
   ASSERT_EQ(static_cast<std::int64_t>(s.crossings.size()), s.equipped_crossing);
-  std::int64_t later = 0, earlier = 0, labelled = 0, pass = 0;
+  std::int64_t advised = 0, advised_later = 0, later = 0, earlier = 0, labelled = 0, pass = 0;
   for (const VehicleCrossing& v : s.crossings) {
+    labelled += v.label >= 0;
     later += v.cycle[0] > v.cycle[1];
     earlier += v.cycle[0] < v.cycle[1];
-    labelled += v.label >= 0;
+    // The advised figure is over the vehicles the signal counted.
+    advised += v.counted;
+    advised_later += v.counted && v.cycle[0] > v.cycle[1];
     pass += v.label == 1;
     if (v.label >= 0) {
       EXPECT_TRUE(v.counted) << "a label is given at a counter";
@@ -113,6 +116,10 @@ TEST(TwinRuns, DetailListsEveryEquippedCrossingBehindTheMismatchCount) {
       EXPECT_GT(v.time_s[0], v.time_s[1]) << "a later cycle is a later time";
     }
   }
+  EXPECT_EQ(advised, s.advised_crossing);
+  EXPECT_EQ(advised_later, s.advised_mismatches);
+  EXPECT_LT(s.advised_crossing, s.equipped_crossing) << "the side street's vehicles are never advised";
+  EXPECT_DOUBLE_EQ(s.advised_accuracy, 1.0 - static_cast<double>(advised_later) / static_cast<double>(advised));
   EXPECT_EQ(later, s.mismatches);
   EXPECT_EQ(earlier, s.earlier);
   EXPECT_EQ(labelled, s.labelled);

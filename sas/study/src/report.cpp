@@ -32,7 +32,7 @@ std::string pct(double share) { return fixed(100.0 * share, 0) + " %"; }
 
 /// Aggregates of one (cell, signal) over replications.
 struct Agg {
-  MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01,
+  MeanCi equipped, mismatches, false_pass, accuracy, mm_accuracy, advised, adv_accuracy, fuel_adv, fuel_e, fuel_o, mae_a, mae_b08, mae_b01,
       mae_oracle, pog, pog_off, tt_e, tt_o;
   MeanCi pog_proj, pog_proj_off;
   MeanCi full_cycles, full_cycles_off;  ///< cycles per replication with every arrival on green
@@ -65,7 +65,7 @@ const char* const kSegmentName[3] = {"trip", "approach", "through_exit"};
 
 Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   Agg a;
-  std::vector<double> eq, mm, fp, acc, mmacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to, pp, ppo, fc, fco;
+  std::vector<double> eq, mm, fp, acc, mmacc, adv, advacc, fadv, fe, fo, ma, mb8, mb1, mo, pg, pgo, te, to, pp, ppo, fc, fco;
   std::array<std::array<std::array<std::vector<double>, sim::kFuelCutoffs>, 3>, 2> seg;
   std::array<std::array<double, 8>, 2> spat_sum{};
   std::int64_t n = 0, omit = 0, gap = 0, mx = 0, n_off = 0, omit_off = 0, gap_off = 0, mx_off = 0;
@@ -77,6 +77,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
     fp.push_back(static_cast<double>(s.false_pass));
     acc.push_back(100.0 * s.accuracy);
     mmacc.push_back(100.0 * s.mismatch_accuracy);
+    adv.push_back(static_cast<double>(s.advised_crossing));
+    advacc.push_back(100.0 * s.advised_accuracy);
     fadv.push_back(TwinMeasures::saving_pct(m.fuel_advised_sas_g, m.fuel_advised_off_g));
     fe.push_back(TwinMeasures::saving_pct(m.fuel_equipped_sas_g, m.fuel_equipped_off_g));
     fo.push_back(TwinMeasures::saving_pct(m.fuel_ordinary_sas_g, m.fuel_ordinary_off_g));
@@ -127,6 +129,8 @@ Agg aggregate(const std::vector<TwinMeasures>& reps, std::size_t signal) {
   a.false_pass = mean_ci(fp);
   a.accuracy = mean_ci(acc);
   a.mm_accuracy = mean_ci(mmacc);
+  a.advised = mean_ci(adv);
+  a.adv_accuracy = mean_ci(advacc);
   a.fuel_adv = mean_ci(fadv);
   a.fuel_e = mean_ci(fe);
   a.fuel_o = mean_ci(fo);
@@ -215,7 +219,7 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
       else
         os << "up";
     }
-  os << '\n';
+  os << ",advised_crossing_mean,advised_crossing_ci,advised_accuracy_pct_mean,advised_accuracy_pct_ci\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     for (std::size_t s = 0; s < r.signals.size(); ++s) {
@@ -236,7 +240,7 @@ void write_cells(std::ostream& os, const StudyResult& r, const std::vector<std::
           for (std::size_t rule = 0; rule < sim::kFuelCutoffs; ++rule) os << ',' << mc(a.fuel_seg[grp][sg][rule], 2);
       for (std::size_t p = 0; p < 2; ++p)
         for (std::size_t b = 0; b < 8; ++b) os << ',' << num(a.spat_mae[p][b], 3);
-      os << '\n';
+      os << ',' << mc(a.advised, 2) << ',' << mc(a.adv_accuracy, 3) << '\n';
     }
   }
 }
@@ -245,7 +249,8 @@ void write_replications(std::ostream& os, const StudyResult& r) {
   os << "cell,replication,signal,equipped_crossing,mismatches,earlier,labelled,correct,false_pass,false_wait,accuracy_"
         "pct,"
         "equipped_trips,ordinary_trips,fuel_equipped_sas_g,fuel_equipped_off_g,fuel_ordinary_sas_g,fuel_ordinary_off_g,"
-        "greens,omit,gap_out,max_out,greens_off,omit_off,gap_out_off,max_out_off,replans\n";
+        "greens,omit,gap_out,max_out,greens_off,omit_off,gap_out_off,max_out_off,replans,advised_crossing,"
+        "advised_mismatches\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c)
     for (std::size_t k = 0; k < r.measures[c].size(); ++k) {
       const TwinMeasures& m = r.measures[c][k];
@@ -256,7 +261,7 @@ void write_replications(std::ostream& os, const StudyResult& r) {
            << ',' << num(m.fuel_equipped_off_g, 3) << ',' << num(m.fuel_ordinary_sas_g, 3) << ','
            << num(m.fuel_ordinary_off_g, 3) << ',' << s.greens << ',' << s.omit << ',' << s.gap_out << ',' << s.max_out
            << ',' << s.greens_off << ',' << s.omit_off << ',' << s.gap_out_off << ',' << s.max_out_off << ','
-           << m.replans << '\n';
+           << m.replans << ',' << s.advised_crossing << ',' << s.advised_mismatches << '\n';
     }
 }
 
@@ -354,6 +359,7 @@ void write_summary(std::ostream& os, const StudyResult& r, const std::vector<std
       os << (s ? ", " : "") << "{\"signal\": \"" << r.signals[s] << "\", \"equipped_crossing\": " << j(a.equipped, 2)
          << ", \"mismatches\": " << j(a.mismatches, 2) << ", \"false_pass\": " << j(a.false_pass, 2)
          << ", \"accuracy_pct\": " << j(a.accuracy, 2) << ", \"mismatch_accuracy_pct\": " << j(a.mm_accuracy, 3)
+         << ", \"advised_crossing\": " << j(a.advised, 2) << ", \"advised_accuracy_pct\": " << j(a.adv_accuracy, 3)
          << ", \"fuel_saving_advised_pct\": " << j(a.fuel_adv, 2)
          << ", \"fuel_saving_equipped_pct\": " << j(a.fuel_e, 2) << ", \"fuel_saving_ordinary_pct\": " << j(a.fuel_o, 2)
          << ", \"green_mae_s\": {\"A\": " << j(a.mae_a, 3) << ", \"B0.8\": " << j(a.mae_b08, 3)
@@ -417,15 +423,16 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
         "paper's row "
         "colour (free, moderate, congested traffic). PASS accuracy with Algorithm A advising: *ours* is the paper's "
         "measure, "
-        "1 − mismatches / equipped crossings, mean ± 95 % CI over replications; *labels* the strict per-label "
+        "1 − mismatches / equipped crossings, mean ± 95 % CI over replications; *advised* the same over the "
+        "vehicles the signal advised (they crossed one of its counters); *labels* the strict per-label "
         "accuracy.\n\n"
         "| # | signal | level | acceleration |";
   for (double p : pr.table3_penetration)
-    os << " paper " << pct(p) << " | ours " << pct(p) << " | labels " << pct(p) << " |";
+    os << " paper " << pct(p) << " | ours " << pct(p) << " | advised " << pct(p) << " | labels " << pct(p) << " |";
   os << "\n|---|---|---|---|";
-  for (std::size_t i = 0; i < pr.table3_penetration.size(); ++i) os << "---|---|---|";
+  for (std::size_t i = 0; i < pr.table3_penetration.size(); ++i) os << "---|---|---|---|";
   os << "\n";
-  std::vector<double> ours_all, paper_all;
+  std::vector<double> ours_all, paper_all, advised_all;
   std::map<std::string, std::vector<double>> ours_level, paper_level;
   for (const Row& row : rows) {
     for (std::size_t ai = 0; ai < pr.table3_acceleration.size(); ++ai) {
@@ -440,11 +447,12 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
                                         : std::numeric_limits<double>::quiet_NaN();
         os << ' ' << (have_paper ? fixed(paper, 1) : std::string("–")) << " |";
         if (c < 0 || row.signal < 0) {
-          os << " – | – |";
+          os << " – | – | – |";
           continue;
         }
         const Agg& a = aggs[static_cast<std::size_t>(c)][static_cast<std::size_t>(row.signal)];
-        os << ' ' << ci(a.mm_accuracy, 1) << " | " << ci(a.accuracy, 1) << " |";
+        os << ' ' << ci(a.mm_accuracy, 1) << " | " << ci(a.adv_accuracy, 1) << " | " << ci(a.accuracy, 1) << " |";
+        if (have_paper && std::isfinite(a.adv_accuracy.mean)) advised_all.push_back(a.adv_accuracy.mean);
         if (have_paper && std::isfinite(a.mm_accuracy.mean)) {
           ours_all.push_back(a.mm_accuracy.mean);
           paper_all.push_back(paper);
@@ -464,8 +472,9 @@ void write_intersections(std::ostream& os, const StudyResult& r, const std::vect
     return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::min_element(v.begin(), v.end());
   };
   os << "\nOver the paper's nine intersections and the cells above: ours worst " << num(worst(ours_all), 1)
-     << " %, mean " << num(mean(ours_all), 1) << " %; the paper worst " << num(worst(paper_all), 1) << " %, mean "
-     << num(mean(paper_all), 1) << " %.";
+     << " %, mean " << num(mean(ours_all), 1) << " % (advised vehicles: worst " << num(worst(advised_all), 1)
+     << " %, mean " << num(mean(advised_all), 1) << " %); the paper worst " << num(worst(paper_all), 1)
+     << " %, mean " << num(mean(paper_all), 1) << " %.";
   for (const char* level : {"low", "medium", "high"})
     if (ours_level.count(level))
       os << " " << level << " demand: ours " << num(mean(ours_level[level]), 1) << " %, paper "
@@ -763,21 +772,23 @@ void write_report(std::ostream& os, const StudyResult& r, const std::vector<std:
     if (!sp.paper.note.empty()) os << sp.paper.note << "\n\n";
   }
   // Accuracy.
-  os << "## PASS/WAIT accuracy\n\nTwo figures per served signal: *paper*, the paper's measure, 1 - mismatches / cars "
-        "(no advised vehicle was held to a later cycle than without advice); *labels*, the strict one: PASS is correct "
+  os << "## PASS/WAIT accuracy\n\nThree figures per served signal: *paper*, the paper's measure, 1 - mismatches / cars "
+        "(no equipped vehicle was held to a later cycle than without advice); *advised*, the same over the vehicles "
+        "the signal advised (they crossed one of its counters); *labels*, the strict one: PASS is correct "
         "when the "
         "vehicle crossed in the labelled green, WAIT when its no-SAS twin could not cross in it either (% of labelled "
         "vehicles).\n\n| demand | SAS % | acceleration | predictor |";
-  for (const std::string& s : r.signals) os << ' ' << s << " paper | " << s << " labels |";
+  for (const std::string& s : r.signals) os << ' ' << s << " paper | " << s << " advised | " << s << " labels |";
   os << "\n|---|---|---|---|";
-  for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|---|";
+  for (std::size_t s = 0; s < r.signals.size(); ++s) os << "---|---|---|";
   os << "\n";
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const Cell& cell = r.cells[c];
     if (sp.penetration[cell.penetration] == 0) continue;
     os << cell_row_start(r, cell) << "";
     for (std::size_t s = 0; s < r.signals.size(); ++s)
-      os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].accuracy, 1) << " |";
+      os << ' ' << ci(aggs[c][s].mm_accuracy, 2) << " | " << ci(aggs[c][s].adv_accuracy, 2) << " | "
+         << ci(aggs[c][s].accuracy, 1) << " |";
     os << "\n";
   }
   // Fuel.

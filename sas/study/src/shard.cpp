@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 // The shard file carries every measure write_study reads. A member added to these structs must
 // be added to the field lists below as well, or a merged study would silently lose it.
-static_assert(sizeof(SignalMeasures) == 752,
+static_assert(sizeof(SignalMeasures) == 776,
               "SignalMeasures changed: add the new member to fields(SignalMeasures) in shard.cpp");
 static_assert(sizeof(TwinMeasures) == 368,
               "TwinMeasures changed: add the new member to fields(TwinMeasures) in shard.cpp");
@@ -35,6 +35,7 @@ void fields(Io& io, S& s) {  // S: SignalMeasures or const SignalMeasures
   io(s.equipped_crossing), io(s.mismatches), io(s.earlier), io(s.labelled), io(s.correct), io(s.false_pass),
       io(s.false_wait);
   io(s.accuracy), io(s.mismatch_accuracy);
+  io(s.advised_crossing), io(s.advised_mismatches), io(s.advised_accuracy);
   io(s.err_a_s), io(s.err_b08_s), io(s.err_b01_s), io(s.err_oracle_s);
   io(s.omit), io(s.gap_out), io(s.max_out), io(s.greens);
   io(s.omit_off), io(s.gap_out_off), io(s.max_out_off), io(s.greens_off);
@@ -180,7 +181,7 @@ std::string fingerprint(const fs::path& p) {
   return buf;
 }
 
-constexpr std::int64_t kFormat = 1;
+constexpr std::int64_t kFormat = 2;  // 2: advised_crossing, advised_mismatches
 
 bool little_endian() {
   const std::uint16_t one = 1;

@@ -594,9 +594,18 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (a[i] < 0 || b[i] < 0) continue;
       SignalMeasures& sm = m.signals[i];
+      // Every equipped vehicle crossing in both twins counts (the mismatch as specified), and
+      // apart the ones the signal advised (they crossed one of its counters): the paper calls a
+      // mismatch a failure to guide a vehicle through, while a side street's vehicle, never
+      // advised here, crosses later in the SAS twin only because the traffic around it changed.
       ++sm.equipped_crossing;
       sm.mismatches += a[i] > b[i];
       sm.earlier += a[i] < b[i];
+      const bool advised = i < on.counted.size() && on.counted[i].count(t.key);
+      if (advised) {
+        ++sm.advised_crossing;
+        sm.advised_mismatches += a[i] > b[i];
+      }
       if (detail) {
         VehicleCrossing v;
         v.key = t.key;
@@ -608,7 +617,7 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
           v.phase[w] = x->phase;
           v.state[w] = x->state;
         }
-        v.counted = i < on.counted.size() && on.counted[i].count(t.key) ? 1 : 0;
+        v.counted = advised ? 1 : 0;
         sm.crossings.push_back(v);
       }
     }
@@ -714,6 +723,9 @@ TwinMeasures compare(const sim::Scenario& sc, const RunRecord& on, const RunReco
     sm.mismatch_accuracy = sm.equipped_crossing
                                ? 1.0 - static_cast<double>(sm.mismatches) / static_cast<double>(sm.equipped_crossing)
                                : std::numeric_limits<double>::quiet_NaN();
+    sm.advised_accuracy = sm.advised_crossing ? 1.0 - static_cast<double>(sm.advised_mismatches) /
+                                                          static_cast<double>(sm.advised_crossing)
+                                              : std::numeric_limits<double>::quiet_NaN();
   }
   for (SignalMeasures& sm : m.signals)
     sm.accuracy = sm.labelled ? static_cast<double>(sm.correct) / static_cast<double>(sm.labelled)

@@ -109,6 +109,9 @@ struct SignalMeasures {
   std::int64_t false_wait = 0;     ///< told WAIT, though the no-SAS twin passed in that cycle
   double accuracy = 0.0;           ///< correct / labelled (NaN without labels)
   double mismatch_accuracy = 0.0;  ///< the paper's figure: 1 - mismatches / equipped_crossing
+  /// The same over the vehicles the signal advised (crossed one of its counters in the SAS twin).
+  std::int64_t advised_crossing = 0, advised_mismatches = 0;
+  double advised_accuracy = 0.0;  ///< 1 - advised_mismatches / advised_crossing (NaN without any)
   // green-length errors, predicted minus actual, one per completed actuated green (SAS twin)
   std::vector<double> err_a_s, err_b08_s, err_b01_s, err_oracle_s;
   // phase termination counts (SAS twin, then no-SAS twin)
@@ -124,7 +127,8 @@ struct SignalMeasures {
   /// green end, yellow end} relative to the cycle start; [0] SAS twin, [1] no-SAS twin.
   std::array<std::vector<std::array<double, 3>>, 2> pcd_arrivals;
   std::array<std::vector<std::array<double, 4>>, 2> pcd_cycles;
-  /// Every equipped vehicle counted in `equipped_crossing` (only when compare() is asked for detail).
+  /// Every equipped vehicle that crossed the signal in both twins, advised there or not
+  /// (VehicleCrossing::counted), only when compare() is asked for detail.
   std::vector<VehicleCrossing> crossings;
   /// Error of Algorithm A's and B's likelyTime against the actual green end (SAS twin), by time
   /// to green end in bins of kSpatBin_s: sums of |error| and counts.
