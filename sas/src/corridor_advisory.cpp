@@ -126,6 +126,14 @@ double CorridorAdvisory::predicted_green_s(const SignalState& st) const {
   return st.setup.phase.gap.min_dur_s;
 }
 
+bool advises_movement(const SignalSetup& setup, int movement) {
+  if (movement < 0 || static_cast<std::size_t>(movement) >= setup.movement_actuated.size() ||
+      static_cast<std::size_t>(movement) >= setup.movement_phases.size())
+    return true;
+  const auto m = static_cast<std::size_t>(movement);
+  return setup.movement_actuated[m] && setup.movement_phases[m].size() + 1 < setup.phase_min_s.size();
+}
+
 const std::vector<int>& CorridorAdvisory::serving(const SignalState& st, int approach, int movement) const {
   const SignalSetup& su = st.setup;
   if (movement >= 0 && static_cast<std::size_t>(movement) < su.movement_phases.size())

@@ -198,5 +198,19 @@ TEST(CorridorAdvisory, AVehicleIsTimedByTheGreensOfItsOwnMovement) {
   }
 }
 
+TEST(CorridorAdvisory, NoAdviceForAMovementOfAnotherPhaseOrOneGreenInEveryPhase) {
+  // Seven phases; movement 0 the actuated green's alone, 1 a turn green in every phase, 2 a
+  // protected left of phase 4, 3 green in the actuated and the lagging green.
+  SignalSetup s = lagging_green_setup();
+  s.movement_actuated = {true, true, false, true};
+  s.movement_phases = {{}, {1, 2, 3, 4, 5, 6}, {4}, {4}};
+  EXPECT_TRUE(advises_movement(s, 0));
+  EXPECT_FALSE(advises_movement(s, 1)) << "green whatever the predictor says";
+  EXPECT_FALSE(advises_movement(s, 2)) << "another phase's vehicle";
+  EXPECT_TRUE(advises_movement(s, 3));
+  EXPECT_TRUE(advises_movement(s, -1)) << "movement not known: the approach decides";
+  EXPECT_TRUE(advises_movement(s, 7)) << "beyond the movements the setup knows";
+}
+
 }  // namespace
 }  // namespace sasim::sas

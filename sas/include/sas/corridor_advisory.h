@@ -70,6 +70,12 @@ struct SignalSetup {
   std::vector<double> oracle_green_s;  ///< by cycle: the greens of the no-SAS twin (oracle only)
 };
 
+/// Whether the advisory has anything to tell a vehicle taking `movement` (its link index) at a
+/// signal of `setup`: not when the actuated green does not serve the movement (the vehicle is
+/// another phase's), nor when the movement is green in every phase (a free right turn). True for
+/// an unknown movement (-1) or a setup without movements.
+bool advises_movement(const SignalSetup& setup, int movement);
+
 /// What the host reports about a served signal at the start of each step.
 struct SignalObservation {
   int phase = 0;

@@ -87,11 +87,7 @@ std::vector<sas::SpeedCommand> AdvisoryDriver::advise(double now_s, std::span<co
     // The same holds for a vehicle whose own movement the actuated green does not serve (it is
     // on a lane of the approach but will change to a turning lane), and there is nothing to advise
     // a vehicle whose movement is green in every phase (a free right turn).
-    const sas::SignalSetup& su = served_[it->second].setup;
-    if (v.movement >= 0 && static_cast<std::size_t>(v.movement) < su.movement_actuated.size()) {
-      const auto m = static_cast<std::size_t>(v.movement);
-      if (!su.movement_actuated[m] || su.movement_phases[m].size() + 1 >= su.phase_min_s.size()) continue;
-    }
+    if (!sas::advises_movement(served_[it->second].setup, v.movement)) continue;
     // Its speed now is the one it drove in the last step.
     layer_.report_driven(v.key, v.speed_mps);
     sas::ApproachingVehicle av;
