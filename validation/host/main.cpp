@@ -47,6 +47,10 @@ int run_command(const std::string& scenario, std::uint64_t seed, double penetrat
                 const std::string& accel, std::optional<double> demand, std::optional<double> duration,
                 const fs::path& out, bool keep_inputs, bool native,
                 const validation::SumoHostOptions::Published& published) {
+  // A published network that lacks one of the scenario's signals or detector lanes stops the
+  // run before anything is written.
+  if (!published.net_file.empty())
+    validation::check_published_network(sim::io::load_scenario_file(scenario), published.net_file);
   // A twin pair is a study of one cell and one replication: the study file written here is
   // read by the study loader, so predictors and accelerations are parsed exactly as in studies.
   fs::create_directories(out);
@@ -87,13 +91,15 @@ int study_command(const std::string& file, std::optional<std::size_t> replicatio
                   const std::string& native_out, unsigned jobs, bool quiet,
                   const validation::SumoHostOptions::Published& published) {
   study::StudySpec spec;
+  sim::Scenario network;
   try {
     spec = study::load_study(file);
-    sim::io::load_scenario_file(spec.network);
+    network = sim::io::load_scenario_file(spec.network);
   } catch (const sim::io::ScenarioError& e) {
     std::cerr << e.what() << '\n';
     return 1;
   }
+  if (!published.net_file.empty()) validation::check_published_network(network, published.net_file);
   if (replications) spec.replications = *replications;
   std::cout << "study " << spec.name << ": " << spec.replications << " replications per cell in SUMO"
             << (published.net_file.empty() ? "" : " on " + published.net_file.filename().string() + " as published")

@@ -32,6 +32,24 @@ HostWiring host_wiring(const sim::Scenario& sc) {
   return w;
 }
 
+void check_published_network(const sim::Scenario& sc, const std::filesystem::path& net_file) {
+  pugi::xml_document doc;
+  if (!doc.load_file(net_file.c_str())) throw std::runtime_error(net_file.string() + ": cannot read the SUMO network");
+  std::set<std::string> lanes, signals;
+  for (const pugi::xml_node& e : doc.child("net").children("edge"))
+    for (const pugi::xml_node& l : e.children("lane")) lanes.insert(l.attribute("id").value());
+  for (const pugi::xml_node& t : doc.child("net").children("tlLogic")) signals.insert(t.attribute("id").value());
+  for (const sim::SignalSpec& sig : sc.signals)
+    if (!signals.count(sig.id))
+      throw std::runtime_error(net_file.string() + ": has no traffic light '" + sig.id + "' of the scenario (" +
+                               sig.where.file + ":" + std::to_string(sig.where.line) + ")");
+  for (const sim::DetectorSpec& d : sc.detectors)
+    if (!lanes.count(d.link + "_" + std::to_string(d.lane)))
+      throw std::runtime_error(net_file.string() + ": has no lane '" + d.link + "_" + std::to_string(d.lane) +
+                               "' for detector '" + d.id + "' of the scenario (" + d.where.file + ":" +
+                               std::to_string(d.where.line) + ")");
+}
+
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication) {
   // SUMO takes a non-negative int; a mixed value keeps nearby replications' streams unrelated.
   return static_cast<std::uint32_t>(sim::mix64(sim::mix64(seed ^ 0x53554d4fULL) ^ replication) & 0x7fffffffULL);
@@ -178,33 +196,12 @@ class SteppedSumoRun {
     trip_file_ = work_.path() / e.tripinfo_file;
   }
 
-  /// The published network must have every signal and every detector lane of the scenario:
-  /// the run stops before SUMO starts, naming what is missing.
-  void check_published_network(const fs::path& net_file) const {
-    pugi::xml_document doc;
-    if (!doc.load_file(net_file.c_str()))
-      throw std::runtime_error(net_file.string() + ": cannot read the SUMO network");
-    std::set<std::string> lanes, signals;
-    for (const pugi::xml_node& e : doc.child("net").children("edge"))
-      for (const pugi::xml_node& l : e.children("lane")) lanes.insert(l.attribute("id").value());
-    for (const pugi::xml_node& t : doc.child("net").children("tlLogic")) signals.insert(t.attribute("id").value());
-    for (const sim::SignalSpec& sig : sc_.signals)
-      if (!signals.count(sig.id))
-        throw std::runtime_error(net_file.string() + ": has no traffic light '" + sig.id + "' of the scenario (" +
-                                 sig.where.file + ":" + std::to_string(sig.where.line) + ")");
-    for (const sim::DetectorSpec& d : sc_.detectors)
-      if (!lanes.count(d.link + "_" + std::to_string(d.lane)))
-        throw std::runtime_error(net_file.string() + ": has no lane '" + d.link + "_" + std::to_string(d.lane) +
-                                 "' for detector '" + d.id + "' of the scenario (" + d.where.file + ":" +
-                                 std::to_string(d.where.line) + ")");
-  }
-
   /// SUMO's published inputs with induction loops where the scenario's detectors are.
   void published_inputs(double duration_s) {
     const SumoHostOptions::Published& p = options_.published;
     for (const fs::path& f : p.route_files)
       if (!fs::exists(f)) throw std::runtime_error(f.string() + ": no such routes file");
-    check_published_network(p.net_file);
+    check_published_network(sc_, p.net_file);
     const fs::path loops = work_.path() / "host.loops.add.xml";
     {
       std::ofstream os(loops);

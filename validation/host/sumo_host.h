@@ -67,6 +67,11 @@ struct HostWiring {
 };
 HostWiring host_wiring(const sim::Scenario& sc);
 
+/// A published network (SumoHostOptions::Published::net_file) must have every signal of the
+/// scenario and every lane a detector of the scenario sits on: throws std::runtime_error naming
+/// the first one missing, with the scenario's file and line, before anything runs or is written.
+void check_published_network(const sim::Scenario& sc, const std::filesystem::path& net_file);
+
 /// SUMO's seed for a (seed, replication) pair: both twins of a pair share it.
 std::uint32_t sumo_seed(std::uint64_t seed, std::uint64_t replication);
 

@@ -297,4 +297,53 @@ TEST(SumoHost, WiresControllersAndApproachesAsTheNativeSimulator) {
   }
 }
 
+// A published network is checked against the scenario before SUMO starts: each missing signal
+// or detector lane is named, with the scenario line that asks for it.
+TEST(SumoHost, APublishedNetworkWithoutOneOfTheScenariosSignalsOrLoopLanesIsRefused) {
+  const sim::Scenario sc = simple(0.1);
+  auto net = [&](const std::string& skip_signal, const std::string& skip_lane) {
+    std::ostringstream os;
+    os << "<net>\n";
+    for (const sim::LinkSpec& l : sc.links) {
+      os << "  <edge id=\"" << l.id << "\">";
+      for (int k = 0; k < l.lanes; ++k) {
+        const std::string id = l.id + "_" + std::to_string(k);
+        if (id != skip_lane) os << "<lane id=\"" << id << "\"/>";
+      }
+      os << "</edge>\n";
+    }
+    for (const sim::SignalSpec& g : sc.signals)
+      if (g.id != skip_signal) os << "  <tlLogic id=\"" << g.id << "\"/>\n";
+    os << "</net>\n";
+    const fs::path f = fs::temp_directory_path() / ("sasim-published-" + std::to_string(::getpid()) + ".net.xml");
+    std::ofstream(f) << os.str();
+    return f;
+  };
+  const fs::path whole = net("", "");
+  EXPECT_NO_THROW(check_published_network(sc, whole));
+  const sim::DetectorSpec& loop = sc.detectors.front();
+  const std::string loop_lane = loop.link + "_" + std::to_string(loop.lane);
+  const std::pair<std::string, std::string> cases[] = {{sc.signals.front().id, ""}, {"", loop_lane}};
+  for (const auto& [signal, lane] : cases) {
+    const fs::path f = net(signal, lane);
+    try {
+      check_published_network(sc, f);
+      ADD_FAILURE() << "accepted a network without " << signal << lane;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      if (!signal.empty()) {
+        EXPECT_NE(what.find("no traffic light '" + signal + "'"), std::string::npos) << what;
+        EXPECT_NE(what.find(sc.signals.front().where.file + ":" + std::to_string(sc.signals.front().where.line)),
+                  std::string::npos)
+            << what;
+      } else {
+        EXPECT_NE(what.find("no lane '" + lane + "' for detector '" + loop.id + "'"), std::string::npos) << what;
+      }
+    }
+    fs::remove(f);
+  }
+  fs::remove(whole);
+  EXPECT_THROW(check_published_network(sc, "/nonexistent/net.xml"), std::runtime_error);
+}
+
 }  // namespace sasim::validation

@@ -88,6 +88,7 @@ for st in studies:
             " | ".join(label(v) for v in variants) + " |",
             "|" + "---|" * (6 + len(variants))]
     means = {(v, c[2]): [] for v in variants for c in cells}
+    advised = {(v, c[2]): [] for v in variants for c in cells}  # the same over advised vehicles
     paper_means = {c[2]: [] for c in cells}
     per_inter = {(v, c[2]): {} for v in variants for c in cells}
     for i, sig in enumerate(inter):
@@ -105,6 +106,8 @@ for st in studies:
                         if sg["signal"] == sig:
                             x = sg["mismatch_accuracy_pct"]["mean"]
                             w = sg["mismatch_accuracy_pct"]["ci95"]
+                            if (sg.get("advised_accuracy_pct") or {}).get("mean") is not None:
+                                advised[(v, pred)].append(sg["advised_accuracy_pct"]["mean"])
                 if x is not None:
                     means[(v, pred)].append(x)
                     per_inter[(v, pred)].setdefault(i, []).append(x)
@@ -117,12 +120,15 @@ for st in studies:
         r1 = [pred, f"mean of the {len(means[(variants[0], pred)])} cells",
               fmt(sum(pm) / len(pm) if pm else None)]
         r2 = [pred, "worst intersection (its mean)", "–"]
+        r3 = [pred, "mean over advised vehicles", "–"]
         for v in variants:
             m = means[(v, pred)]
             r1.append(fmt(sum(m) / len(m) if m else None))
+            a = advised[(v, pred)]
+            r3.append(fmt(sum(a) / len(a) if a else None))
             pi = {i: sum(x) / len(x) for i, x in per_inter[(v, pred)].items()}
             r2.append("–" if not pi else f"{min(pi.values()):.1f} (#{min(pi, key=pi.get) + 1})")
-        rows += ["| " + " | ".join(r1) + " |", "| " + " | ".join(r2) + " |"]
+        rows += ["| " + " | ".join(r1) + " |", "| " + " | ".join(r2) + " |", "| " + " | ".join(r3) + " |"]
     tables += rows + [""]
 
 
