@@ -119,6 +119,8 @@ class Checker {
       add(c.where, f + ".via_length_m", "must be positive and finite; got " + num(*c.via_length_m));
     if (c.via_speed_mps && (!(*c.via_speed_mps > 0) || !finite(*c.via_speed_mps)))
       add(c.where, f + ".via_speed_mps", "must be positive and finite; got " + num(*c.via_speed_mps));
+    if (c.keep_clear && !c.via_length_m)
+      add(c.where, f + ".keep_clear", "a junction is kept clear on its vias: give via_length_m and via_speed_mps");
   }
 
   void check_connections() {

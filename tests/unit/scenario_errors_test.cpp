@@ -332,6 +332,20 @@ TEST(ScenarioErrors, ViaLengthWithoutSpeed) {
                      "give both via_length_m and via_speed_mps, or neither"});
 }
 
+TEST(ScenarioErrors, KeepClearWithoutVia) {
+  const std::string text = with(kBase, "link_index = 0\n", "link_index = 0\nkeep_clear = true\n");
+  const int line = line_of(text, "keep_clear = true");
+  check_error(text, {"connections[0].keep_clear",
+                     {line, header_before(text, line)},
+                     "a junction is kept clear on its vias: give via_length_m and via_speed_mps"});
+}
+
+TEST(ScenarioErrors, KeepClearNotABoolean) {
+  const std::string text =
+      with(kBase, "link_index = 0\n", "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\nkeep_clear = \"yes\"\n");
+  check_error(text, {"connections[0].keep_clear", {line_of(text, "keep_clear = \"yes\"")}, "expected true or false"});
+}
+
 TEST(ScenarioErrors, MinAboveMaxInAPhase) {
   const std::string text = with(kBase, "min_s = 39, max_s = 48", "min_s = 50, max_s = 40");
   check_error(text, {"signals[0].phases[0].min_s", {line_of(text, "min_s = 50")}, "min 50 s exceeds max 40 s"});

@@ -44,6 +44,9 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.signal_index, y.signal_index);
     EXPECT_EQ(x.direction, y.direction);
     EXPECT_EQ(x.yields_to, y.yields_to) << movement_name(x);
+    EXPECT_EQ(x.via_length_m, y.via_length_m) << movement_name(x);
+    EXPECT_EQ(x.via_speed_mps, y.via_speed_mps) << movement_name(x);
+    EXPECT_EQ(x.keep_clear, y.keep_clear) << movement_name(x);
   }
   ASSERT_EQ(a.signals.size(), b.signals.size());
   for (std::size_t i = 0; i < a.signals.size(); ++i) {
@@ -165,6 +168,9 @@ Scenario awkward() {
   ConnectionSpec c0{"in#0.376", 0, "out_1", 0, "X", 0, 's', {}, {}};
   ConnectionSpec c1{"in#0.376", 1, "out_1", 0, "X", 1, 'l', {}, {}};
   ConnectionSpec c2{"side", 0, "out_1", 0, "", -1, 'r', {0, 1}, {}};
+  c2.via_length_m = 1.0 / 3.0 * 40.0;
+  c2.via_speed_mps = 6.25;
+  c2.keep_clear = true;
   s.connections = {c0, c1, c2};
   SignalSpec tg;
   tg.id = "X";

@@ -56,6 +56,10 @@ struct ConnectionSpec {
   /// `where`, with initializers, so that brace-initialised connections need not list them.)
   std::optional<double> via_length_m{};
   std::optional<double> via_speed_mps{};
+  /// The junction must be kept clear on this movement (SUMO's MSVehicle::keepClear: the junction
+  /// has foes and the connection's keepClear holds): a vehicle does not enter the via while the
+  /// space beyond it, up to the last halting vehicle, cannot take it. Needs a via.
+  bool keep_clear = false;
 };
 
 enum class ControllerKind : std::uint8_t {
