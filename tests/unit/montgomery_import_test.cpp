@@ -118,10 +118,14 @@ TEST_F(Montgomery, InternalLanesBecomeVias) {
   EXPECT_DOUBLE_EQ(*split.via_length_m, 4.69 + 11.33);
   EXPECT_DOUBLE_EQ(*split.via_speed_mps, 9.72);
   EXPECT_TRUE(validate(s).empty());
-  // Dropped on request.
+  // Kept clear where the junction has foes (some response bit set): 49261925 has a side street;
+  // 1559811808, where Montrose Rd narrows from three lanes to one, has no foes.
+  EXPECT_TRUE(via("-50846720#4", "-50846720#3").keep_clear);
+  EXPECT_FALSE(via("-50846720#1.35", "-50846720#0").keep_clear);
+  // Dropped on request, and without vias nothing is kept clear.
   o.junction_vias = false;
   for (const ConnectionSpec& c : import_sumo(montgomery_files(), o).scenario.connections)
-    EXPECT_FALSE(c.via_length_m || c.via_speed_mps);
+    EXPECT_FALSE(c.via_length_m || c.via_speed_mps || c.keep_clear);
 }
 
 TEST_F(Montgomery, EverySignalIsTimeGapWithActuatedPhaseZeroAndOneCoordinatedLastGreen) {

@@ -361,6 +361,7 @@ class Importer {
         const std::string st = n.attribute("state").as_string();
         if (c.signal.empty() && (st == "m" || st == "=" || st == "w" || st == "s")) ++minor_uncontrolled;
         conn_via_.push_back(n.attribute("via").as_string());
+        conn_keep_clear_.push_back(n.attribute("keepClear").as_bool(true));
         auto& order = successor_order_[c.from_link];
         if (std::find(order.begin(), order.end(), c.to_link) == order.end()) order.push_back(c.to_link);
         out_.scenario.connections.push_back(c);
@@ -1137,7 +1138,7 @@ class Importer {
     }
     std::map<std::string, const SignalSpec*> sig;
     for (const SignalSpec& g : s.signals) sig[g.id] = &g;
-    int with_yields = 0, no_internal = 0;
+    int with_yields = 0, no_internal = 0, kept_clear = 0;
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
       ConnectionSpec& cs = s.connections[c];
       const auto& [jid, req] = request_of_conn[c];
@@ -1145,6 +1146,14 @@ class Importer {
         no_internal += conn_via_[c].empty();
         continue;
       }
+      // MSRightOfWayJunction::postloadInit gives every link of a junction its logic's hasFoes (some
+      // response bit set anywhere in the junction); MSVehicle::keepClear needs that and the
+      // connection's keepClear (default true).
+      const JunctionData& jd = junctions_.at(jid);
+      const bool has_foes = std::any_of(jd.responses.begin(), jd.responses.end(),
+                                        [](const std::string& r) { return r.find('1') != std::string::npos; });
+      cs.keep_clear = cs.via_length_m.has_value() && conn_keep_clear_[c] && has_foes;
+      kept_clear += cs.keep_clear;
       if (!cs.signal.empty()) {
         auto g = sig.find(cs.signal);
         if (g == sig.end()) continue;  // an unknown tlLogic: validation tells
@@ -1170,6 +1179,10 @@ class Importer {
     if (no_internal)
       note(std::to_string(no_internal) +
            " movements without internal lanes (network built without them): no yields_to derived");
+    if (kept_clear)
+      note(std::to_string(kept_clear) +
+           " movements keep their junction clear (a junction with foes, SUMO's keepClear): vehicles wait before "
+           "the via while the space beyond cannot take them");
     if (with_yields)
       note(std::to_string(with_yields) +
            " permissive movements (signalised 'g', or unsignalised minor) get yields_to from SUMO's junction response "
@@ -1534,6 +1547,7 @@ class Importer {
   std::map<std::string, std::pair<double, double>> internal_lanes_;  // internal lane -> (length, speed)
   std::map<std::string, std::vector<std::string>> successor_order_;
   std::vector<std::string> conn_via_;
+  std::vector<char> conn_keep_clear_;  // per connection: its keepClear attribute (default true)
   std::vector<std::string> dropped_connections_;
   std::map<std::string, CfgIntersection> settings_;
   std::map<std::string, CfgLoop> cfg_loops_;
