@@ -99,6 +99,7 @@ void add_internal_lanes(const Scenario& sc, Network& net) {
     lane.internal = true;
     lane.via_of = static_cast<int>(i);
     rc.via_lane = static_cast<int>(net.lanes.size());
+    rc.keep_clear = c.keep_clear;
     order.emplace_back(node, run_n * 1000 + run_k);
     net.lanes.push_back(std::move(lane));
   }

@@ -46,6 +46,12 @@ void Simulation::Impl::do_step() {
       veh[static_cast<std::size_t>(s)].scratch.v_plan = plan(s, leader);
     }
   }
+  // Whether each vehicle stops before a link, for the next step's planning (SUMO sets it when
+  // the vehicles move, after every vehicle has planned).
+  if (has_vias)
+    for (const RtLane& ln : lanes)
+      for (int s : ln.vehicles)
+        veh[static_cast<std::size_t>(s)].waits_at_link = veh[static_cast<std::size_t>(s)].scratch.waits_next;
   // 3. Finalize: bounds, dawdling (one draw per vehicle, also when commanded), command.
   if (opt.rng == RngMode::sumo) {
     join_active_lanes();

@@ -27,7 +27,8 @@ void Simulation::Impl::build_network() {
     lanes.push_back(std::move(lane));
   }
   for (const ConnectionInfo& c : net.connections)
-    conns.push_back({c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane});
+    conns.push_back(
+        {c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane, c.keep_clear});
 }
 
 void Simulation::Impl::build_detectors_and_signals() {

@@ -49,6 +49,45 @@ double Simulation::Impl::plan(int slot, int leader) {
   };
   e.scratch.closed_at_lane_end = false;
   e.scratch.pass_min_mps = 0.0;
+  e.scratch.waits_next = false;
+  // The links met on the way (SUMO's DriveProcessItems), for keeping junctions clear.
+  std::vector<LinkAhead>& ahead = scratch_links;
+  ahead.clear();
+  scratch_link_lanes.clear();
+  bool keep_clear_ahead = false;
+  // SUMO's myVLinkWait: the speed so far, also stopping before the link at `seen` (the stop
+  // offset as for the links below: 1 m where the vehicle expects priority or stops for a signal).
+  const auto wait_speed = [&](double v_now, bool expect_priority) {
+    const double brake_dist = brake_gap_m(v_old, kp.decel_mps2, 0.0, kDt);
+    double offset = expect_priority ? kStopLineGap_m : kPositionEps_m;
+    if (seen >= brake_dist) offset = std::min(offset, seen - brake_dist);
+    offset = std::max(kPositionEps_m, offset);
+    return std::min(v_now, stop_speed_mps(kp, v_old, std::max(0.0, seen - offset), kDt));
+  };
+  const auto add_link = [&](int conn, int onto, bool exit, bool request, bool opened, double v_pass, double v_wait) {
+    if (!has_vias) return;
+    LinkAhead a;
+    a.has_link = conn >= 0;
+    if (conn >= 0) {
+      const RtConn& c = conns[static_cast<std::size_t>(conn)];
+      a.exit = exit;
+      a.has_via = !exit && c.via >= 0;
+      a.keep_clear = !exit && c.keep_clear;
+      // Exit links are major; an unsignalised movement that yields is minor.
+      const char st = exit ? 'M' : link_state(conn);
+      a.priority = exit || (st >= 'A' && st <= 'Z' && (c.signal >= 0 || c.yields_to.empty()));
+      keep_clear_ahead = keep_clear_ahead || a.keep_clear;
+    }
+    a.request = request;
+    a.opened = opened;
+    a.dist_m = seen;
+    a.v_pass_mps = v_pass;
+    a.v_wait_mps = v_wait;
+    ahead.push_back(a);
+    scratch_link_lanes.push_back(onto);
+  };
+  // Every way out of the planning: the links are checked for junctions to keep clear first.
+  const auto done = [&](double v_safe) { return keep_clear_ahead ? keep_junctions_clear(slot, v_safe) : v_safe; };
   // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
   while (true) {
     if (leader >= 0) {
@@ -67,13 +106,16 @@ double Simulation::Impl::plan(int slot, int leader) {
       if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(via_conn)].merge_peers.empty())
         v = std::min(v, merge_speed(e, via_conn, seen));
       had_non_internal = true;
-      if (!look_further(v > kNumericalEpsSpeed || first)) break;  // first: leavingCurrentIntersection
+      const bool request = v > kNumericalEpsSpeed || first;  // first: leavingCurrentIntersection
+      add_link(via_conn, lanes[static_cast<std::size_t>(lane)].via_to, true, request, true, v, wait_speed(v, true));
+      if (!look_further(request)) break;
       ++ri;
       move_on(lanes[static_cast<std::size_t>(lane)].via_to);
       continue;
     }
     if (ri + 1 == static_cast<int>(e.route.links.size())) {
       // SUMO's arrival term max(eps, freeSpeed(..., laneMaxV)) is never below laneMaxV >= v.
+      add_link(-1, -1, false, false, false, v, v);
       break;
     }
     const int next_lane = lane_at(e, ri + 1);
@@ -81,7 +123,9 @@ double Simulation::Impl::plan(int slot, int leader) {
       // A lane that does not lead on along the route: stop at its end until a lane change
       // (MSVehicle::planMoveInternal without a link: lane_end_speed_mps for the own lane).
       e.scratch.closed_at_lane_end = first;
-      return std::min(v, stop_speed_mps(kp, v_old, seen, kDt));
+      const double v_stop = std::min(v, stop_speed_mps(kp, v_old, seen, kDt));
+      add_link(-1, -1, false, false, false, v_stop, v_stop);
+      return done(v_stop);
     }
     const int conn = conn_between(lane, next_lane);
     const int via = conns[static_cast<std::size_t>(conn)].via;
@@ -98,7 +142,10 @@ double Simulation::Impl::plan(int slot, int leader) {
     if ((yellow_or_red && can_brake_before_stop_line) || red) {
       const double stop_dist = std::max(0.0, seen - stop_offset);
       e.scratch.closed_at_lane_end = first;
-      return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      const double v_stop = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      e.scratch.waits_next = true;
+      add_link(conn, via < 0 ? next_lane : via, false, false, false, v_stop, v_stop);
+      return done(v_stop);
     }
     // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
     // dawdling may not leave it short of the line. processLinkApproaches sets vSafeMin =
@@ -115,17 +162,64 @@ double Simulation::Impl::plan(int slot, int leader) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double stop_dist = std::max(0.0, seen - kPositionEps_m);
       e.scratch.closed_at_lane_end = false;
-      return std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      const double v_stop = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
+      e.scratch.waits_next = true;
+      add_link(conn, via < 0 ? next_lane : via, false, v > kNumericalEpsSpeed, false, v, v_stop);
+      return done(v_stop);
     }
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
       v = std::min(v, merge_speed(e, conn, via < 0 ? seen : seen + lanes[static_cast<std::size_t>(via)].length_m));
     const bool set_request = v > kNumericalEpsSpeed;
+    add_link(conn, via < 0 ? next_lane : via, false, set_request, true, v,
+             wait_speed(v, yellow_or_red || state == 'G'));
     had_non_internal = had_non_internal || via < 0;
     if (!look_further(set_request)) break;
     if (via < 0) ++ri;  // onto a via the route index stays that of the from lane
     move_on(via < 0 ? next_lane : via);
   }
-  return v;
+  return done(v);
+}
+
+double Simulation::Impl::keep_junctions_clear(int slot, double v) {
+  RtVeh& e = veh[static_cast<std::size_t>(slot)];
+  std::vector<LinkAhead>& ahead = scratch_links;
+  // What each link leads onto, as checkRewindLinkLanes reads it.
+  std::vector<LaneOccupant>& rear_first = scratch_occupants;
+  for (std::size_t i = 0; i < ahead.size(); ++i) {
+    LinkAhead& a = ahead[i];
+    if (!a.has_link) continue;
+    const RtLane& ln = lanes[static_cast<std::size_t>(scratch_link_lanes[i])];
+    a.lane_length_m = ln.length_m;
+    rear_first.clear();
+    for (auto it = ln.vehicles.rbegin(); it != ln.vehicles.rend(); ++it) {
+      const RtVeh& w = veh[static_cast<std::size_t>(*it)];
+      a.via_brutto_m += w.length_m + w.min_gap_m;
+      if (*it != slot)
+        rear_first.push_back({w.pos_m - w.length_m, w.speed_mps,
+                              brake_gap_m(w.speed_mps, w.kp.decel_mps2, w.kp.tau_s, kDt), w.length_m + w.min_gap_m});
+    }
+    a.space_m = space_till_last_standing_m(ln.length_m, rear_first, a.halting_on_lane);
+    // getLastAnyVehicle: the rear vehicle on the lane, else one whose back still covers it.
+    const int last = !ln.vehicles.empty() ? ln.vehicles.back() : ln.partial;
+    a.lane_empty = last < 0 || last == slot;
+    a.last_waits = !a.lane_empty && veh[static_cast<std::size_t>(last)].waits_at_link;
+  }
+  // lengthsInFront: the vehicles ahead on the own lane (MSLane::planMovements).
+  double in_front = 0.0;
+  for (int s : lanes[static_cast<std::size_t>(e.lane)].vehicles) {
+    if (s == slot) break;
+    in_front += veh[static_cast<std::size_t>(s)].length_m + veh[static_cast<std::size_t>(s)].min_gap_m;
+  }
+  const bool on_via = lanes[static_cast<std::size_t>(e.lane)].internal;
+  const int removal = rewind_link_requests(ahead, in_front, e.length_m + e.min_gap_m, e.length_m,
+                                           brake_gap_m(e.speed_mps, e.kp.decel_mps2, 0.0, kDt), on_via);
+  if (removal < 0) return v;
+  bool waits = false;
+  const double v_safe = link_approach_speed_mps(ahead, v, waits);
+  e.scratch.waits_next = waits;
+  // Stopping for the link at the own lane's end: never past it (as for a closed signal).
+  if (removal == 0 && !ahead.front().request) e.scratch.closed_at_lane_end = true;
+  return v_safe;
 }
 
 /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of

@@ -18,6 +18,7 @@
 
 #include "sim/depart_lane.h"
 #include "sim/fuel.h"
+#include "sim/junction_blocking.h"
 #include "sim/krauss.h"
 #include "sim/lane_change.h"
 #include "sim/vehicle.h"
@@ -43,6 +44,7 @@ struct RtConn {
   std::vector<int> merge_peers;  // other connections into the same lane
   std::vector<int> yields_to;    // priority movements this one must find a gap in
   int via = -1;                  // its internal lane, -1 when it has no length
+  bool keep_clear = false;       // vehicles do not enter the via without room beyond (junction_blocking.h)
 };
 
 struct RtLane {
@@ -105,6 +107,7 @@ struct StepScratch {
   // POSITION_EPS past that line this step (capped at the speed planned up to it); 0 otherwise.
   double pass_min_mps = 0.0;
   double command = std::numeric_limits<double>::quiet_NaN();  // a host's speed command, NaN none
+  bool waits_next = false;  // planning stops it before a link (becomes RtVeh::waits_at_link)
 };
 
 /// One vehicle: what it is, where it is now, and its route, trip totals and step scratch.
@@ -138,6 +141,9 @@ struct RtVeh {
   double pos_m = 0.0;
   double speed_mps = 0.0;
   double prev_speed_mps = 0.0;
+  // Last step's planning stopped it before a link (SUMO's myHaveToWaitOnNextLink): a vehicle
+  // behind it counts the space up to it as taken when deciding whether to enter a junction.
+  bool waits_at_link = false;
   VehicleRoute route;
   TripTotals trip;
   StepScratch scratch;
@@ -226,6 +232,9 @@ struct Simulation::Impl {
   Simulation* outer = nullptr;
   std::vector<LoopEvent> scratch_events;
   std::vector<MoveEntry> scratch_entries;
+  std::vector<LinkAhead> scratch_links;         // plan: the links on the look-ahead of the vehicle planned
+  std::vector<int> scratch_link_lanes;          // plan: the lane each of them leads onto
+  std::vector<LaneOccupant> scratch_occupants;  // keep_junctions_clear: one lane's vehicles, rear first
   std::vector<int> scratch_entered_lanes;
 
   // ---------------------------------------------------------------- lanes.cpp
@@ -265,6 +274,9 @@ struct Simulation::Impl {
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
   /// With vias the streams meet at the via end: `seen` is e's distance to that point.
   double merge_speed(const RtVeh& e, int conn, double seen) const;
+  /// MSVehicle::checkRewindLinkLanes on the links plan() collected for vehicle `slot`, then the
+  /// safe speed they give (`v` when no request was withdrawn); sets the vehicle's waits_next.
+  double keep_junctions_clear(int slot, double v);
   // ---------------------------------------------------------------- move.cpp
   double dawdle_draw(const RtVeh& v);
   /// Bounds, dawdling (one draw per vehicle, also when commanded) and commands of one lane's
