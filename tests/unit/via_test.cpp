@@ -280,6 +280,15 @@ TEST(Via, SumoExportHasNetconvertBuildItAndTheImportReadsItBack) {
     if (f.name == e.netconvert_config) cfg = f.content;
   }
   EXPECT_NE(con.find("length=\"20\" speed=\"5\""), std::string::npos) << con;
+  // SUMO would keep the junction clear where it has foes; this movement does not ask for it.
+  EXPECT_NE(con.find("keepClear=\"false\""), std::string::npos) << con;
+  Scenario kept = sc;
+  kept.connections[0].keep_clear = true;
+  for (const io::SumoExportFile& f : io::export_sumo(kept).files) {
+    if (f.name.ends_with(".con.xml")) {
+      EXPECT_EQ(f.content.find("keepClear"), std::string::npos) << f.content;
+    }
+  }
   EXPECT_NE(cfg.find("<no-internal-links value=\"false\"/>"), std::string::npos) << cfg;
   const io::SumoExport plain = io::export_sumo(io::load_scenario_text(corridor(false, 5), "p.toml"));
   for (const io::SumoExportFile& f : plain.files) {
@@ -300,6 +309,7 @@ TEST(Via, SumoExportHasNetconvertBuildItAndTheImportReadsItBack) {
   ASSERT_TRUE(back.connections[0].via_length_m && back.connections[0].via_speed_mps);
   EXPECT_DOUBLE_EQ(*back.connections[0].via_length_m, kVia_m);
   EXPECT_DOUBLE_EQ(*back.connections[0].via_speed_mps, kViaSpeed_mps);
+  EXPECT_FALSE(back.connections[0].keep_clear);
   for (const LinkSpec& l : back.links) EXPECT_DOUBLE_EQ(l.length_m, 300) << l.id;
 }
 

@@ -216,6 +216,8 @@ class Exporter {
          << attr("fromLane", std::to_string(c.from_lane)) << attr("toLane", std::to_string(c.to_lane));
       // netconvert gives the internal lane exactly this length and speed limit.
       if (c.via_length_m) os << attr("length", *c.via_length_m) << attr("speed", *c.via_speed_mps);
+      // SUMO keeps every junction with foes clear unless told otherwise; sasim only where asked.
+      if (c.via_length_m && !c.keep_clear) os << attr("keepClear", "false");
       os << "/>\n";
     }
     // A sink link has no movements in sasim; without these netconvert would invent some.
