@@ -47,11 +47,13 @@ lines = ["# Table III on both hosts", "",
          "PASS accuracy as the paper measures it, 1 − mismatches / equipped crossings (%), mean over "
          "replications (± the 95 % interval when there are several). Written by "
          "`validation/montgomery/host-study.sh` (this table by `host_table3.py`, the notes below from "
-         "`host-report-notes.md`). sasim runs `networks/montgomery.toml` (no lane changes within links, "
-         "junctions without length); the SUMO host runs sasim's controllers, predictors and advisory on "
+         "`host-report-notes.md`). sasim runs `networks/montgomery.toml` (SUMO's LC2013 lane changes, "
+         "junctions with length, junctions kept clear); the SUMO host runs sasim's controllers, predictors and advisory on "
          "SUMO 1.15 with the original network (`moco.sumo115.net.xml`: internal lanes, SUMO's lane "
          "changing) and jtrrouter's routes of the published flows (`moco_jtr.rou.xml`), with loops where "
-         "the scenario's detectors are. Variants are described in `host-study.sh`.", ""]
+         "the scenario's detectors are. Variants are described in `host-study.sh`. The summary rows "
+         "*mean over advised vehicles* give the same measure over the equipped vehicles each signal "
+         "advised (they crossed one of its counters).", ""]
 
 studies = sorted(d for d in os.listdir(work) if os.path.isdir(os.path.join(work, d)))
 runs_rows = []
