@@ -13,7 +13,7 @@ namespace {
 
 // A T junction: the main road W -> C -> E, a side road S -> C joining it. The main stream runs
 // 2 s apart from t = 0 to 60 s; one side vehicle arrives at the junction at about 25 s.
-std::string t_junction(bool yields) {
+std::string t_junction(bool yields, const std::string& period_s = "2.0", const std::string& side_via = "") {
   std::string s = R"(
 [run]
 duration_s = 150
@@ -55,6 +55,7 @@ from = "SC"
 to = "CE"
 dir = "r"
 )";
+  s += side_via;
   if (yields) s += "yields_to = [\"WC_0>CE_0\"]\n";
   s += R"(
 [[vehicle_types]]
@@ -71,7 +72,7 @@ links = ["SC", "CE"]
 id = "m"
 type = "car"
 from = "WC"
-period_s = 2.0
+period_s = PERIOD
 end_s = 60
 routes = "main"
 [[vehicles]]
@@ -80,6 +81,7 @@ type = "car"
 route = "side"
 depart_s = 2
 )";
+  s.replace(s.find("PERIOD"), 6, period_s);
   return s;
 }
 
@@ -89,8 +91,8 @@ struct SideTrace {
   double max_stop_pos_m = 0;
 };
 
-SideTrace run(bool yields) {
-  const Scenario sc = io::load_scenario_text(t_junction(yields), "t.toml");
+SideTrace run(bool yields, const std::string& period_s = "2.0", const std::string& side_via = "") {
+  const Scenario sc = io::load_scenario_text(t_junction(yields, period_s, side_via), "t.toml");
   RunOptions ro;
   Simulation sim(sc, ro);
   SideTrace tr;
@@ -125,6 +127,24 @@ TEST(GapAcceptance, SideVehicleWaitsForTheMainStreamToPass) {
 
 TEST(GapAcceptance, WithoutYieldingItMergesIntoTheStream) {
   const SideTrace tr = run(false);
+  EXPECT_GT(tr.crossed_s, 0);
+  EXPECT_LT(tr.crossed_s, 50);
+}
+
+// The gap is judged on time windows (MSLink::blockedByFoe): the side vehicle, starting from its
+// line, needs (20 m via + 5 m) / mean(2.6, 10.8 m/s) = 3.7 s to clear a 20 m via, plus the 1 s
+// look-ahead. Main vehicles 4.5 s apart never leave that much room; 9 s apart they do.
+const std::string kSideVia = "via_length_m = 20\nvia_speed_mps = 13.89\n";
+
+TEST(GapAcceptance, NoGapShorterThanTheOwnWindowPlusLookahead) {
+  const SideTrace tr = run(true, "4.5", kSideVia);
+  // The stream's last vehicle (departing at 58.5 s) reaches the junction at about 80 s.
+  EXPECT_GT(tr.crossed_s, 78);
+  EXPECT_LT(tr.crossed_s, 100);
+}
+
+TEST(GapAcceptance, AGapLongerThanTheWindowIsTaken) {
+  const SideTrace tr = run(true, "9.0", kSideVia);
   EXPECT_GT(tr.crossed_s, 0);
   EXPECT_LT(tr.crossed_s, 50);
 }

@@ -155,10 +155,13 @@ double Simulation::Impl::plan(int slot, int leader) {
     // speed planned up to this link only; finalize_lane caps the minimum by the final safe
     // speed, which still includes the leader beyond the line.
     if (is_yellow(state)) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
-    // A permissive movement waits at its line for a gap in the streams it yields to.
+    // A permissive movement waits at its line for a gap in the streams it yields to: the time
+    // window it would occupy the link in, as it registers it there (approach_window).
     if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
         (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
-        !gap_available(conn)) {
+        !gap_available(conn, approach_window(seen, v, v, v_old, false,
+                                             via < 0 ? 0.0 : lanes[static_cast<std::size_t>(via)].length_m,
+                                             lane_max(e, via < 0 ? next_lane : via), e.length_m, kp, kDt))) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double stop_dist = std::max(0.0, seen - kPositionEps_m);
       e.scratch.closed_at_lane_end = false;
@@ -222,10 +225,15 @@ double Simulation::Impl::keep_junctions_clear(int slot, double v) {
   return v_safe;
 }
 
-/// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
-/// vehicles that would reach their stop line within the critical gap (and of vehicles still
-/// clearing it). Start-of-step states only, so the order of evaluation does not matter.
-bool Simulation::Impl::gap_available(int conn) const {
+/// Gap acceptance for a permissive movement (MSLink::opened without impatience): no vehicle
+/// approaching a priority link it yields to, while that link has right of way, may expect to
+/// occupy it within the movement's own window `own` plus the look-ahead (blocked_by_foe), and no
+/// vehicle may still be crossing that link's stop line. Every vehicle on the foe's lane bound for
+/// the foe's lane beyond registers, as in SUMO, not only the front one; each with the speed it
+/// can plan from start-of-step states (its acceleration, the lane's limit and the vehicle ahead),
+/// so the order of evaluation does not matter. Vehicles on the lanes before the foe's lane are
+/// not counted (SUMO counts those whose look-ahead reaches the link).
+bool Simulation::Impl::gap_available(int conn, const LinkWindow& own) const {
   for (int f : conns[static_cast<std::size_t>(conn)].yields_to) {
     const RtConn& fc = conns[static_cast<std::size_t>(f)];
     const char fs = link_state(f);
@@ -238,14 +246,30 @@ bool Simulation::Impl::gap_available(int conn) const {
       const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
       if (w.lane == fc.to_lane || w.lane == fc.via) return false;
     }
+    const double link_len = fc.via < 0 ? 0.0 : lanes[static_cast<std::size_t>(fc.via)].length_m;
+    // The vehicle ahead of the next one on the foe's lane: first the last one on the foe's via.
+    int ahead = fc.via >= 0 && !lanes[static_cast<std::size_t>(fc.via)].vehicles.empty()
+                    ? lanes[static_cast<std::size_t>(fc.via)].vehicles.back()
+                    : -1;
+    double ahead_back_m = ahead >= 0 ? veh[static_cast<std::size_t>(ahead)].pos_m -
+                                           veh[static_cast<std::size_t>(ahead)].length_m + fl.length_m
+                                     : 0.0;
     for (int s : fl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
-      if (w.ri + 1 >= static_cast<int>(w.route.links.size())) break;
-      const int next = w.route.lanes[static_cast<std::size_t>(w.ri + 1)];
-      if (next >= 0 && next != fc.to_lane) break;  // the front vehicle turns elsewhere
-      const double dist = fl.length_m - w.pos_m;
-      if (dist < kGapAcceptance_s * std::max(w.speed_mps, 0.1) + kPositionEps_m) return false;
-      break;
+      const bool last_link = w.ri + 1 >= static_cast<int>(w.route.links.size());
+      const int next = last_link ? -1 : w.route.lanes[static_cast<std::size_t>(w.ri + 1)];
+      double v_w = std::min(max_next_speed_mps(w.kp, w.speed_mps, kDt), lane_max(w, fc.from_lane));
+      if (ahead >= 0) {
+        const RtVeh& a = veh[static_cast<std::size_t>(ahead)];
+        v_w = std::min(v_w, follow_speed_mps(w.kp, w.speed_mps, ahead_back_m - w.pos_m - w.min_gap_m, a.speed_mps,
+                                             a.kp.apparent_decel_mps2, kDt));
+      }
+      ahead = s;
+      ahead_back_m = w.pos_m - w.length_m;
+      if (last_link || (next >= 0 && next != fc.to_lane)) continue;  // registers at another link
+      const LinkWindow foe = approach_window(fl.length_m - w.pos_m, v_w, v_w, w.speed_mps, true, link_len,
+                                             lane_max(w, fc.via < 0 ? fc.to_lane : fc.via), w.length_m, w.kp, kDt);
+      if (blocked_by_foe(foe, own.arrival_s, own.leave_s)) return false;
     }
   }
   return true;

@@ -21,6 +21,7 @@
 #include "sim/junction_blocking.h"
 #include "sim/krauss.h"
 #include "sim/lane_change.h"
+#include "sim/link_gap.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 
@@ -32,9 +33,6 @@ inline constexpr double kNumericalEpsSpeed = 0.1 * kNumericalEps / kDt;
 inline constexpr double kStopLineGap_m = 1.0;     // DIST_TO_STOPLINE_EXPECT_PRIORITY
 inline constexpr double kLookAheadLengths = 5.0;  // CRLL_LOOK_AHEAD
 inline constexpr int kSumoLaneRngs = 64;          // --thread-rngs
-// Critical gap of a permissive movement: a priority vehicle closer (in time) to its stop line
-// than this blocks it. 4 s is within the usual 4-5 s range for permitted left turns.
-inline constexpr double kGapAcceptance_s = 4.0;
 
 struct RtConn {
   int from_lane = -1;
@@ -269,7 +267,7 @@ struct Simulation::Impl {
   /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
   /// vehicles that would reach their stop line within the critical gap (and of vehicles still
   /// clearing it). Start-of-step states only, so the order of evaluation does not matter.
-  bool gap_available(int conn) const;
+  bool gap_available(int conn, const LinkWindow& own) const;
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
   /// With vias the streams meet at the via end: `seen` is e's distance to that point.
