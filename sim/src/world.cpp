@@ -40,10 +40,13 @@ void Simulation::Impl::do_step() {
   // 2. Plan every vehicle from start-of-step states (front to back on each lane).
   for (std::size_t l = 0; l < lanes.size(); ++l) {
     const RtLane& ln = lanes[l];
+    double lengths_in_front_m = 0.0;  // MSLane::planMovements' lengthsInFront
     for (std::size_t i = 0; i < ln.vehicles.size(); ++i) {
       const int s = ln.vehicles[i];
       const int leader = i > 0 ? ln.vehicles[i - 1] : (ln.partial == s ? -1 : ln.partial);
-      veh[static_cast<std::size_t>(s)].scratch.v_plan = plan(s, leader);
+      RtVeh& v = veh[static_cast<std::size_t>(s)];
+      v.scratch.v_plan = plan(s, leader, lengths_in_front_m);
+      lengths_in_front_m += v.length_m + v.min_gap_m;
     }
   }
   // Whether each vehicle stops before a link, for the next step's planning (SUMO sets it when

@@ -8,7 +8,7 @@ namespace sasim::sim {
 
 /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
 /// and processLinkApproaches; internal lanes are followed, their links open).
-double Simulation::Impl::plan(int slot, int leader) {
+double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
   RtVeh& e = veh[static_cast<std::size_t>(slot)];
   const KraussParams& kp = e.kp;
   const double v_old = e.speed_mps;
@@ -87,7 +87,7 @@ double Simulation::Impl::plan(int slot, int leader) {
     scratch_link_lanes.push_back(onto);
   };
   // Every way out of the planning: the links are checked for junctions to keep clear first.
-  const auto done = [&](double v_safe) { return keep_clear_ahead ? keep_junctions_clear(slot, v_safe) : v_safe; };
+  const auto done = [&](double v_safe) { return keep_clear_ahead ? keep_junctions_clear(slot, v_safe, lengths_in_front_m) : v_safe; };
   // `leader`: the vehicle ahead on the own lane, or one whose back still covers the lane end.
   while (true) {
     if (leader >= 0) {
@@ -129,6 +129,8 @@ double Simulation::Impl::plan(int slot, int leader) {
     }
     const int conn = conn_between(lane, next_lane);
     const int via = conns[static_cast<std::size_t>(conn)].via;
+    const int onto = via < 0 ? next_lane : via;  // the lane the link leads onto
+    const double via_len_m = via < 0 ? 0.0 : lanes[static_cast<std::size_t>(via)].length_m;
     const char state = link_state(conn);
     const bool red = is_red(state);
     const bool yellow_or_red = red || is_yellow(state);
@@ -144,7 +146,7 @@ double Simulation::Impl::plan(int slot, int leader) {
       e.scratch.closed_at_lane_end = first;
       const double v_stop = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       e.scratch.waits_next = true;
-      add_link(conn, via < 0 ? next_lane : via, false, false, false, v_stop, v_stop);
+      add_link(conn, onto, false, false, false, v_stop, v_stop);
       return done(v_stop);
     }
     // SUMO 1.15 does not let a vehicle that is past braking for a yellow linger before it:
@@ -159,31 +161,30 @@ double Simulation::Impl::plan(int slot, int leader) {
     // window it would occupy the link in, as it registers it there (approach_window).
     if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
         (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
-        !gap_available(conn, approach_window(seen, v, v, v_old, false,
-                                             via < 0 ? 0.0 : lanes[static_cast<std::size_t>(via)].length_m,
-                                             lane_max(e, via < 0 ? next_lane : via), e.length_m, kp, kDt))) {
+        !gap_available(conn, approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m,
+                                             kp, kDt))) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double stop_dist = std::max(0.0, seen - kPositionEps_m);
       e.scratch.closed_at_lane_end = false;
       const double v_stop = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       e.scratch.waits_next = true;
-      add_link(conn, via < 0 ? next_lane : via, false, v > kNumericalEpsSpeed, false, v, v_stop);
+      add_link(conn, onto, false, v > kNumericalEpsSpeed, false, v, v_stop);
       return done(v_stop);
     }
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
-      v = std::min(v, merge_speed(e, conn, via < 0 ? seen : seen + lanes[static_cast<std::size_t>(via)].length_m));
+      v = std::min(v, merge_speed(e, conn, seen + via_len_m));
     const bool set_request = v > kNumericalEpsSpeed;
-    add_link(conn, via < 0 ? next_lane : via, false, set_request, true, v,
+    add_link(conn, onto, false, set_request, true, v,
              wait_speed(v, yellow_or_red || state == 'G'));
     had_non_internal = had_non_internal || via < 0;
     if (!look_further(set_request)) break;
     if (via < 0) ++ri;  // onto a via the route index stays that of the from lane
-    move_on(via < 0 ? next_lane : via);
+    move_on(onto);
   }
   return done(v);
 }
 
-double Simulation::Impl::keep_junctions_clear(int slot, double v) {
+double Simulation::Impl::keep_junctions_clear(int slot, double v, double lengths_in_front_m) {
   RtVeh& e = veh[static_cast<std::size_t>(slot)];
   std::vector<LinkAhead>& ahead = scratch_links;
   // What each link leads onto, as checkRewindLinkLanes reads it.
@@ -207,14 +208,8 @@ double Simulation::Impl::keep_junctions_clear(int slot, double v) {
     a.lane_empty = last < 0 || last == slot;
     a.last_waits = !a.lane_empty && veh[static_cast<std::size_t>(last)].waits_at_link;
   }
-  // lengthsInFront: the vehicles ahead on the own lane (MSLane::planMovements).
-  double in_front = 0.0;
-  for (int s : lanes[static_cast<std::size_t>(e.lane)].vehicles) {
-    if (s == slot) break;
-    in_front += veh[static_cast<std::size_t>(s)].length_m + veh[static_cast<std::size_t>(s)].min_gap_m;
-  }
   const bool on_via = lanes[static_cast<std::size_t>(e.lane)].internal;
-  const int removal = rewind_link_requests(ahead, in_front, e.length_m + e.min_gap_m, e.length_m,
+  const int removal = rewind_link_requests(ahead, lengths_in_front_m, e.length_m + e.min_gap_m, e.length_m,
                                            brake_gap_m(e.speed_mps, e.kp.decel_mps2, 0.0, kDt), on_via);
   if (removal < 0) return v;
   bool waits = false;

@@ -263,10 +263,13 @@ struct Simulation::Impl {
   // ---------------------------------------------------------------- plan.cpp
   /// Safe speed for the coming step from start-of-step states (MSVehicle::planMoveInternal
   /// and processLinkApproaches; internal lanes are followed, their links open).
-  double plan(int slot, int leader);
-  /// Gap acceptance for a permissive movement: every priority stream it yields to must be free of
-  /// vehicles that would reach their stop line within the critical gap (and of vehicles still
-  /// clearing it). Start-of-step states only, so the order of evaluation does not matter.
+  /// `lengths_in_front_m`: length plus min gap of the vehicles ahead on its lane (SUMO's
+  /// lengthsInFront, summed by the caller as it plans the lane front to back).
+  double plan(int slot, int leader, double lengths_in_front_m);
+  /// Gap acceptance for a permissive movement (MSLink::opened): no vehicle approaching a priority
+  /// movement it yields to may expect to occupy that link within the window `own` (plus the
+  /// look-ahead), and none may still be clearing its stop line. Start-of-step states only, so
+  /// the order of evaluation does not matter.
   bool gap_available(int conn, const LinkWindow& own) const;
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
@@ -274,7 +277,7 @@ struct Simulation::Impl {
   double merge_speed(const RtVeh& e, int conn, double seen) const;
   /// MSVehicle::checkRewindLinkLanes on the links plan() collected for vehicle `slot`, then the
   /// safe speed they give (`v` when no request was withdrawn); sets the vehicle's waits_next.
-  double keep_junctions_clear(int slot, double v);
+  double keep_junctions_clear(int slot, double v, double lengths_in_front_m);
   // ---------------------------------------------------------------- move.cpp
   double dawdle_draw(const RtVeh& v);
   /// Bounds, dawdling (one draw per vehicle, also when commanded) and commands of one lane's
