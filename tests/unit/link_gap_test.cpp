@@ -65,7 +65,44 @@ TEST(LinkGap, BlockedByFoeWhenTheWindowsOverlap) {
   // A foe that does not request the link (it stops before it) never blocks.
   EXPECT_FALSE(blocked_by_foe({2.0, 3.0, false}, arrival, leave));
   // A longer look-ahead widens the own window.
-  EXPECT_TRUE(blocked_by_foe({6.5, 7.0, true}, arrival, leave, 2.0));
+  EXPECT_TRUE(blocked_by_foe({6.5, 7.0, true}, arrival, leave, {}, 2.0));
+}
+
+TEST(LinkGap, ImpatienceGrowsWithTheTimeWaited) {
+  EXPECT_DOUBLE_EQ(impatience(90.0, 180.0), 0.5);
+  EXPECT_DOUBLE_EQ(impatience(0.0, 180.0), 0.0);
+  EXPECT_DOUBLE_EQ(impatience(400.0, 180.0), 1.0);  // at most 1
+  EXPECT_DOUBLE_EQ(impatience(50.0, 0.0), 0.0);     // turned off
+  EXPECT_DOUBLE_EQ(impatience(36.0), 0.2);          // SUMO's default of 180 s
+}
+
+TEST(LinkGap, FoeArrivalIfItBrakedForAnImpatientVehicle) {
+  // A foe 58.77 m away at 13.89 m/s (arriving at 4.231 s) can stop at 0.6 x 4.5 m/s^2 within
+  // the 58.77 m left when the own vehicle arrives (rounded up to the step at 1 s): 30 s later.
+  const LinkWindow far{4.231, 5.67, true, 58.77, 4.5};
+  EXPECT_DOUBLE_EQ(foe_arrival_braking_s(0.2, far, 0.6, kDt), 34.231);
+  // Both arrive within the same step: the foe's planned arrival.
+  EXPECT_DOUBLE_EQ(foe_arrival_braking_s(4.1, far, 0.6, kDt), 4.231);
+  // A foe 20 m away arriving at 1.5 s cannot stop at 2.25 m/s^2: it arrives x later, where the
+  // way it saves braking from the own arrival (1 s) to its planned arrival, m dt^2 / 2, is the way
+  // it drives past that time still braking: (v - m dt) x - m x^2 / 2.
+  const LinkWindow near{1.5, 3.0, true, 20.0, 4.5};
+  const double x = foe_arrival_braking_s(0.5, near, 0.5, kDt) - 1.5;
+  const double m = 2.25, dt = 0.5, v = 20.0 / 1.5;
+  EXPECT_GT(x, 0.0);
+  EXPECT_NEAR((v - m * dt) * x - m * x * x / 2.0, m * dt * dt / 2.0, 0.5e-3 * v);  // x in whole ms
+}
+
+TEST(LinkGap, AnImpatientVehicleCountsOnFoesBrakingForIt) {
+  const double arrival = 0.2, leave = 3.6;  // own window, 4.6 s with the look-ahead
+  const LinkWindow foe{4.231, 5.67, true, 58.77, 4.5};
+  EXPECT_TRUE(blocked_by_foe(foe, arrival, leave));
+  // Barely impatient: the foe could not stop at 1 % of its deceleration; it still blocks.
+  EXPECT_TRUE(blocked_by_foe(foe, arrival, leave, {0.01, 100.0}));
+  // After 108 s of waiting (0.6): 0.4 x 4.231 + 0.6 x 34.231 = 22.231 s, past the window.
+  EXPECT_FALSE(blocked_by_foe(foe, arrival, leave, {0.6, 100.0}));
+  // Impatience does not help a vehicle that would arrive after the foe.
+  EXPECT_TRUE(blocked_by_foe(foe, 4.3, 7.6, {1.0, 100.0}));
 }
 
 }  // namespace

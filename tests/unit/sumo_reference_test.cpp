@@ -11,6 +11,7 @@
 
 #include "sim/io/results.h"
 #include "sim/io/sumo_import.h"
+#include "sim/link_gap.h"
 #include "sim/world.h"
 
 namespace sasim::sim {
@@ -56,6 +57,7 @@ TEST_P(SumoReference, TrajectoriesAndTripsMatchSumo) {
   ro.rng = RngMode::sumo;
   ro.merge = MergeModel::none;
   ro.record_trajectories = true;
+  ro.time_to_impatience_s = files.time_to_impatience_s.value_or(kTimeToImpatience_s);
   Simulation sim(imp.scenario, ro);
   sim.run();
 
@@ -156,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"yellow_pass_leader", "run"}, Case{"via_priority", "run"}, Case{"via_priority", "signal"},
                       Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"}, Case{"lc_lane_drop", "stuck"},
                       Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"}, Case{"keep_clear", "run"},
-                      Case{"minor_gap", "run"}),
+                      Case{"minor_gap", "run"}, Case{"minor_gap", "impatient"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

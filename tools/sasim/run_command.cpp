@@ -25,6 +25,7 @@ Runner add_run_command(CLI::App& app) {
     std::optional<double> advise;
     std::string predictor = "A";
     std::string fuel_cutoff = "coasting";
+    double time_to_impatience_s = sim::RunOptions{}.time_to_impatience_s;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and write trips, signal cycles and detector events");
@@ -51,6 +52,11 @@ Runner add_run_command(CLI::App& app) {
                   "HBEFA3 fuel cut-off behind trips.csv: coasting (SUMO >= 1.14) or any_deceleration (SUMO <= 1.13)")
       ->check(CLI::IsMember({"coasting", "any_deceleration"}))
       ->capture_default_str();
+  cmd->add_option("--time-to-impatience", opt->time_to_impatience_s,
+                  "Seconds of waiting after which a yielding vehicle counts fully on its foes braking for it, as "
+                  "SUMO's option of that name (0: never impatient)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return [opt]() -> int {
     sim::Scenario sc;
     try {
@@ -66,6 +72,7 @@ Runner add_run_command(CLI::App& app) {
     ro.rng = opt->rng == "sumo" ? sim::RngMode::sumo : sim::RngMode::keyed;
     ro.merge = opt->merge == "none" ? sim::MergeModel::none : sim::MergeModel::zipper;
     ro.record_trajectories = opt->fcd;
+    ro.time_to_impatience_s = opt->time_to_impatience_s;
     if (opt->duration_s) ro.duration_s = *opt->duration_s;
     ro.fuel_cutoff =
         opt->fuel_cutoff == "any_deceleration" ? sim::FuelCutoff::any_deceleration : sim::FuelCutoff::coasting;

@@ -28,6 +28,9 @@ struct RunOptions {
   AccelSpec accel_override{1.0, 0.0};
   /// The HBEFA3 cut-off behind TripRecord::fuel_mg (both are always kept in fuel_by_rule_mg).
   FuelCutoff fuel_cutoff = FuelCutoff::coasting;
+  /// SUMO's --time-to-impatience: a vehicle waiting at a yielding movement this long without a
+  /// break counts fully on its foes braking for it (sim/link_gap.h); <= 0: never impatient.
+  double time_to_impatience_s = 180.0;
 };
 
 }  // namespace sasim::sim

@@ -1582,6 +1582,8 @@ SumoFiles read_sumocfg(const std::filesystem::path& cfg) {
   out.additional = list("input", "additional-files");
   if (const pugi::xml_node s = root.child("random_number").child("seed")) out.seed = s.attribute("value").as_ullong();
   if (const pugi::xml_node e = root.child("time").child("end")) out.end_s = e.attribute("value").as_double();
+  if (const pugi::xml_node t = root.child("processing").child("time-to-impatience"))
+    out.time_to_impatience_s = t.attribute("value").as_double();
   return out;
 }
 

@@ -167,6 +167,8 @@ void Simulation::Impl::account(RtVeh& v, double old_speed, double booked_speed, 
   } else {
     v.trip.waiting_now = false;
   }
+  // MSVehicle::updateWaitingTime counts a speed of exactly the halting speed as halting.
+  v.trip.halted_s = v.speed_mps <= kHaltingSpeed_mps ? v.trip.halted_s + kDt : 0.0;
   const double s = booked_speed;
   const double vmax = lane_max(v, v.lane);
   if (vmax > 0) v.trip.time_loss_s += kDt * (1 - s / vmax);

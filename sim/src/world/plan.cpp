@@ -161,8 +161,10 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
     // window it would occupy the link in, as it registers it there (approach_window).
     if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
         (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
-        !gap_available(conn, approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m,
-                                             kp, kDt))) {
+        !gap_available(conn,
+                       approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m, kp, kDt),
+                       Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
+                                  static_cast<double>(step - 1) * kDt})) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double stop_dist = std::max(0.0, seen - kPositionEps_m);
       e.scratch.closed_at_lane_end = false;
@@ -220,15 +222,16 @@ double Simulation::Impl::keep_junctions_clear(int slot, double v, double lengths
   return v_safe;
 }
 
-/// Gap acceptance for a permissive movement (MSLink::opened without impatience): no vehicle
-/// approaching a priority link it yields to, while that link has right of way, may expect to
-/// occupy it within the movement's own window `own` plus the look-ahead (blocked_by_foe), and no
+/// Gap acceptance for a permissive movement (MSLink::opened): no vehicle approaching a priority
+/// link it yields to, while that link has right of way, may expect to occupy it within the
+/// movement's own window `own` plus the look-ahead (blocked_by_foe, with the waiting vehicle's
+/// impatience `imp`), and no
 /// vehicle may still be crossing that link's stop line. Every vehicle on the foe's lane bound for
 /// the foe's lane beyond registers, as in SUMO, not only the front one; each with the speed it
 /// can plan from start-of-step states (its acceleration, the lane's limit and the vehicle ahead),
 /// so the order of evaluation does not matter. Vehicles on the lanes before the foe's lane are
 /// not counted (SUMO counts those whose look-ahead reaches the link).
-bool Simulation::Impl::gap_available(int conn, const LinkWindow& own) const {
+bool Simulation::Impl::gap_available(int conn, const LinkWindow& own, Impatience imp) const {
   for (int f : conns[static_cast<std::size_t>(conn)].yields_to) {
     const RtConn& fc = conns[static_cast<std::size_t>(f)];
     const char fs = link_state(f);
@@ -264,7 +267,7 @@ bool Simulation::Impl::gap_available(int conn, const LinkWindow& own) const {
       if (last_link || (next >= 0 && next != fc.to_lane)) continue;  // registers at another link
       const LinkWindow foe = approach_window(fl.length_m - w.pos_m, v_w, v_w, w.speed_mps, true, link_len,
                                              lane_max(w, fc.via < 0 ? fc.to_lane : fc.via), w.length_m, w.kp, kDt);
-      if (blocked_by_foe(foe, own.arrival_s, own.leave_s)) return false;
+      if (blocked_by_foe(foe, own.arrival_s, own.leave_s, imp, kLinkLookahead_s, kDt)) return false;
     }
   }
   return true;

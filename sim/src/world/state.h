@@ -87,6 +87,7 @@ struct TripTotals {
   double waiting_s = 0.0;
   int waiting_count = 0;
   bool waiting_now = false;
+  double halted_s = 0.0;  // halting without a break so far (MSVehicle::getWaitingTime), for impatience
   double time_loss_s = 0.0;
   FuelSoFar fuel_mg{};
   std::vector<FuelSoFar> fuel_at_link_entry;
@@ -270,7 +271,7 @@ struct Simulation::Impl {
   /// movement it yields to may expect to occupy that link within the window `own` (plus the
   /// look-ahead), and none may still be clearing its stop line. Start-of-step states only, so
   /// the order of evaluation does not matter.
-  bool gap_available(int conn, const LinkWindow& own) const;
+  bool gap_available(int conn, const LinkWindow& own, Impatience imp) const;
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
   /// With vias the streams meet at the via end: `seen` is e's distance to that point.

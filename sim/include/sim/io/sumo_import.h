@@ -28,6 +28,8 @@ struct SumoFiles {
   std::optional<std::filesystem::path> signals;
   std::optional<std::uint64_t> seed;
   std::optional<double> end_s;
+  /// <processing><time-to-impatience> (RunOptions::time_to_impatience_s); unset: SUMO's default.
+  std::optional<double> time_to_impatience_s;
 };
 
 /// Reads the input and random-number sections of a .sumocfg (paths resolved against its folder).
