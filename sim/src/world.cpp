@@ -66,6 +66,8 @@ void Simulation::Impl::do_step() {
   move_all(k);
   // 5. Arrivals.
   arrivals(k);
+  // 5b. Vehicles stuck too long leave the lanes (MSLane::executeMovements' teleport check).
+  teleport_stuck(k);
   if (opt.rng == RngMode::sumo) leave_active_lanes();
   // 6. Lane changes within links.
   const std::size_t changes_before = lane_changes.size();
@@ -197,6 +199,7 @@ std::vector<TripRecord> Simulation::unfinished_trips() const {
   for (std::size_t l = 0; l < impl_->lanes.size(); ++l)
     for (int s : impl_->lanes[l].vehicles)
       out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
+  for (int s : impl_->transfer) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
   for (const auto& queue : impl_->pending_by_link)
     for (int s : queue) out.push_back(impl_->trip_record(impl_->veh[static_cast<std::size_t>(s)], -1.0));
   std::stable_sort(out.begin(), out.end(), [](const TripRecord& a, const TripRecord& b) { return a.key < b.key; });
@@ -215,6 +218,8 @@ Simulation::Counters Simulation::counters() const {
   Counters c = impl_->count;
   c.running = 0;
   for (const RtLane& l : impl_->lanes) c.running += static_cast<std::int64_t>(l.vehicles.size());
+  c.teleporting = static_cast<std::int64_t>(impl_->transfer.size());
+  c.running += c.teleporting;
   c.waiting_to_enter = impl_->pending_count;
   c.lane_changes = static_cast<std::int64_t>(impl_->lane_changes.size());
   return c;

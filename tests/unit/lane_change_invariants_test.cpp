@@ -184,7 +184,7 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
 
     const Simulation::Counters c = sim.counters();
     if (c.generated != c.inserted + c.waiting_to_enter || c.inserted != c.arrived + c.running ||
-        c.running != static_cast<std::int64_t>(probe.rows.size()) ||
+        c.running - c.teleporting != static_cast<std::int64_t>(probe.rows.size()) ||
         c.lane_changes != static_cast<std::int64_t>(records.size())) {
       std::ostringstream os;
       os << "step " << k << ": generated " << c.generated << ", inserted " << c.inserted << ", waiting "

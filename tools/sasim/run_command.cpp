@@ -26,6 +26,7 @@ Runner add_run_command(CLI::App& app) {
     std::string predictor = "A";
     std::string fuel_cutoff = "coasting";
     double time_to_impatience_s = sim::RunOptions{}.time_to_impatience_s;
+    double time_to_teleport_s = sim::RunOptions{}.time_to_teleport_s;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and write trips, signal cycles and detector events");
@@ -57,6 +58,11 @@ Runner add_run_command(CLI::App& app) {
                   "SUMO's option of that name (0: never impatient)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--time-to-teleport", opt->time_to_teleport_s,
+                  "Seconds a lane's front vehicle may halt before it is taken off and goes on along its route "
+                  "until there is room, as SUMO's option of that name (0: never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return [opt]() -> int {
     sim::Scenario sc;
     try {
@@ -73,6 +79,7 @@ Runner add_run_command(CLI::App& app) {
     ro.merge = opt->merge == "none" ? sim::MergeModel::none : sim::MergeModel::zipper;
     ro.record_trajectories = opt->fcd;
     ro.time_to_impatience_s = opt->time_to_impatience_s;
+    ro.time_to_teleport_s = opt->time_to_teleport_s;
     if (opt->duration_s) ro.duration_s = *opt->duration_s;
     ro.fuel_cutoff =
         opt->fuel_cutoff == "any_deceleration" ? sim::FuelCutoff::any_deceleration : sim::FuelCutoff::coasting;
@@ -125,7 +132,12 @@ Runner add_run_command(CLI::App& app) {
     std::cout << sc.name << ": " << simulation.next_step() << " s simulated in " << sim::io::fixed(wall, 3)
               << " s wall (" << r.vehicle_steps << " vehicle-steps)\n"
               << "  vehicles: " << r.inserted << " inserted, " << r.arrived << " arrived, " << r.running
-              << " still driving, " << r.waiting_to_enter << " waiting to enter\n"
+              << " still driving, " << r.waiting_to_enter << " waiting to enter\n";
+    if (r.teleports() > 0)
+      std::cout << "  teleported after halting " << sim::io::fixed(ro.time_to_teleport_s, 0) << " s: " << r.teleports()
+                << " (jam " << r.teleports_jam << ", yield " << r.teleports_yield << ", wrong lane "
+                << r.teleports_wrong_lane << ")\n";
+    std::cout
               << "  mean travel time " << sim::io::fixed(r.mean_travel_time_s, 1) << " s, waiting "
               << sim::io::fixed(r.mean_waiting_time_s, 1) << " s, total fuel "
               << sim::io::fixed(r.total_fuel_g / 1000.0, 2) << " kg\n";

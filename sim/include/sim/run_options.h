@@ -31,6 +31,9 @@ struct RunOptions {
   /// SUMO's --time-to-impatience: a vehicle waiting at a yielding movement this long without a
   /// break counts fully on its foes braking for it (sim/link_gap.h); <= 0: never impatient.
   double time_to_impatience_s = 180.0;
+  /// SUMO's --time-to-teleport: a lane's front vehicle halting longer than this leaves the lanes
+  /// and goes on along its route until there is room for it (sim/teleport.h); <= 0: never.
+  double time_to_teleport_s = 300.0;
 };
 
 }  // namespace sasim::sim

@@ -173,6 +173,10 @@ class Simulation {
     std::int64_t waiting_to_enter = 0;
     std::int64_t vehicle_steps = 0;  ///< movement steps simulated
     std::int64_t lane_changes = 0;
+    /// Vehicles taken off a lane after halting longer than RunOptions::time_to_teleport_s, by
+    /// SUMO's reason (sim/teleport.h).
+    std::int64_t teleports_jam = 0, teleports_yield = 0, teleports_wrong_lane = 0;
+    std::int64_t teleporting = 0;  ///< of the running vehicles, those off the lanes now
   };
   Counters counters() const;
 

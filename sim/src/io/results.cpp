@@ -72,6 +72,9 @@ RunSummary summarize(const Simulation& sim) {
   r.running = c.running;
   r.waiting_to_enter = c.waiting_to_enter;
   r.vehicle_steps = c.vehicle_steps;
+  r.teleports_jam = c.teleports_jam;
+  r.teleports_yield = c.teleports_yield;
+  r.teleports_wrong_lane = c.teleports_wrong_lane;
   double tt = 0, wt = 0, tl = 0, fuel = 0;
   for (const TripRecord& t : sim.trips()) {
     tt += t.travel_time_s;
@@ -201,6 +204,10 @@ void write_summary(std::ostream& os, const Scenario& s, const Simulation& sim) {
      << ",\n  \"mean_waiting_time_s\": " << fixed(r.mean_waiting_time_s, 4)
      << ",\n  \"mean_time_loss_s\": " << fixed(r.mean_time_loss_s, 4)
      << ",\n  \"total_fuel_g\": " << fixed(r.total_fuel_g, 4);
+  // Only when some vehicle was teleported, as SUMO's statistic-output names the reasons.
+  if (r.teleports() > 0)
+    os << ",\n  \"teleports\": {\"total\": " << r.teleports() << ", \"jam\": " << r.teleports_jam
+       << ", \"yield\": " << r.teleports_yield << ", \"wrong_lane\": " << r.teleports_wrong_lane << "}";
   if (lane_changes_possible(s)) {
     // Counts by SUMO's reason names, in name order.
     std::map<std::string, std::int64_t> by_reason;

@@ -44,7 +44,12 @@ TripRecord Simulation::Impl::trip_record(const RtVeh& v, double arrival_s) const
   t.travel_time_s = arrival_s >= 0 ? arrival_s - v.trip.depart_s : 0.0;
   double len = 0.0;
   for (std::size_t r = 0; r < v.route.lanes.size(); ++r) {
-    if (v.route.lanes[r] >= 0) len += lanes[static_cast<std::size_t>(v.route.lanes[r])].length_m;
+    if (v.route.lanes[r] >= 0) {
+      len += lanes[static_cast<std::size_t>(v.route.lanes[r])].length_m;
+    } else if (v.inserted && static_cast<int>(r) <= v.ri) {
+      // Teleported over (or teleporting on) it: routeLength is the route's length all the same.
+      len += lanes[static_cast<std::size_t>(links[static_cast<std::size_t>(v.route.links[r])].lanes.front())].length_m;
+    }
     if (has_vias) len += via_after(v, static_cast<int>(r));  // tripinfo's routeLength counts internal lanes
   }
   t.route_length_m = len;

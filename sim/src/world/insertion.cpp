@@ -22,6 +22,7 @@ void Simulation::Impl::create_vehicle(int flow, double depart_sched_s, std::size
   const int s = new_slot();
   RtVeh& v = veh[static_cast<std::size_t>(s)];
   v.alive = true;
+  v.serial = count.generated;
   v.flow = flow;
   std::string type;
   v.depart_lane =
@@ -129,7 +130,7 @@ void Simulation::Impl::insertion(std::int64_t k) {
       RtLane& ln = lanes[static_cast<std::size_t>(lane)];
       const double depart_pos = v.depart_pos_m >= 0 ? v.depart_pos_m : v.length_m + kPositionEps_m;
       double depart_speed = v.depart_speed_max ? lane_max(v, lane) : v.depart_speed_mps;
-      if ((refused >> ln.index & 1) || !insertion_free(v, lane, depart_pos, depart_speed)) {
+      if ((refused >> ln.index & 1) || !insertion_free(v, lane, 0, depart_pos, depart_speed, v.depart_speed_max)) {
         // Its lanes are chosen anew next step. With sasim's own lane choice a blocked vehicle also
         // blocks those behind it; with a departLane mode only its lane refuses the others (SUMO).
         release_claims(v, 0);
@@ -154,20 +155,27 @@ void Simulation::Impl::insertion(std::int64_t k) {
     }
   }
   std::erase_if(random_pending, [&](int s) { return veh[static_cast<std::size_t>(s)].inserted; });
+  // Then the teleporting vehicles (MSNet::simulationStep calls MSVehicleTransfer::checkInsertions
+  // after MSInsertionControl::emitVehicles).
+  if (!transfer.empty()) reinsert_teleported(k);
 }
 
 /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found
 /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
 /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
-bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed) {
+bool Simulation::Impl::insertion_free(RtVeh& v, int lane, int ri, double depart_pos, double& depart_speed,
+                                      bool patch_speed, int ahead) {
   const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
-  int leader = ln.vehicles.empty() ? ln.partial : ln.vehicles.back();
+  // The leader: the lane's rear vehicle (ahead -1), the one at index `ahead`, or only the vehicle
+  // still covering the lane's end (-2).
+  int leader = ahead >= 0 ? ln.vehicles[static_cast<std::size_t>(ahead)]
+                          : (ahead == -1 && !ln.vehicles.empty() ? ln.vehicles.back() : ln.partial);
   double lead_gap = 0.0;
   if (leader >= 0) {
     lead_gap = back_on_lane(veh[static_cast<std::size_t>(leader)], lane) - depart_pos - v.min_gap_m;
-  } else if (v.route.links.size() > 1) {
+  } else if (ri + 1 < static_cast<int>(v.route.links.size())) {
     // A lane that does not lead on (next < 0) has no leader beyond its end: the vehicle stops there.
-    if (int next = lane_at(v, 1); next >= 0) {
+    if (int next = lane_at(v, ri + 1); next >= 0) {
       double ahead_m = ln.length_m - depart_pos;
       if (has_vias) {
         // The via comes first; past an empty one the lane after it.
@@ -192,27 +200,17 @@ bool Simulation::Impl::insertion_free(RtVeh& v, int lane, double depart_pos, dou
     const double safe =
         max_safe_follow_speed_mps(v.kp, lead_gap, depart_speed, w.speed_mps, w.kp.apparent_decel_mps2, kDt);
     if (safe < depart_speed) {
-      if (!v.depart_speed_max) return false;
+      if (!patch_speed) return false;
       depart_speed = safe;
     }
   }
   const double new_back = depart_pos - v.length_m;
-  for (const RtConn& c : conns) {
-    if (c.to_lane != lane) continue;
-    // The nearest upstream vehicle: on the connection's via, or else at the front of its from lane.
-    const RtLane* via = c.via >= 0 ? &lanes[static_cast<std::size_t>(c.via)] : nullptr;
-    const bool on_via = via && !via->vehicles.empty();
-    const RtLane& pl = on_via ? *via : lanes[static_cast<std::size_t>(c.from_lane)];
-    if (pl.vehicles.empty()) continue;
-    const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
-    if (!on_via && (f.ri + 1 >= static_cast<int>(f.route.links.size()) ||
-                    f.route.links[static_cast<std::size_t>(f.ri + 1)] != ln.link))
-      continue;
-    const double to_lane_m = via && !on_via ? pl.length_m - f.pos_m + via->length_m : pl.length_m - f.pos_m;
+  bool rear_free = true;
+  for_each_upstream_follower(lane, [&](const RtVeh& f, double to_lane_m) {
     const double gap_back = to_lane_m + new_back - f.min_gap_m;
-    if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) return false;
-  }
-  return true;
+    if (gap_back < brake_gap_m(f.speed_mps, f.kp.decel_mps2, f.kp.tau_s, kDt)) rear_free = false;
+  });
+  return rear_free;
 }
 
 }  // namespace sasim::sim

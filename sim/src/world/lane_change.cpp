@@ -212,26 +212,8 @@ LcNeighbour Simulation::Impl::consecutive_follower(int slot, int lane) const {
 /// a vehicle that changes away while on a loop is forgotten (no leave, no contribution); one that
 /// changes onto a loop with its front past it and its back before it enters it now.
 void Simulation::Impl::detect_lane_change(int slot, int from_lane, int to_lane, std::int64_t k) {
-  const RtVeh& v = veh[static_cast<std::size_t>(slot)];
-  for (int d : lanes[static_cast<std::size_t>(from_lane)].detectors) {
-    auto& list = on_det[static_cast<std::size_t>(d)];
-    const auto it = std::find_if(list.begin(), list.end(),
-                                 [&](const OnDetector& o) { return o.slot == slot && o.route_index == v.ri; });
-    if (it == list.end()) continue;
-    list.erase(it);
-    --loop_state[static_cast<std::size_t>(d)].vehicles_on;
-  }
-  for (int d : lanes[static_cast<std::size_t>(to_lane)].detectors) {
-    const double dp = det_info[static_cast<std::size_t>(d)].pos_m;
-    if (loop_on_lane_change(v.pos_m, v.length_m, dp) != LoopOnLaneChange::on_loop) continue;
-    // The change ends the step's move, at the time the move's events end.
-    const double t = static_cast<double>(k) + kDt;
-    events_step.push_back({d, v.key, t, v.speed_mps, true});
-    LoopState& ls = loop_state[static_cast<std::size_t>(d)];
-    ++ls.vehicles_on;
-    ls.last_enter_s = t;
-    on_det[static_cast<std::size_t>(d)].push_back({slot, v.ri});
-  }
+  leave_loops_silently(slot, from_lane);
+  enter_loops_in_place(slot, to_lane, k);
 }
 
 void Simulation::Impl::change_link(int link_index, std::int64_t k, std::vector<int>& gained) {

@@ -22,6 +22,7 @@
 #include "sim/krauss.h"
 #include "sim/lane_change.h"
 #include "sim/link_gap.h"
+#include "sim/teleport.h"
 #include "sim/vehicle.h"
 #include "sim/world.h"
 
@@ -136,7 +137,12 @@ struct RtVeh {
   bool inserted = false;
   // Where it is: route index, lane, front position and speed.
   int ri = 0;
-  int lane = -1;
+  int lane = -1;  // -1 off the lanes: not inserted yet, or teleporting
+  // Teleporting (sim/teleport.h): off the lanes at route index ri until there is room on it;
+  // when it moves on to the next link if there is none (< 0: not set yet).
+  bool teleporting = false;
+  double teleport_proceed_s = -1.0;
+  std::int64_t serial = 0;  // creation order (SUMO's numerical id)
   double pos_m = 0.0;
   double speed_mps = 0.0;
   double prev_speed_mps = 0.0;
@@ -215,6 +221,7 @@ struct Simulation::Impl {
   // SUMO's global generator (RandHelper's default), which departLane="random" draws from.
   std::mt19937 default_rng{static_cast<std::uint32_t>(opt.seed)};
   std::vector<int> random_pending;  // not yet inserted "random" vehicles, in creation order
+  std::vector<int> transfer;        // teleporting vehicles, in creation order (MSVehicleTransfer)
   StepHook* hook = nullptr;
   Counters count;
   mutable Probe probe;
@@ -301,6 +308,11 @@ struct Simulation::Impl {
   // ---------------------------------------------------------------- detectors.cpp
   void entries_between(int slot, int lane, double old_pos, double new_pos, int ri, std::int64_t k);
   void detect_leaves(std::int64_t k);
+  /// A vehicle leaving its lane other than by driving on (lane change, teleport) leaves the loops
+  /// it is on without a leave event (MSInductLoop::notifyLeave discards it).
+  void leave_loops_silently(int slot, int lane = -1);
+  /// A vehicle placed on `lane` (lane change, teleport) is on the loops its length covers there.
+  void enter_loops_in_place(int slot, int lane, std::int64_t k);
   // ---------------------------------------------------------------- arrivals.cpp
   void arrivals(std::int64_t k);
   TripRecord trip_record(const RtVeh& v, double arrival_s) const;
@@ -313,7 +325,40 @@ struct Simulation::Impl {
   /// SUMO's insertion test for departSpeed 0 (sumo-internals §2 and the rear check found
   /// against 1.15): the leader's back must be at least minGap ahead of the new front, and an
   /// upstream vehicle heading onto the lane must keep its braking distance to the new back.
-  bool insertion_free(RtVeh& v, int lane, double depart_pos, double& depart_speed);
+  /// `ri`: the route index of `lane`; `patch_speed`: a speed too high for the leader is lowered
+  /// (else refused); `ahead`: the leader's index on the lane, -1 its rear vehicle, -2 none but
+  /// a vehicle still covering the lane's end.
+  bool insertion_free(RtVeh& v, int lane, int ri, double depart_pos, double& depart_speed, bool patch_speed,
+                      int ahead = -1);
+  /// The nearest vehicle upstream of `lane` on each connection into it that is bound for the
+  /// lane's link, with the distance from its front to the lane's start.
+  template <class Fn>
+  void for_each_upstream_follower(int lane, Fn&& fn) const {
+    const RtLane& ln = lanes[static_cast<std::size_t>(lane)];
+    for (const RtConn& c : conns) {
+      if (c.to_lane != lane) continue;
+      // The nearest upstream vehicle: on the connection's via, or else at the front of its from lane.
+      const RtLane* via = c.via >= 0 ? &lanes[static_cast<std::size_t>(c.via)] : nullptr;
+      const bool on_via = via && !via->vehicles.empty();
+      const RtLane& pl = on_via ? *via : lanes[static_cast<std::size_t>(c.from_lane)];
+      if (pl.vehicles.empty()) continue;
+      const RtVeh& f = veh[static_cast<std::size_t>(pl.vehicles.front())];
+      if (!on_via && (f.ri + 1 >= static_cast<int>(f.route.links.size()) ||
+                      f.route.links[static_cast<std::size_t>(f.ri + 1)] != ln.link))
+        continue;
+      fn(f, via && !on_via ? pl.length_m - f.pos_m + via->length_m : pl.length_m - f.pos_m);
+    }
+  }
+  // ---------------------------------------------------------------- teleport.cpp
+  /// After the moves: every lane's front vehicle halting longer than time_to_teleport_s leaves the
+  /// lanes for the next link of its route (or arrives, past its last one).
+  void teleport_stuck(std::int64_t k);
+  /// Before the insertions: each teleporting vehicle, in creation order, back onto its link if
+  /// there is room, else on to the next link once its time on this one is up.
+  void reinsert_teleported(std::int64_t k);
+  bool reinsert(int slot, std::int64_t k);
+  /// The trip ends now (arrival), off the lanes.
+  void finish_trip(int slot, std::int64_t k);
   // ---------------------------------------------------------------- depart_lane.cpp
   /// The lane of the entry link for a vehicle with a departLane mode (MSEdge::getDepartLane), -1 none.
   int depart_lane_choice(RtVeh& v);

@@ -50,6 +50,8 @@ struct RunSummary {
   double mean_travel_time_s = 0, mean_waiting_time_s = 0, mean_time_loss_s = 0;
   double total_fuel_g = 0;  ///< finished trips
   std::int64_t vehicle_steps = 0;
+  std::int64_t teleports_jam = 0, teleports_yield = 0, teleports_wrong_lane = 0;
+  std::int64_t teleports() const { return teleports_jam + teleports_yield + teleports_wrong_lane; }
   struct SignalStats {
     std::string id;
     std::int64_t greens = 0;  ///< completed actuated greens (or phase-0 greens for fixed signals)
