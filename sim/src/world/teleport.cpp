@@ -50,7 +50,9 @@ void Simulation::Impl::teleport_stuck(std::int64_t k) {
     leave_loops_silently(s);
     release_claims(v, v.ri + 1);
     v.waits_at_link = false;
-    v.trip.halted_s = 0.0;  // MSVehicle::onRemovalFromNet resets the waiting time
+    // Its waiting starts afresh: put back at a standstill at the front of a lane it would otherwise
+    // be taken off again at once. (No reference case shows whether SUMO 1.15 resets it too.)
+    v.trip.halted_s = 0.0;
     any = true;
     if (last) {  // teleported beyond its last link: it has arrived
       finish_trip(s, k);
