@@ -121,6 +121,8 @@ class Checker {
       add(c.where, f + ".via_speed_mps", "must be positive and finite; got " + num(*c.via_speed_mps));
     if (c.keep_clear && !c.via_length_m)
       add(c.where, f + ".keep_clear", "a junction is kept clear on its vias: give via_length_m and via_speed_mps");
+    if (c.waits_inside && !c.via_length_m)
+      add(c.where, f + ".waits_inside", "a movement waits inside its junction on its via: give via_length_m and via_speed_mps");
   }
 
   void check_connections() {

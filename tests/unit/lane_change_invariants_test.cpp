@@ -104,6 +104,7 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
 
     // The changes of this step.
     const auto& records = sim.lane_changes();
+    const std::size_t step_first = records_seen;
     std::set<std::uint64_t> changed_now;
     for (; records_seen < records.size(); ++records_seen) {
       const LaneChangeRecord& c = records[records_seen];
@@ -148,9 +149,19 @@ Stats run_and_check(const Scenario& sc, RunOptions opt) {
           check(ego, *list[j], "behind its leader", *list[j], st.secure_front, st.front_checked);
           break;
         }
+      // The follower the change was checked against may itself have changed away later in the
+      // step (the changer goes front to back): then the one now behind was not checked.
+      const auto left_between = [&](const Row& fol) {
+        for (std::size_t r = step_first; r < records.size(); ++r)
+          if (r > records_seen && records[r].from_lane == c.to_lane && records[r].pos_m < ego.pos_m &&
+              records[r].pos_m > fol.pos_m)
+            return true;
+        return false;
+      };
       for (std::size_t j = i + 1; j < list.size(); ++j)
         if (was_there(list[j])) {
-          check(*list[j], ego, "ahead of its follower", *list[j], st.secure_back, st.back_checked);
+          if (!left_between(*list[j]))
+            check(*list[j], ego, "ahead of its follower", *list[j], st.secure_back, st.back_checked);
           break;
         }
     }

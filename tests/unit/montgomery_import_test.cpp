@@ -117,6 +117,11 @@ TEST_F(Montgomery, InternalLanesBecomeVias) {
   const ConnectionSpec& split = via("-5988429#2", "-143655135#1");  // waits at an internal junction
   EXPECT_DOUBLE_EQ(*split.via_length_m, 4.69 + 11.33);
   EXPECT_DOUBLE_EQ(*split.via_speed_mps, 9.72);
+  // SUMO's cont links are those that wait at an internal junction (Towne Rd's left turn, link 13);
+  // a movement on one internal lane is not one.
+  EXPECT_TRUE(split.waits_inside);
+  EXPECT_TRUE(via("-50846720#0", "-142530979").waits_inside);
+  EXPECT_FALSE(left.waits_inside);
   EXPECT_TRUE(validate(s).empty());
   // Kept clear where the junction has foes (some response bit set): 49261925 has a side street;
   // 1559811808, where Montrose Rd narrows from three lanes to one, has no foes.
@@ -125,7 +130,7 @@ TEST_F(Montgomery, InternalLanesBecomeVias) {
   // Dropped on request, and without vias nothing is kept clear.
   o.junction_vias = false;
   for (const ConnectionSpec& c : import_sumo(montgomery_files(), o).scenario.connections)
-    EXPECT_FALSE(c.via_length_m || c.via_speed_mps || c.keep_clear);
+    EXPECT_FALSE(c.via_length_m || c.via_speed_mps || c.keep_clear || c.waits_inside);
 }
 
 TEST_F(Montgomery, EverySignalIsTimeGapWithActuatedPhaseZeroAndOneCoordinatedLastGreen) {

@@ -340,6 +340,14 @@ TEST(ScenarioErrors, KeepClearWithoutVia) {
                      "a junction is kept clear on its vias: give via_length_m and via_speed_mps"});
 }
 
+TEST(ScenarioErrors, WaitsInsideWithoutVia) {
+  const std::string text = with(kBase, "link_index = 0\n", "link_index = 0\nwaits_inside = true\n");
+  const int line = line_of(text, "waits_inside = true");
+  check_error(text, {"connections[0].waits_inside",
+                     {line, header_before(text, line)},
+                     "a movement waits inside its junction on its via: give via_length_m and via_speed_mps"});
+}
+
 TEST(ScenarioErrors, KeepClearNotABoolean) {
   const std::string text =
       with(kBase, "link_index = 0\n", "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\nkeep_clear = \"yes\"\n");

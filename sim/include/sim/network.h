@@ -48,6 +48,7 @@ struct ConnectionInfo {
   std::vector<int> merge_peers;  ///< other connections from another lane into the same lane
   int via_lane = -1;             ///< its internal lane (LaneInfo::internal), -1 without a via
   bool keep_clear = false;       ///< ConnectionSpec::keep_clear (only with a via)
+  bool waits_inside = false;     ///< ConnectionSpec::waits_inside
 };
 
 struct DetectorInfo {

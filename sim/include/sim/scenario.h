@@ -60,6 +60,11 @@ struct ConnectionSpec {
   /// has foes and the connection's keepClear holds): a vehicle does not enter the via while the
   /// space beyond it, up to the last halting vehicle, cannot take it. Needs a via.
   bool keep_clear = false;
+  /// SUMO lets this movement's vehicles into the junction to wait at an internal stop position
+  /// (a `cont` link: the via splits at an internal junction). sasim keeps them at the line to
+  /// find their gap, but does not slow them there to see their foes (the foe-visibility stop of
+  /// other movements without priority, MSVehicle::processLinkApproaches skips cont links).
+  bool waits_inside = false;
 };
 
 enum class ControllerKind : std::uint8_t {

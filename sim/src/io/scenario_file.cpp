@@ -200,7 +200,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
   r.each(root, "connections", [&](const toml::table& t, const std::string& p) {
     r.only(t, p,
            {"from", "from_lane", "to", "to_lane", "signal", "link_index", "dir", "yields_to", "via_length_m",
-            "via_speed_mps", "keep_clear"});
+            "via_speed_mps", "keep_clear", "waits_inside"});
     ConnectionSpec c;
     c.from_link = r.str(t, p, "from", "", true);
     c.from_lane = r.index(t, p, "from_lane", 0);
@@ -215,6 +215,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
     if (t.contains("via_length_m")) c.via_length_m = r.num(t, p, "via_length_m", 0);
     if (t.contains("via_speed_mps")) c.via_speed_mps = r.num(t, p, "via_speed_mps", 0);
     c.keep_clear = r.boolean(t, p, "keep_clear", false);
+    c.waits_inside = r.boolean(t, p, "waits_inside", false);
     c.where = r.at(t);
     if (const toml::node* y = t.get("yields_to"))
       yield_refs.push_back({s.connections.size(), p + ".yields_to", y, r.strings(t, p, "yields_to")});

@@ -218,6 +218,7 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     if (c.via_length_m) t.num("via_length_m", *c.via_length_m);
     if (c.via_speed_mps) t.num("via_speed_mps", *c.via_speed_mps);
     if (c.keep_clear) t.boolean("keep_clear", true);
+    if (c.waits_inside) t.boolean("waits_inside", true);
     if (!c.yields_to.empty()) {
       std::vector<std::string> names;
       for (int j : c.yields_to) {

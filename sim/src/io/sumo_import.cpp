@@ -171,6 +171,7 @@ struct CfgIntersection {
 struct JunctionData {
   std::vector<std::string> int_lanes;  // request index -> first internal lane SUMO lists for it
   std::vector<std::string> responses;  // request index -> response bits (rightmost: link 0)
+  std::vector<char> conts;             // request index -> its cont attribute (an internal junction)
 };
 
 class Importer {
@@ -281,6 +282,8 @@ class Importer {
           const auto k = static_cast<std::size_t>(index);
           if (j.responses.size() <= k) j.responses.resize(k + 1);
           j.responses[k] = r.attribute("response").as_string();
+          if (j.conts.size() <= k) j.conts.resize(k + 1, 0);
+          j.conts[k] = r.attribute("cont").as_bool(false);
         }
       } else if (tag == "edge") {
         const std::string function = n.attribute("function").as_string();
@@ -1138,7 +1141,7 @@ class Importer {
     }
     std::map<std::string, const SignalSpec*> sig;
     for (const SignalSpec& g : s.signals) sig[g.id] = &g;
-    int with_yields = 0, no_internal = 0, kept_clear = 0;
+    int with_yields = 0, no_internal = 0, kept_clear = 0, waiting_inside = 0;
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
       ConnectionSpec& cs = s.connections[c];
       const auto& [jid, req] = request_of_conn[c];
@@ -1154,6 +1157,8 @@ class Importer {
                                         [](const std::string& r) { return r.find('1') != std::string::npos; });
       cs.keep_clear = cs.via_length_m.has_value() && conn_keep_clear_[c] && has_foes;
       kept_clear += cs.keep_clear;
+      cs.waits_inside = cs.via_length_m.has_value() && req < jd.conts.size() && jd.conts[req];
+      waiting_inside += cs.waits_inside;
       if (!cs.signal.empty()) {
         auto g = sig.find(cs.signal);
         if (g == sig.end()) continue;  // an unknown tlLogic: validation tells
@@ -1183,6 +1188,10 @@ class Importer {
       note(std::to_string(kept_clear) +
            " movements keep their junction clear (a junction with foes, SUMO's keepClear): vehicles wait before "
            "the via while the space beyond cannot take them");
+    if (waiting_inside)
+      note(std::to_string(waiting_inside) +
+           " movements wait inside their junction in SUMO (cont links, waits_inside): not slowed at the line to see "
+           "their foes");
     if (with_yields)
       note(std::to_string(with_yields) +
            " permissive movements (signalised 'g', or unsignalised minor) get yields_to from SUMO's junction response "

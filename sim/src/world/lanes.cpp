@@ -28,7 +28,8 @@ void Simulation::Impl::build_network() {
   }
   for (const ConnectionInfo& c : net.connections)
     conns.push_back(
-        {c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane, c.keep_clear});
+        {c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane, c.keep_clear,
+         c.waits_inside});
 }
 
 void Simulation::Impl::build_detectors_and_signals() {

@@ -173,6 +173,21 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
       add_link(conn, onto, false, v > kNumericalEpsSpeed, false, v, v_stop);
       return done(v_stop);
     }
+    // Open, a movement without priority ('g', or unsignalised and yielding) still slows its
+    // vehicle to stop at the line until it is within the foe visibility distance, where it sees
+    // its foes (MSVehicle::processLinkApproaches: !determinedFoePresence); from there it must at
+    // least cross, as at a yellow light. SUMO's cont links, which wait inside, are excepted.
+    const RtConn& cn = conns[static_cast<std::size_t>(conn)];
+    if ((state == 'g' || (cn.signal < 0 && !cn.yields_to.empty())) && !cn.waits_inside) {
+      if (seen > kFoeVisibility_m) {
+        const double v_stop = std::min(v, stop_speed_mps(kp, v_old, std::max(0.0, seen - kPositionEps_m), kDt));
+        e.scratch.closed_at_lane_end = false;
+        e.scratch.waits_next = true;
+        add_link(conn, onto, false, v > kNumericalEpsSpeed, false, v, v_stop);
+        return done(v_stop);
+      }
+      e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
+    }
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
       v = std::min(v, merge_speed(e, conn, seen + via_len_m));
     const bool set_request = v > kNumericalEpsSpeed;

@@ -44,6 +44,7 @@ struct RtConn {
   std::vector<int> yields_to;    // priority movements this one must find a gap in
   int via = -1;                  // its internal lane, -1 when it has no length
   bool keep_clear = false;       // vehicles do not enter the via without room beyond (junction_blocking.h)
+  bool waits_inside = false;     // SUMO's cont link: no foe-visibility stop at the line
 };
 
 struct RtLane {

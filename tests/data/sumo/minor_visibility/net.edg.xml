@@ -1,0 +1,7 @@
+<edges>
+    <!-- lengths given explicitly: the junction shapes do not shorten them -->
+    <edge id="in" from="W" to="J" numLanes="1" speed="13.89" length="300" priority="2"/>
+    <edge id="out" from="J" to="E" numLanes="1" speed="13.89" length="300" priority="2"/>
+    <edge id="c_in" from="N" to="J" numLanes="1" speed="13.89" length="200" priority="1"/>
+    <edge id="c_out" from="J" to="S" numLanes="1" speed="13.89" length="200" priority="1"/>
+</edges>
