@@ -14,21 +14,28 @@ void Simulation::Impl::arrivals(std::int64_t k) {
       RtVeh& v = veh[static_cast<std::size_t>(s)];
       if (v.ri + 1 != static_cast<int>(v.route.links.size()) || !(v.pos_m > ln.length_m - kPositionEps_m)) break;
       ln.vehicles.erase(ln.vehicles.begin());
-      trips.push_back(trip_record(v, static_cast<double>(k)));
       std::vector<int> kept = v.route.lanes;
       release_claims(v, v.ri + 1);
-      v.route.lanes = std::move(kept);  // the trip record is written; only the claims go
+      v.route.lanes = std::move(kept);  // the trip record needs them; only the claims go
       for (auto& list : on_det)
         list.erase(std::remove_if(list.begin(), list.end(), [&](const OnDetector& o) { return o.slot == s; }),
                    list.end());
-      v.alive = false;
-      ++count.arrived;
-      free_slots.push_back(s);
+      finish_trip(s, k);
       any = true;
     }
   }
   // Without an arrival the lanes are as move_all left them, partial occupants included.
   if (any) update_partials();
+}
+
+/// The trip ends now (arrival, or teleported past its last link): its record, and the slot freed.
+void Simulation::Impl::finish_trip(int slot, std::int64_t k) {
+  RtVeh& v = veh[static_cast<std::size_t>(slot)];
+  trips.push_back(trip_record(v, static_cast<double>(k)));
+  v.alive = false;
+  v.teleporting = false;
+  ++count.arrived;
+  free_slots.push_back(slot);
 }
 
 TripRecord Simulation::Impl::trip_record(const RtVeh& v, double arrival_s) const {

@@ -1,6 +1,5 @@
 // The entry lane of vehicles with a departLane mode: the world's lanes read into the plain data of
 // sim/depart_lane.h.
-#include <cctype>
 
 #include "sim/lane_change.h"
 #include "world/state.h"
@@ -27,10 +26,7 @@ std::vector<double> Simulation::Impl::entry_best_lengths(const RtVeh& v) const {
         const RtLane& to = m.lanes[static_cast<std::size_t>(conn.to_lane)];
         if (to.link != v.route.links[r + 1]) continue;
         rl.next_lanes.push_back(to.index);
-        // MSLink::havePriority: an upper-case state; an unsignalised movement that yields is minor.
-        const char state = m.link_state(c);
-        rl.next_priority.push_back(std::isupper(static_cast<unsigned char>(state)) &&
-                                   (conn.signal >= 0 || conn.yields_to.empty()));
+        rl.next_priority.push_back(m.has_priority(c));
       }
     }
     route.push_back(std::move(e));

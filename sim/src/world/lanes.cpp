@@ -1,5 +1,6 @@
 // Construction of the runtime network and the lookups every stage shares.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "world/state.h"
@@ -80,6 +81,17 @@ double Simulation::Impl::via_after(const RtVeh& v, int r) const {
   return c >= 0 && conns[static_cast<std::size_t>(c)].via >= 0
              ? lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].via)].length_m
              : 0.0;
+}
+
+bool Simulation::Impl::has_priority(int conn) const {
+  const RtConn& c = conns[static_cast<std::size_t>(conn)];
+  return std::isupper(static_cast<unsigned char>(link_state(conn))) && (c.signal >= 0 || c.yields_to.empty());
+}
+
+int Simulation::Impl::conn_onto_link(int lane, int link) const {
+  for (int c : lanes[static_cast<std::size_t>(lane)].out)
+    if (lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == link) return c;
+  return -1;
 }
 
 char Simulation::Impl::link_state(int conn) const {

@@ -73,9 +73,7 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
       a.exit = exit;
       a.has_via = !exit && c.via >= 0;
       a.keep_clear = !exit && c.keep_clear;
-      // Exit links are major; an unsignalised movement that yields is minor.
-      const char st = exit ? 'M' : link_state(conn);
-      a.priority = exit || (st >= 'A' && st <= 'Z' && (c.signal >= 0 || c.yields_to.empty()));
+      a.priority = exit || has_priority(conn);  // exit links are major
       keep_clear_ahead = keep_clear_ahead || a.keep_clear;
     }
     a.request = request;
@@ -157,37 +155,30 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
     // speed planned up to this link only; finalize_lane caps the minimum by the final safe
     // speed, which still includes the leader beyond the line.
     if (is_yellow(state)) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
-    // A permissive movement waits at its line for a gap in the streams it yields to: the time
-    // window it would occupy the link in, as it registers it there (approach_window).
-    if (!conns[static_cast<std::size_t>(conn)].yields_to.empty() &&
-        (state == 'g' || conns[static_cast<std::size_t>(conn)].signal < 0) && can_brake_before_stop_line &&
-        !gap_available(conn,
-                       approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m, kp, kDt),
-                       Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
-                                  static_cast<double>(step - 1) * kDt})) {
+    // A green movement without priority ('g', or unsignalised and yielding) stops its vehicle
+    // at the line while it finds no gap in the streams it yields to (the time window it would
+    // occupy the link in, as it registers it there: approach_window), and, gap or not, until the
+    // vehicle is within the foe visibility distance, where it sees its foes
+    // (MSVehicle::processLinkApproaches: !determinedFoePresence; SUMO's cont links, which wait
+    // inside, excepted). From there it must at least cross, as at a yellow light.
+    const RtConn& cn = conns[static_cast<std::size_t>(conn)];
+    const bool minor_green = (state == 'g' || cn.signal < 0) && !has_priority(conn);
+    const bool sees_foes = cn.waits_inside || seen <= kFoeVisibility_m;
+    if (minor_green &&
+        ((!cn.yields_to.empty() && can_brake_before_stop_line &&
+          !gap_available(conn,
+                         approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m, kp, kDt),
+                         Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
+                                    static_cast<double>(step - 1) * kDt})) ||
+         !sees_foes)) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
-      const double stop_dist = std::max(0.0, seen - kPositionEps_m);
+      const double v_stop = std::min(v, stop_speed_mps(kp, v_old, std::max(0.0, seen - kPositionEps_m), kDt));
       e.scratch.closed_at_lane_end = false;
-      const double v_stop = std::min(v, stop_speed_mps(kp, v_old, stop_dist, kDt));
       e.scratch.waits_next = true;
       add_link(conn, onto, false, v > kNumericalEpsSpeed, false, v, v_stop);
       return done(v_stop);
     }
-    // Open, a movement without priority ('g', or unsignalised and yielding) still slows its
-    // vehicle to stop at the line until it is within the foe visibility distance, where it sees
-    // its foes (MSVehicle::processLinkApproaches: !determinedFoePresence); from there it must at
-    // least cross, as at a yellow light. SUMO's cont links, which wait inside, are excepted.
-    const RtConn& cn = conns[static_cast<std::size_t>(conn)];
-    if ((state == 'g' || (cn.signal < 0 && !cn.yields_to.empty())) && !cn.waits_inside) {
-      if (seen > kFoeVisibility_m) {
-        const double v_stop = std::min(v, stop_speed_mps(kp, v_old, std::max(0.0, seen - kPositionEps_m), kDt));
-        e.scratch.closed_at_lane_end = false;
-        e.scratch.waits_next = true;
-        add_link(conn, onto, false, v > kNumericalEpsSpeed, false, v, v_stop);
-        return done(v_stop);
-      }
-      e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
-    }
+    if (minor_green && !cn.waits_inside) e.scratch.pass_min_mps = std::min(seen + kPositionEps_m, v);
     if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(conn)].merge_peers.empty())
       v = std::min(v, merge_speed(e, conn, seen + via_len_m));
     const bool set_request = v > kNumericalEpsSpeed;

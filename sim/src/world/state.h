@@ -252,6 +252,10 @@ struct Simulation::Impl {
   /// Back of vehicle `w` measured on lane `lane` (which is w's lane or one it still covers).
   double back_on_lane(const RtVeh& w, int lane) const;
   char link_state(int conn) const;
+  /// MSLink::havePriority: an upper-case state; an unsignalised movement that yields is minor.
+  bool has_priority(int conn) const;
+  /// The first connection from `lane` onto a lane of link `link`, -1 when none leads there.
+  int conn_onto_link(int lane, int link) const;
   int conn_between(int from_lane, int to_lane) const;
   /// The lane behind `lane` on vehicle v's way (the via into it, or the route lane before), with
   /// `r` the route index that goes with `lane` (updated); -1 before the route's first lane.
@@ -317,6 +321,8 @@ struct Simulation::Impl {
   // ---------------------------------------------------------------- arrivals.cpp
   void arrivals(std::int64_t k);
   TripRecord trip_record(const RtVeh& v, double arrival_s) const;
+  /// The trip ends now (arrival, or teleported past its last link), off the lanes.
+  void finish_trip(int slot, std::int64_t k);
   // ---------------------------------------------------------------- insertion.cpp
   int new_slot();
   /// Creates a vehicle of flow `flow` (or explicit vehicle `flow == -1`, index `explicit_index`).
@@ -358,8 +364,6 @@ struct Simulation::Impl {
   /// there is room, else on to the next link once its time on this one is up.
   void reinsert_teleported(std::int64_t k);
   bool reinsert(int slot, std::int64_t k);
-  /// The trip ends now (arrival), off the lanes.
-  void finish_trip(int slot, std::int64_t k);
   // ---------------------------------------------------------------- depart_lane.cpp
   /// The lane of the entry link for a vehicle with a departLane mode (MSEdge::getDepartLane), -1 none.
   int depart_lane_choice(RtVeh& v);

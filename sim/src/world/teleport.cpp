@@ -1,7 +1,6 @@
 // Vehicles stuck too long: taken off their lane after the moves, put back on a later link of their
 // route before the insertions (sim/teleport.h; SUMO's MSVehicleTransfer).
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -9,16 +8,6 @@
 #include "world/state.h"
 
 namespace sasim::sim {
-
-namespace {
-
-/// MSLink::havePriority as MSLane::executeMovements asks it for the reason: an upper-case state;
-/// an unsignalised movement that yields is minor.
-bool has_priority(char state, const RtConn& c) {
-  return std::isupper(static_cast<unsigned char>(state)) && (c.signal >= 0 || c.yields_to.empty());
-}
-
-}  // namespace
 
 void Simulation::Impl::teleport_stuck(std::int64_t k) {
   if (opt.time_to_teleport_s <= 0.0) return;
@@ -33,13 +22,9 @@ void Simulation::Impl::teleport_stuck(std::int64_t k) {
     const bool last = v.ri + 1 >= static_cast<int>(v.route.links.size());
     bool leads_on = true, priority = true;
     if (!ln.internal && !last) {
-      const int next_link = v.route.links[static_cast<std::size_t>(v.ri + 1)];
-      int conn = -1;
-      for (int c : ln.out)
-        if (conn < 0 && lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link == next_link)
-          conn = c;
+      const int conn = conn_onto_link(static_cast<int>(l), v.route.links[static_cast<std::size_t>(v.ri + 1)]);
       leads_on = conn >= 0;
-      if (leads_on) priority = has_priority(link_state(conn), conns[static_cast<std::size_t>(conn)]);
+      if (leads_on) priority = has_priority(conn);
     }
     switch (teleport_reason(leads_on, priority)) {
       case TeleportReason::jam: ++count.teleports_jam; break;
@@ -88,28 +73,31 @@ void Simulation::Impl::reinsert_teleported(std::int64_t k) {
       continue;
     }
     // No room: it goes on out of sight, one link per that link's current travel time.
-    std::vector<LaneSpeeds> speeds;
-    for (int l : link.lanes) {
-      LaneSpeeds ls;
-      ls.limit_mps = lanes[static_cast<std::size_t>(l)].speed_mps;
-      for (int w : lanes[static_cast<std::size_t>(l)].vehicles) {
-        ++ls.vehicles;
-        ls.speed_sum_mps += veh[static_cast<std::size_t>(w)].speed_mps;
+    const auto proceed_from_here = [&] {
+      std::vector<LaneSpeeds> speeds;
+      for (int l : link.lanes) {
+        LaneSpeeds ls;
+        ls.limit_mps = lanes[static_cast<std::size_t>(l)].speed_mps;
+        for (int w : lanes[static_cast<std::size_t>(l)].vehicles) {
+          ++ls.vehicles;
+          ls.speed_sum_mps += veh[static_cast<std::size_t>(w)].speed_mps;
+        }
+        speeds.push_back(ls);
       }
-      speeds.push_back(ls);
-    }
-    const double length = lanes[static_cast<std::size_t>(link.lanes.front())].length_m;
+      return teleport_proceed_s(now, lanes[static_cast<std::size_t>(link.lanes.front())].length_m,
+                                edge_mean_speed_mps(speeds));
+    };
     if (v.teleport_proceed_s < 0.0) {
-      v.teleport_proceed_s = teleport_proceed_s(now, length, edge_mean_speed_mps(speeds));
+      v.teleport_proceed_s = proceed_from_here();
     } else if (v.teleport_proceed_s < now) {
       if (v.ri + 1 >= static_cast<int>(v.route.links.size())) {  // beyond its last link: arrived
         transfer.erase(transfer.begin() + static_cast<std::ptrdiff_t>(i));
         finish_trip(s, k);
         continue;
       }
-      ++v.ri;
       // Timed by the link it was on, as SUMO does.
-      v.teleport_proceed_s = teleport_proceed_s(now, length, edge_mean_speed_mps(speeds));
+      v.teleport_proceed_s = proceed_from_here();
+      ++v.ri;
     }
     ++i;
   }
@@ -130,13 +118,7 @@ bool Simulation::Impl::reinsert(int slot, std::int64_t k) {
   double largest_gap = 0.0;
   for (int l : link.lanes) {
     const RtLane& ln = lanes[static_cast<std::size_t>(l)];
-    if (!last) {
-      bool leads_on = false;
-      for (int c : ln.out)
-        leads_on = leads_on || lanes[static_cast<std::size_t>(conns[static_cast<std::size_t>(c)].to_lane)].link ==
-                                   v.route.links[static_cast<std::size_t>(ri + 1)];
-      if (!leads_on) continue;
-    }
+    if (!last && conn_onto_link(l, v.route.links[static_cast<std::size_t>(ri + 1)]) < 0) continue;
     const double gap = ln.vehicles.empty() ? ln.length_m : veh[static_cast<std::size_t>(ln.vehicles.back())].pos_m;
     if (gap > largest_gap) {
       largest_gap = gap;
@@ -203,15 +185,6 @@ bool Simulation::Impl::reinsert(int slot, std::int64_t k) {
   if (opt.rng == RngMode::sumo) mark_joining(lane);
   enter_loops_in_place(slot, lane, k);
   return true;
-}
-
-void Simulation::Impl::finish_trip(int slot, std::int64_t k) {
-  RtVeh& v = veh[static_cast<std::size_t>(slot)];
-  trips.push_back(trip_record(v, static_cast<double>(k)));
-  v.alive = false;
-  v.teleporting = false;
-  ++count.arrived;
-  free_slots.push_back(slot);
 }
 
 }  // namespace sasim::sim
