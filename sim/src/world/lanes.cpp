@@ -66,6 +66,8 @@ int Simulation::Impl::path_prev(const RtVeh& v, int lane, int& r) const {
   if (lanes[static_cast<std::size_t>(lane)].internal) return v.route.lanes[static_cast<std::size_t>(r)];
   if (r <= 0) return -1;
   const int prev = v.route.lanes[static_cast<std::size_t>(--r)];
+  // A link a teleport skipped has no lane chosen: the vehicle came from off the lanes.
+  if (prev < 0) return -1;
   if (has_vias) {
     const int c = conn_between(prev, lane);
     if (c >= 0 && conns[static_cast<std::size_t>(c)].via >= 0) return conns[static_cast<std::size_t>(c)].via;
