@@ -157,6 +157,8 @@ void build_lanes_and_connections(const Scenario& sc, Network& net) {
     rc.signal_index = c.signal_index;
     rc.yields_to = c.yields_to;
     rc.waits_inside = c.waits_inside;
+    rc.crossings = c.crossings;
+    rc.via_width_m = c.via_width_m;
     const int id = static_cast<int>(net.connections.size());
     net.lanes[static_cast<std::size_t>(rc.from_lane)].out.push_back(id);
     net.lanes[static_cast<std::size_t>(rc.to_lane)].in.push_back(rc.from_lane);

@@ -171,6 +171,48 @@ class Checker {
                   a->to_node + "'");
         }
       }
+      check_crossings(c, i);
+    }
+  }
+
+  /// A crossing joins two vias of one junction, at points that lie on them.
+  void check_crossings(const ConnectionSpec& c, std::size_t i) {
+    const std::string base = idx("connections", i);
+    if (!(c.via_width_m > 0) || !finite(c.via_width_m))
+      add(c.where, base + ".via_width_m", "must be positive and finite; got " + num(c.via_width_m));
+    if (c.crossings.empty()) return;
+    if (!c.via_length_m) add(c.where, base + ".crossings", "a crossing lies on the via: give via_length_m and via_speed_mps");
+    if (c.waits_inside)
+      add(c.where, base + ".crossings",
+          "a movement that waits inside its junction meets its foes at its waiting point, which sasim does not model: "
+          "give it no crossings");
+    const LinkSpec* a = link(c.from_link);
+    for (std::size_t k = 0; k < c.crossings.size(); ++k) {
+      const ViaCrossing& x = c.crossings[k];
+      const std::string f = base + ".crossings[" + std::to_string(k) + "]";
+      if (x.foe < 0 || x.foe >= static_cast<int>(s_.connections.size())) {
+        add(c.where, f + ".foe", "index " + std::to_string(x.foe) + " is not a connection");
+        continue;
+      }
+      const ConnectionSpec& o = s_.connections[static_cast<std::size_t>(x.foe)];
+      if (static_cast<std::size_t>(x.foe) == i) add(c.where, f + ".foe", "a via does not cross itself");
+      if (const LinkSpec* b = link(o.from_link); a && b && a->to_node != b->to_node)
+        add(c.where, f + ".foe", "the foe enters node '" + b->to_node + "', this movement '" + a->to_node + "'");
+      if (!o.via_length_m) {
+        add(c.where, f + ".foe", "the foe has no via to cross");
+        continue;
+      }
+      if (c.via_length_m && (!(x.behind_m >= 0) || x.behind_m > *c.via_length_m))
+        add(c.where, f + ".behind_m",
+            "must lie on the via, between 0 and " + num(*c.via_length_m) + " m; got " + num(x.behind_m));
+      const double to = x.foe_to_m.value_or(*o.via_length_m);
+      if (!(x.foe_from_m >= 0) || !(to > x.foe_from_m) || to > *o.via_length_m)
+        add(c.where, f + ".foe_part_m",
+            "must be a stretch [from, to] of the foe's via (0 to " + num(*o.via_length_m) + " m); got [" +
+                num(x.foe_from_m) + ", " + num(to) + "]");
+      else if (!(x.foe_at_m >= 0) || x.foe_at_m > to - x.foe_from_m)
+        add(c.where, f + ".foe_at_m",
+            "must lie on the foe's stretch, between 0 and " + num(to - x.foe_from_m) + " m; got " + num(x.foe_at_m));
     }
   }
 

@@ -77,18 +77,19 @@ TEST(LinkGap, ImpatienceGrowsWithTheTimeWaited) {
 }
 
 TEST(LinkGap, FoeArrivalIfItBrakedForAnImpatientVehicle) {
-  // A foe 58.77 m away at 13.89 m/s (arriving at 4.231 s) can stop at 0.6 x 4.5 m/s^2 within
-  // the 58.77 m left when the own vehicle arrives (rounded up to the step at 1 s): 30 s later.
+  // A foe 58.77 m away at 13.89 m/s (arriving at 4.231 s) can stop at 0.6 x 4.5 m/s^2 (35.7 m)
+  // within the way it has left, 58.77 m and 0.8 s more at 13.89 m/s counted back from SIMSTEP
+  // (1 s) to the own arrival (0.2 s): it arrives 30 s later.
   const LinkWindow far{4.231, 5.67, true, 58.77, 4.5};
   EXPECT_DOUBLE_EQ(foe_arrival_braking_s(0.2, far, 0.6, kDt), 34.231);
   // Both arrive within the same step: the foe's planned arrival.
   EXPECT_DOUBLE_EQ(foe_arrival_braking_s(4.1, far, 0.6, kDt), 4.231);
   // A foe 20 m away arriving at 1.5 s cannot stop at 2.25 m/s^2: it arrives x later, where the
-  // way it saves braking from the own arrival (1 s) to its planned arrival, m dt^2 / 2, is the way
-  // it drives past that time still braking: (v - m dt) x - m x^2 / 2.
+  // way it saves braking from the own arrival (0.5 s) to its planned arrival, m dt^2 / 2, is the
+  // way it drives past that time still braking: (v - m dt) x - m x^2 / 2.
   const LinkWindow near{1.5, 3.0, true, 20.0, 4.5};
   const double x = foe_arrival_braking_s(0.5, near, 0.5, kDt) - 1.5;
-  const double m = 2.25, dt = 0.5, v = 20.0 / 1.5;
+  const double m = 2.25, dt = 1.0, v = 20.0 / 1.5;
   EXPECT_GT(x, 0.0);
   EXPECT_NEAR((v - m * dt) * x - m * x * x / 2.0, m * dt * dt / 2.0, 0.5e-3 * v);  // x in whole ms
 }

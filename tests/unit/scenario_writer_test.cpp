@@ -47,6 +47,16 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(x.via_length_m, y.via_length_m) << movement_name(x);
     EXPECT_EQ(x.via_speed_mps, y.via_speed_mps) << movement_name(x);
     EXPECT_EQ(x.keep_clear, y.keep_clear) << movement_name(x);
+    EXPECT_EQ(x.waits_inside, y.waits_inside) << movement_name(x);
+    EXPECT_EQ(x.via_width_m, y.via_width_m) << movement_name(x);
+    ASSERT_EQ(x.crossings.size(), y.crossings.size()) << movement_name(x);
+    for (std::size_t k = 0; k < x.crossings.size(); ++k) {
+      EXPECT_EQ(x.crossings[k].foe, y.crossings[k].foe);
+      EXPECT_EQ(x.crossings[k].behind_m, y.crossings[k].behind_m);
+      EXPECT_EQ(x.crossings[k].foe_at_m, y.crossings[k].foe_at_m);
+      EXPECT_EQ(x.crossings[k].foe_from_m, y.crossings[k].foe_from_m);
+      EXPECT_EQ(x.crossings[k].foe_to_m, y.crossings[k].foe_to_m);
+    }
   }
   ASSERT_EQ(a.signals.size(), b.signals.size());
   for (std::size_t i = 0; i < a.signals.size(); ++i) {
@@ -171,6 +181,13 @@ Scenario awkward() {
   c2.via_length_m = 1.0 / 3.0 * 40.0;
   c2.via_speed_mps = 6.25;
   c2.keep_clear = true;
+  // c0 crosses c2's via twice over: once whole, once on a stretch of it (as a movement that
+  // waits inside its junction has), with digits that only a round-trip writer keeps.
+  c0.via_length_m = 14.2;
+  c0.via_speed_mps = 13.89;
+  c0.via_width_m = 3.5;
+  c0.crossings = {{2, 15.0 - 4.0 * 15.0 / 11.2 * 0.7, 5.357142857142858, 0.0, std::nullopt},
+                  {2, 3.25, 1.0 / 3.0, 2.0, 1.0 / 3.0 * 40.0}};
   s.connections = {c0, c1, c2};
   SignalSpec tg;
   tg.id = "X";

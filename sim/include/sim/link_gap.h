@@ -74,6 +74,7 @@ struct LinkWindow {
   bool will_pass = true;    ///< it requests the link this step (setRequest)
   double dist_m = 0.0;      ///< its distance to the line (dist)
   double decel_mps2 = 4.5;  ///< its maximum deceleration, for an impatient vehicle's reckoning
+  double leave_speed_mps = 0.0;  ///< the speed it expects to leave the link at
 };
 
 /// The window a vehicle registers at its next link, `dist_m` ahead, from planMoveInternal:
@@ -95,6 +96,7 @@ inline LinkWindow approach_window(double dist_m, double speed_mps, double pass_s
   w.arrival_s = minimal_arrival_time_s(dist_m, speed_mps, arrival_speed, kp.max_accel_mps2, kp.decel_mps2);
   const double leave_speed = speed_after_distance_mps(link_length_m, arrival_speed, kp.max_accel_mps2, leave_max_mps);
   w.leave_s = link_leave_time_s(w.arrival_s, arrival_speed, leave_speed, link_length_m, vehicle_length_m);
+  w.leave_speed_mps = leave_speed;
   w.will_pass = speed_mps > 0.0;
   w.dist_m = dist_m;
   w.decel_mps2 = kp.decel_mps2;
@@ -104,19 +106,22 @@ inline LinkWindow approach_window(double dist_m, double speed_mps, double pass_s
 /// When foe `foe` would reach its link if it braked from the own arrival `arrival_s` on at
 /// `impatience` times its maximum deceleration (MSLink::computeFoeArrivalTimeBraking): 30 s
 /// after its planned arrival when it could stop short of the line, its planned arrival when both
-/// arrive within the same step. Times count from the start of the step (SUMO's SIMSTEP − DELTA_T,
-/// a whole step, so the step arithmetic is SUMO's), in steps of `dt_s`.
+/// arrive within the same step. Times count from the start of the step (SUMO's SIMSTEP − DELTA_T:
+/// SIMSTEP is the step's end), in steps of `dt_s`.
 inline double foe_arrival_braking_s(double arrival_s, const LinkWindow& foe, double impatience, double dt_s) {
   const std::int64_t step = to_ms(dt_s);
-  std::int64_t own = to_ms(arrival_s);
+  const std::int64_t own = to_ms(arrival_s);
   const std::int64_t foe_arrival = to_ms(foe.arrival_s);
   if (own - own % step == foe_arrival - foe_arrival % step) return foe.arrival_s;
-  if (own % step > 0) own = own - own % step + step;  // the own arrival falls on a step
+  // SUMO 1.15 leaves the own arrival where it is (the line moving it onto a step is commented
+  // out in MSLink::computeFoeArrivalTimeBraking), so the way the foe has to stop in is counted
+  // from SIMSTEP back to the own arrival: an arrival early in the step lengthens it.
   const double m = foe.decel_mps2 * impatience;
   const double dt = static_cast<double>(foe_arrival - own) / 1000.0;
   const double d = dt * m;
   const double a = dt * d / 2.0;
-  // The foe's mean speed to the line, and how far it still is from it at the own arrival.
+  // The foe's mean speed to the line, and the way it has left at the own arrival, counted
+  // from SIMSTEP (a step in).
   const double v = foe.dist_m / (static_cast<double>(foe_arrival) / 1000.0);
   const double dist2 = foe.dist_m - v * (static_cast<double>(own - step) / 1000.0);
   if (0.5 * v * v / m <= dist2) return static_cast<double>(foe_arrival) / 1000.0 + 30.0;

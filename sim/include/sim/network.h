@@ -49,6 +49,8 @@ struct ConnectionInfo {
   int via_lane = -1;             ///< its internal lane (LaneInfo::internal), -1 without a via
   bool keep_clear = false;       ///< ConnectionSpec::keep_clear (only with a via)
   bool waits_inside = false;     ///< ConnectionSpec::waits_inside
+  std::vector<ViaCrossing> crossings;  ///< ConnectionSpec::crossings
+  double via_width_m = 3.2;            ///< ConnectionSpec::via_width_m
 };
 
 struct DetectorInfo {

@@ -41,6 +41,20 @@ struct LinkSpec {
 };
 
 /// A permitted movement from one lane to a lane of the next link, optionally signal-controlled.
+/// Where a movement's via crosses another movement's via, as SUMO places the crossing point
+/// (MSLink::setRequestInformation, sim/junction_conflict.h). A vehicle approaching the crossing
+/// treats a foe that has not yet passed it as a leader (MSLink::getLeaderInfo).
+struct ViaCrossing {
+  int foe = -1;            ///< index into Scenario::connections: the movement crossed
+  double behind_m = 0.0;   ///< the own via's length beyond the crossing point
+  double foe_at_m = 0.0;   ///< distance from the start of the foe's stretch (below) to the crossing point
+  /// The stretch of the foe's via that SUMO holds as one internal lane: all of it, unless the foe
+  /// waits inside its junction (its via then has a part before and a part after the waiting
+  /// point). A stretch that ends before the via's end is one whose vehicles always block.
+  double foe_from_m = 0.0;
+  std::optional<double> foe_to_m{};  ///< absent: the via's end
+};
+
 struct ConnectionSpec {
   std::string from_link;
   int from_lane = 0;
@@ -65,6 +79,10 @@ struct ConnectionSpec {
   /// find their gap, but does not slow them there to see their foes (the foe-visibility stop of
   /// other movements without priority, MSVehicle::processLinkApproaches skips cont links).
   bool waits_inside = false;
+  /// The vias this movement's via crosses (needs a via; not for a movement that waits inside).
+  std::vector<ViaCrossing> crossings{};
+  /// The via's width: where a crossing point lies for the foe, and how far past it the foe is clear.
+  double via_width_m = 3.2;
 };
 
 enum class ControllerKind : std::uint8_t {

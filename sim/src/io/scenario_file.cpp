@@ -197,10 +197,18 @@ Scenario parse(const toml::table& root, const std::string& file) {
     std::vector<std::string> refs;
   };
   std::vector<YieldRefs> yield_refs;
+  // Crossings name their foe the same way; resolved with the yields.
+  struct CrossingRef {
+    std::size_t connection;
+    std::string path;
+    const toml::node* at;
+    std::string foe;
+  };
+  std::vector<CrossingRef> crossing_refs;
   r.each(root, "connections", [&](const toml::table& t, const std::string& p) {
     r.only(t, p,
            {"from", "from_lane", "to", "to_lane", "signal", "link_index", "dir", "yields_to", "via_length_m",
-            "via_speed_mps", "keep_clear", "waits_inside"});
+            "via_speed_mps", "keep_clear", "waits_inside", "via_width_m", "crossings"});
     ConnectionSpec c;
     c.from_link = r.str(t, p, "from", "", true);
     c.from_lane = r.index(t, p, "from_lane", 0);
@@ -216,7 +224,37 @@ Scenario parse(const toml::table& root, const std::string& file) {
     if (t.contains("via_speed_mps")) c.via_speed_mps = r.num(t, p, "via_speed_mps", 0);
     c.keep_clear = r.boolean(t, p, "keep_clear", false);
     c.waits_inside = r.boolean(t, p, "waits_inside", false);
+    c.via_width_m = r.num(t, p, "via_width_m", c.via_width_m);
     c.where = r.at(t);
+    if (const toml::node* xs = t.get("crossings")) {
+      const toml::array* a = xs->as_array();
+      if (!a) r.issue(*xs, p + ".crossings", "expected an array of tables { foe, behind_m, foe_at_m }");
+      for (std::size_t i = 0; a && i < a->size(); ++i) {
+        const std::string q = p + ".crossings[" + std::to_string(i) + "]";
+        const toml::table* x = a->get(i)->as_table();
+        if (!x) {
+          r.issue(*a->get(i), q, "expected a table { foe, behind_m, foe_at_m }");
+          continue;
+        }
+        r.only(*x, q, {"foe", "behind_m", "foe_at_m", "foe_part_m"});
+        ViaCrossing vc;
+        vc.behind_m = r.num(*x, q, "behind_m", 0, true);
+        vc.foe_at_m = r.num(*x, q, "foe_at_m", 0, true);
+        if (const toml::node* part = x->get("foe_part_m")) {
+          const toml::array* pa = part->as_array();
+          const auto from = pa && pa->size() == 2 ? pa->get(0)->value<double>() : std::nullopt;
+          const auto to = pa && pa->size() == 2 ? pa->get(1)->value<double>() : std::nullopt;
+          if (!from || !to)
+            r.issue(*part, q + ".foe_part_m", "expected [from, to] in metres along the foe's via");
+          else {
+            vc.foe_from_m = *from;
+            vc.foe_to_m = *to;
+          }
+        }
+        crossing_refs.push_back({s.connections.size(), q + ".foe", x, r.str(*x, q, "foe", "", true)});
+        c.crossings.push_back(vc);
+      }
+    }
     if (const toml::node* y = t.get("yields_to"))
       yield_refs.push_back({s.connections.size(), p + ".yields_to", y, r.strings(t, p, "yields_to")});
     s.connections.push_back(c);
@@ -253,6 +291,24 @@ Scenario parse(const toml::table& root, const std::string& file) {
         }
         s.connections[y.connection].yields_to.push_back(it->second);
       }
+    }
+    std::map<std::size_t, std::size_t> next_crossing;  // per connection, the crossing to resolve next
+    for (const CrossingRef& x : crossing_refs) {
+      ViaCrossing& vc = s.connections[x.connection].crossings[next_crossing[x.connection]++];
+      const auto gt = x.foe.rfind('>');
+      std::string from, to;
+      int from_lane = 0, to_lane = 0;
+      if (gt == std::string::npos || !split_lane(x.foe.substr(0, gt), from, from_lane) ||
+          !split_lane(x.foe.substr(gt + 1), to, to_lane)) {
+        if (!x.foe.empty()) r.issue(*x.at, x.path, "'" + x.foe + "' is not a movement <from link>_<lane>><to link>_<lane>");
+        continue;
+      }
+      auto it = by_lanes.find({from, from_lane, to, to_lane});
+      if (it == by_lanes.end()) {
+        r.issue(*x.at, x.path, "no connection '" + x.foe + "'");
+        continue;
+      }
+      vc.foe = it->second;
     }
   }
   r.each(root, "detectors", [&](const toml::table& t, const std::string& p) {

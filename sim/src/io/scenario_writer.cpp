@@ -219,6 +219,22 @@ std::string write_scenario_text(const Scenario& s, const ScenarioWriteOptions& o
     if (c.via_speed_mps) t.num("via_speed_mps", *c.via_speed_mps);
     if (c.keep_clear) t.boolean("keep_clear", true);
     if (c.waits_inside) t.boolean("waits_inside", true);
+    if (c.via_width_m != ConnectionSpec{}.via_width_m) t.num("via_width_m", c.via_width_m);
+    if (!c.crossings.empty()) {
+      std::string a = "[";
+      for (std::size_t i = 0; i < c.crossings.size(); ++i) {
+        const ViaCrossing& x = c.crossings[i];
+        if (x.foe < 0 || x.foe >= static_cast<int>(s.connections.size()))
+          throw std::invalid_argument("a crossing refers to no connection");
+        Inline e;
+        e.str("foe", movement_name(s.connections[static_cast<std::size_t>(x.foe)]))
+            .num("behind_m", x.behind_m)
+            .num("foe_at_m", x.foe_at_m);
+        if (x.foe_to_m) e.raw("foe_part_m", "[" + number(x.foe_from_m) + ", " + number(*x.foe_to_m) + "]");
+        a += (i ? ", " : "") + e.text();
+      }
+      t.raw("crossings", a + "]");
+    }
     if (!c.yields_to.empty()) {
       std::vector<std::string> names;
       for (int j : c.yields_to) {

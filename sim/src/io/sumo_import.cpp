@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -10,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "sim/junction_conflict.h"
 
 namespace sasim::sim::io {
 namespace {
@@ -69,6 +72,20 @@ struct XmlFile {
 double attr_d(const pugi::xml_node& n, const char* name, double def) {
   const pugi::xml_attribute a = n.attribute(name);
   return a ? a.as_double(def) : def;
+}
+
+/// A SUMO shape attribute, "x,y[,z] x,y[,z] ...", as points in the plane (z is not needed).
+std::vector<Point2> shape_points(const std::string& text) {
+  std::vector<Point2> out;
+  std::istringstream in(text);
+  for (std::string p; in >> p;) {
+    const auto comma = p.find(',');
+    if (comma == std::string::npos) continue;
+    const auto second = p.find(',', comma + 1);
+    out.push_back({std::strtod(p.substr(0, comma).c_str(), nullptr),
+                   std::strtod(p.substr(comma + 1, second == std::string::npos ? std::string::npos : second - comma - 1).c_str(), nullptr)});
+  }
+  return out;
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -172,6 +189,7 @@ struct JunctionData {
   std::vector<std::string> int_lanes;  // request index -> first internal lane SUMO lists for it
   std::vector<std::string> responses;  // request index -> response bits (rightmost: link 0)
   std::vector<char> conts;             // request index -> its cont attribute (an internal junction)
+  std::vector<std::string> foes;       // request index -> foe bits (whose internal lanes it may meet)
 };
 
 class Importer {
@@ -197,6 +215,7 @@ class Importer {
     if (actuate) actuate_all(files.signals.has_value());
     for (auto& [id, sig] : signals_) out_.scenario.signals.push_back(sig);
     derive_yields();
+    derive_crossings();
     if (opt_.junction_lane_changes) junction_lane_changes();
     if (actuate) place_paper_detectors();
     if (!moved_loops_.empty()) warn("loops beyond their lane's end moved onto it: " + listing(moved_loops_));
@@ -284,13 +303,20 @@ class Importer {
           j.responses[k] = r.attribute("response").as_string();
           if (j.conts.size() <= k) j.conts.resize(k + 1, 0);
           j.conts[k] = r.attribute("cont").as_bool(false);
+          if (j.foes.size() <= k) j.foes.resize(k + 1);
+          j.foes[k] = r.attribute("foes").as_string();
         }
       } else if (tag == "edge") {
         const std::string function = n.attribute("function").as_string();
         if (function == "internal") {
           ++internal_edges_;
-          for (const pugi::xml_node& ln : n.children("lane"))
+          for (const pugi::xml_node& ln : n.children("lane")) {
             internal_lanes_[ln.attribute("id").as_string()] = {attr_d(ln, "length", 0), attr_d(ln, "speed", 13.89)};
+            ViaGeometry& g = internal_geometry_[ln.attribute("id").as_string()];
+            g.length_m = attr_d(ln, "length", 0);
+            g.width_m = attr_d(ln, "width", kDefaultLaneWidth_m);
+            g.shape = shape_points(ln.attribute("shape").as_string());
+          }
           continue;
         }
         if (!function.empty()) {
@@ -1122,8 +1148,9 @@ class Importer {
     std::map<std::string, std::pair<std::string, std::size_t>> request_of_lane;  // internal lane -> (junction, request)
     for (const auto& [jid, j] : junctions_)
       for (std::size_t i = 0; i < j.int_lanes.size(); ++i) request_of_lane[j.int_lanes[i]] = {jid, i};
-    std::map<std::pair<std::string, std::size_t>, int> conn_of_request;
-    std::vector<std::pair<std::string, std::size_t>> request_of_conn(s.connections.size(), {"", 0});
+    std::map<std::pair<std::string, std::size_t>, int>& conn_of_request = conn_of_request_;
+    std::vector<std::pair<std::string, std::size_t>>& request_of_conn = request_of_conn_;
+    request_of_conn.assign(s.connections.size(), {"", 0});
     int unmapped = 0;
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
       std::string lane = conn_via_[c];
@@ -1198,6 +1225,76 @@ class Importer {
            "matrices");
   }
 
+  /// The internal lanes of movement `c` in driving order (one, or two when it waits inside).
+  std::vector<std::string> via_parts(std::size_t c) const {
+    std::vector<std::string> parts;
+    for (std::string lane = conn_via_[c]; !lane.empty() && internal_geometry_.count(lane) && parts.size() < 16;) {
+      parts.push_back(lane);
+      auto next = internal_next_.find(lane);
+      lane = next == internal_next_.end() ? std::string() : next->second;
+    }
+    return parts;
+  }
+
+  /// Where each movement's via crosses the internal lanes of its foes, as SUMO's exit links hold
+  /// it (MSRightOfWayJunction::postloadInit gives an exit link the internal lanes of the
+  /// junction's foes matrix, and the first part of a foe it yields to that waits inside;
+  /// MSLink::setRequestInformation places the crossing points). Movements that share their origin
+  /// or their target with the foe meet it by another rule of SUMO's and get no crossing; nor do
+  /// movements that wait inside their junction.
+  void derive_crossings() {
+    Scenario& s = out_.scenario;
+    int with = 0, total = 0;
+    for (std::size_t c = 0; c < s.connections.size(); ++c) {
+      ConnectionSpec& cs = s.connections[c];
+      const std::vector<std::string> own_parts = via_parts(c);
+      if (!own_parts.empty()) cs.via_width_m = internal_geometry_.at(own_parts.front()).width_m;
+      const auto& [jid, req] = request_of_conn_[c];
+      if (jid.empty() || own_parts.size() != 1 || cs.waits_inside) continue;
+      const JunctionData& j = junctions_.at(jid);
+      if (req >= j.foes.size()) continue;
+      const ViaGeometry& own = internal_geometry_.at(own_parts.front());
+      const std::string& foes = j.foes[req];
+      const std::string response = req < j.responses.size() ? j.responses[req] : std::string();
+      for (std::size_t k = 0; k < foes.size(); ++k) {
+        if (foes[foes.size() - 1 - k] != '1') continue;
+        auto fc = conn_of_request_.find({jid, k});
+        if (fc == conn_of_request_.end() || k >= j.int_lanes.size()) continue;
+        const ConnectionSpec& o = s.connections[static_cast<std::size_t>(fc->second)];
+        if (o.from_link == cs.from_link && o.from_lane == cs.from_lane) continue;  // same origin
+        if (o.to_link == cs.to_link && o.to_lane == cs.to_lane) continue;          // same target
+        const std::vector<std::string> parts = via_parts(static_cast<std::size_t>(fc->second));
+        const auto lane_at = std::find(parts.begin(), parts.end(), j.int_lanes[k]);
+        if (lane_at == parts.end()) continue;
+        const bool yields = k < response.size() && response[response.size() - 1 - k] == '1';
+        std::vector<std::size_t> stretches{static_cast<std::size_t>(lane_at - parts.begin())};
+        if (yields && lane_at != parts.begin()) stretches.push_back(static_cast<std::size_t>(lane_at - parts.begin()) - 1);
+        for (std::size_t part : stretches) {
+          const ViaGeometry& foe = internal_geometry_.at(parts[part]);
+          const CrossingLengths x = crossing_lengths(own, foe);
+          if (!x.crosses) continue;
+          ViaCrossing vc;
+          vc.foe = fc->second;
+          vc.behind_m = x.behind_m;
+          vc.foe_at_m = foe.length_m - x.foe_behind_m;
+          if (parts.size() > 1) {
+            double from = 0.0;
+            for (std::size_t q = 0; q < part; ++q) from += internal_geometry_.at(parts[q]).length_m;
+            vc.foe_from_m = from;
+            vc.foe_to_m = from + foe.length_m;
+          }
+          cs.crossings.push_back(vc);
+          ++total;
+        }
+      }
+      with += !cs.crossings.empty();
+    }
+    if (with)
+      note(std::to_string(total) + " crossings of vias, on " + std::to_string(with) +
+           " movements, from the shapes of SUMO's internal lanes: a vehicle treats a foe inside the junction that has "
+           "not yet passed the crossing point as a leader");
+  }
+
   /// Lane changes at junctions: whenever a lane that a movement leaves from cannot reach, on the
   /// link it enters, a lane towards some link that follows, it is also connected to the nearest
   /// lane (by index) that can. The added connections copy the movement's signal index, direction
@@ -1209,6 +1306,7 @@ class Importer {
     std::vector<ConnectionSpec> out;
     std::vector<std::vector<int>> group_of(s.connections.size());  // old index -> new indices of its movement lane
     std::vector<bool> done(s.connections.size(), false);
+    std::vector<int> new_index(s.connections.size(), -1);  // old index -> its own new index
     int added = 0;
     for (std::size_t i = 0; i < s.connections.size(); ++i) {
       if (done[i]) continue;
@@ -1223,6 +1321,7 @@ class Importer {
       std::set<int> reached;
       for (std::size_t j : members) {
         done[j] = true;
+        new_index[j] = static_cast<int>(out.size());
         group.push_back(static_cast<int>(out.size()));
         reached.insert(s.connections[j].to_lane);
         out.push_back(s.connections[j]);
@@ -1264,6 +1363,8 @@ class Importer {
       std::sort(y.begin(), y.end());
       y.erase(std::unique(y.begin(), y.end()), y.end());
       c.yields_to = y;
+      // A crossing lies on the foe's own via: it follows that movement, not the copies of its lane.
+      for (ViaCrossing& x : c.crossings) x.foe = new_index[static_cast<std::size_t>(x.foe)];
     }
     s.connections = std::move(out);
     note("junction lane changes: " + std::to_string(added) +
@@ -1554,6 +1655,9 @@ class Importer {
   std::map<std::string, JunctionData> junctions_;
   std::map<std::string, std::string> internal_next_;
   std::map<std::string, std::pair<double, double>> internal_lanes_;  // internal lane -> (length, speed)
+  std::map<std::string, ViaGeometry> internal_geometry_;             // internal lane -> shape, length, width
+  std::map<std::pair<std::string, std::size_t>, int> conn_of_request_;  // (junction, request) -> movement
+  std::vector<std::pair<std::string, std::size_t>> request_of_conn_;    // movement -> (junction, request)
   std::map<std::string, std::vector<std::string>> successor_order_;
   std::vector<std::string> conn_via_;
   std::vector<char> conn_keep_clear_;  // per connection: its keepClear attribute (default true)

@@ -38,10 +38,14 @@ void Simulation::Impl::finish_trip(int slot, std::int64_t k) {
   free_slots.push_back(slot);
 }
 
+std::string Simulation::Impl::vehicle_id(const RtVeh& v) const {
+  return v.flow >= 0 ? sc.flows[static_cast<std::size_t>(v.flow)].id + "." + std::to_string(v.index_in_flow)
+                     : sc.vehicles[static_cast<std::size_t>(v.index_in_flow)].id;
+}
+
 TripRecord Simulation::Impl::trip_record(const RtVeh& v, double arrival_s) const {
   TripRecord t;
-  t.id = v.flow >= 0 ? sc.flows[static_cast<std::size_t>(v.flow)].id + "." + std::to_string(v.index_in_flow)
-                     : sc.vehicles[static_cast<std::size_t>(v.index_in_flow)].id;
+  t.id = vehicle_id(v);
   t.key = v.key;
   t.type = sc.vehicle_types[static_cast<std::size_t>(v.type)].id;
   t.equipped = v.equipped;

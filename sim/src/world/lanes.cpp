@@ -30,7 +30,17 @@ void Simulation::Impl::build_network() {
   for (const ConnectionInfo& c : net.connections)
     conns.push_back(
         {c.from_lane, c.to_lane, c.signal, c.signal_index, c.merge_peers, c.yields_to, c.via_lane, c.keep_clear,
-         c.waits_inside});
+         c.waits_inside, {}});
+  for (std::size_t i = 0; i < conns.size(); ++i) {
+    const ConnectionInfo& c = net.connections[i];
+    for (const ViaCrossing& x : c.crossings) {
+      const ConnectionInfo& f = net.connections[static_cast<std::size_t>(x.foe)];
+      const double foe_len = lanes[static_cast<std::size_t>(f.via_lane)].length_m;
+      const double to = x.foe_to_m.value_or(foe_len);
+      conns[i].crossings.push_back(
+          {x.foe, f.via_lane, x.behind_m, x.foe_at_m, x.foe_from_m, to, to < foe_len, f.via_width_m, c.via_width_m});
+    }
+  }
 }
 
 void Simulation::Impl::build_detectors_and_signals() {

@@ -87,7 +87,10 @@ void Simulation::Impl::move_all(std::int64_t k) {
           const int conn = conn_between(from_lane, next);
           record_crossing(v, conn, k, from_len - old_local);
           // Onto the via first; the route index moves on when the vehicle leaves it.
-          if (conns[static_cast<std::size_t>(conn)].via >= 0) next = conns[static_cast<std::size_t>(conn)].via;
+          if (conns[static_cast<std::size_t>(conn)].via >= 0) {
+            next = conns[static_cast<std::size_t>(conn)].via;
+            v.junction_entry_step = step;
+          }
         }
         v.pos_m -= from_len;
         old_local -= from_len;

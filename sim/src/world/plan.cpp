@@ -20,6 +20,10 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
   int lane = e.lane;
   int ri = e.ri;
   double seen = lanes[static_cast<std::size_t>(lane)].length_m - e.pos_m;
+  // SUMO's vLinkPass: the speed a link may be passed at, the arrival speed the vehicle
+  // registers there. An upper bound from accelerating over what is seen of the own lane, lowered
+  // only by leaders (on the lanes and inside junctions) as the look-ahead meets them.
+  double v_link_pass = speed_after_distance_mps(seen, v, kp.max_accel_mps2, lane_max_v);
   double seen_non_internal = 0.0;
   // planMoveInternal's look-ahead counts internal lanes apart and ends only past a link without a via.
   double seen_internal = lanes[static_cast<std::size_t>(lane)].internal ? seen : 0.0;
@@ -93,19 +97,32 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
       const double pred_back = back_on_lane(w, lane);
       const double gap = first ? pred_back - e.pos_m - e.min_gap_m
                                : pred_back + seen - lanes[static_cast<std::size_t>(lane)].length_m - e.min_gap_m;
-      // A leader this far away cannot bind (the safe speed at that gap exceeds v by far):
-      // skipping the exact formula changes nothing and saves most of the work in free flow.
-      if (gap < e.free_gap_c2 * v * v + e.free_gap_c1 * v + e.free_gap_c0)
-        v = std::min(v, follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt));
+      // A leader this far away cannot bind (the safe speed at that gap exceeds v and the pass
+      // speed by far): skipping the exact formula changes nothing and saves most of the work in
+      // free flow.
+      const double bound = std::max(v, v_link_pass);
+      if (gap < e.free_gap_c2 * bound * bound + e.free_gap_c1 * bound + e.free_gap_c0) {
+        const double v_follow = follow_speed_mps(kp, v_old, gap, w.speed_mps, w.kp.apparent_decel_mps2, kDt);
+        v = std::min(v, v_follow);
+        v_link_pass = std::min(v_link_pass, v_follow);
+      }
     }
     if (lanes[static_cast<std::size_t>(lane)].internal) {
-      // Leaving the junction: the way out is a major link, foes were dealt with on entering.
+      // Leaving the junction: the way out is a major link, foes were dealt with on entering,
+      // but those still inside it, short of where the vias cross, are leaders.
       const int via_conn = lanes[static_cast<std::size_t>(lane)].via_conn;
       if (opt.merge == MergeModel::zipper && !conns[static_cast<std::size_t>(via_conn)].merge_peers.empty())
         v = std::min(v, merge_speed(e, via_conn, seen));
       had_non_internal = true;
-      const bool request = v > kNumericalEpsSpeed || first;  // first: leavingCurrentIntersection
-      add_link(via_conn, lanes[static_cast<std::size_t>(lane)].via_to, true, request, true, v, wait_speed(v, true));
+      bool request = v > kNumericalEpsSpeed || first;  // first: leavingCurrentIntersection
+      double v_wait = wait_speed(v, true);
+      if (!conns[static_cast<std::size_t>(via_conn)].crossings.empty()) {
+        // Before the junction the vehicle can at least drive up to its entry and wait there.
+        const double floor = first || ahead.empty() ? std::numeric_limits<double>::quiet_NaN() : ahead.back().v_wait_mps;
+        v_link_pass = std::min(v_link_pass, junction_leaders(slot, via_conn, seen, v, floor, request));
+        v_wait = std::min(v_wait, v);
+      }
+      add_link(via_conn, lanes[static_cast<std::size_t>(lane)].via_to, true, request, true, v, v_wait);
       if (!look_further(request)) break;
       ++ri;
       move_on(lanes[static_cast<std::size_t>(lane)].via_to);
@@ -166,8 +183,7 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
     const bool sees_foes = cn.waits_inside || seen <= kFoeVisibility_m;
     if (minor_green &&
         ((!cn.yields_to.empty() && can_brake_before_stop_line &&
-          !gap_available(conn,
-                         approach_window(seen, v, v, v_old, false, via_len_m, lane_max(e, onto), e.length_m, kp, kDt),
+          !gap_available(conn, own_window(slot, conn, seen, v, v_link_pass),
                          Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
                                     static_cast<double>(step - 1) * kDt})) ||
          !sees_foes)) {
@@ -244,11 +260,11 @@ bool Simulation::Impl::gap_available(int conn, const LinkWindow& own, Impatience
     if (fs != 'G') continue;  // only a priority stream that currently has right of way
     const RtLane& fl = lanes[static_cast<std::size_t>(fc.from_lane)];
     if (fl.partial >= 0) {
-      // A foe is still crossing its stop line. Farther on its via it is taken to be past the
-      // conflict (SUMO resolves that point on the internal lanes; a queue standing on a via
-      // would otherwise block the movement for good).
+      // A foe is still crossing its stop line. Where the vias cross, SUMO meets it on its via
+      // (junction_leaders); else it is taken to be past the conflict once wholly on its via (a
+      // queue standing on a via would otherwise block the movement for good).
       const RtVeh& w = veh[static_cast<std::size_t>(fl.partial)];
-      if (w.lane == fc.to_lane || w.lane == fc.via) return false;
+      if (w.lane == fc.to_lane || (w.lane == fc.via && !crosses(conn, f))) return false;
     }
     const double link_len = fc.via < 0 ? 0.0 : lanes[static_cast<std::size_t>(fc.via)].length_m;
     // The vehicle ahead of the next one on the foe's lane: first the last one on the foe's via.
@@ -262,21 +278,132 @@ bool Simulation::Impl::gap_available(int conn, const LinkWindow& own, Impatience
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
       const bool last_link = w.ri + 1 >= static_cast<int>(w.route.links.size());
       const int next = last_link ? -1 : w.route.lanes[static_cast<std::size_t>(w.ri + 1)];
-      double v_w = std::min(max_next_speed_mps(w.kp, w.speed_mps, kDt), lane_max(w, fc.from_lane));
+      const double lane_limit = lane_max(w, fc.from_lane);
+      double v_w = std::min(max_next_speed_mps(w.kp, w.speed_mps, kDt), lane_limit);
+      // Its pass speed (vLinkPass): accelerating over the way to the line, lowered by its leader.
+      double pass_w = speed_after_distance_mps(fl.length_m - w.pos_m, v_w, w.kp.max_accel_mps2, lane_limit);
       if (ahead >= 0) {
         const RtVeh& a = veh[static_cast<std::size_t>(ahead)];
-        v_w = std::min(v_w, follow_speed_mps(w.kp, w.speed_mps, ahead_back_m - w.pos_m - w.min_gap_m, a.speed_mps,
-                                             a.kp.apparent_decel_mps2, kDt));
+        const double v_follow = follow_speed_mps(w.kp, w.speed_mps, ahead_back_m - w.pos_m - w.min_gap_m, a.speed_mps,
+                                                 a.kp.apparent_decel_mps2, kDt);
+        v_w = std::min(v_w, v_follow);
+        pass_w = std::min(pass_w, v_follow);
       }
       ahead = s;
       ahead_back_m = w.pos_m - w.length_m;
       if (last_link || (next >= 0 && next != fc.to_lane)) continue;  // registers at another link
-      const LinkWindow foe = approach_window(fl.length_m - w.pos_m, v_w, v_w, w.speed_mps, true, link_len,
+      const LinkWindow foe = approach_window(fl.length_m - w.pos_m, v_w, pass_w, w.speed_mps, true, link_len,
                                              lane_max(w, fc.via < 0 ? fc.to_lane : fc.via), w.length_m, w.kp, kDt);
       if (blocked_by_foe(foe, own.arrival_s, own.leave_s, imp, kLinkLookahead_s, kDt)) return false;
     }
   }
   return true;
+}
+
+/// The window vehicle `slot` asks for at link `conn`, `seen` ahead, planning speed `v` and pass
+/// speed `v_pass` (SUMO's vLinkPass, the arrival speed it registers): it expects
+/// to leave the link no faster than the vehicle ahead on the via and the foes inside the junction
+/// let it (DriveProcessItem::adaptLeaveSpeed, from MSVehicle::adaptToLeader and
+/// adaptToJunctionLeader with the link as lastLink).
+LinkWindow Simulation::Impl::own_window(int slot, int conn, double seen, double v, double v_pass) const {
+  const RtVeh& e = veh[static_cast<std::size_t>(slot)];
+  const RtConn& c = conns[static_cast<std::size_t>(conn)];
+  const int onto = c.via < 0 ? c.to_lane : c.via;
+  const double via_len = c.via < 0 ? 0.0 : lanes[static_cast<std::size_t>(c.via)].length_m;
+  const double lane_limit = lane_max(e, onto);
+  LinkWindow w = approach_window(seen, v, v_pass, e.speed_mps, false, via_len, lane_limit, e.length_m, e.kp, kDt);
+  if (c.via < 0) return w;
+  double leave = w.leave_speed_mps;
+  const RtLane& vl = lanes[static_cast<std::size_t>(c.via)];
+  const double seen_exit = seen + via_len;
+  const int ahead = vl.vehicles.empty() ? vl.partial : vl.vehicles.back();
+  if (ahead >= 0 && ahead != slot) {
+    const RtVeh& a = veh[static_cast<std::size_t>(ahead)];
+    const double gap = back_on_lane(a, c.via) + seen_exit - via_len - e.min_gap_m;
+    leave = std::min(leave, follow_speed_mps(e.kp, leave, gap, a.speed_mps, a.kp.apparent_decel_mps2, kDt));
+  }
+  if (!c.crossings.empty()) {
+    double v_probe = v;
+    bool request_probe = true;
+    leave = std::min(leave, junction_leaders(slot, conn, seen_exit, v_probe, std::numeric_limits<double>::quiet_NaN(),
+                                             request_probe));
+  }
+  if (leave < w.leave_speed_mps)
+    w = approach_window(seen, v, v_pass, e.speed_mps, false, via_len, std::min(lane_limit, leave), e.length_m, e.kp,
+                        kDt);
+  return w;
+}
+
+bool Simulation::Impl::crosses(int conn, int foe) const {
+  for (const RtCrossing& x : conns[static_cast<std::size_t>(conn)].crossings)
+    if (x.foe == foe) return true;
+  return false;
+}
+
+/// MSLink::getLeaderInfo for a crossing (neither origin nor target shared), each foe vehicle
+/// handed to MSVehicle::checkLinkLeader as SUMO iterates them: foe lanes in request order, on
+/// each the vehicle partly on it first, then front to back.
+double Simulation::Impl::junction_leaders(int slot, int via_conn, double seen, double& v, double v_floor,
+                                          bool& request) const {
+  const RtVeh& e = veh[static_cast<std::size_t>(slot)];
+  const RtConn& c = conns[static_cast<std::size_t>(via_conn)];
+  const double dist_to_entry = seen - lanes[static_cast<std::size_t>(c.via)].length_m;
+  const bool on_junction = e.lane == c.via;
+  double least = kInf;
+  for (const RtCrossing& x : c.crossings) {
+    const double dist_to_crossing = seen - x.behind_m;
+    if (dist_to_crossing + x.foe_width_m < 0.0) continue;  // already past this crossing point
+    const RtConn& fc = conns[static_cast<std::size_t>(x.foe)];
+    // Green on both sides, a foe waiting before its internal junction only counts in the way.
+    const auto green = [&](int k) {
+      const char st = link_state(k);
+      return conns[static_cast<std::size_t>(k)].signal >= 0 && (st == 'G' || st == 'g');
+    };
+    const bool ignore_green_cont = x.foe_blocks && green(via_conn) && green(x.foe) && c.from_lane != fc.from_lane;
+    const RtLane& fl = lanes[static_cast<std::size_t>(x.foe_via)];
+    const auto consider = [&](int s) {
+      if (s == slot) return;
+      const RtVeh& w = veh[static_cast<std::size_t>(s)];
+      const double back = back_on_lane(w, x.foe_via);
+      const double front = w.lane == x.foe_via ? w.pos_m : back + w.length_m;
+      if (!(back < x.to_m && front > x.from_m)) return;  // not on SUMO's foe lane
+      const double back_dist = x.foe_at_m - (back - x.from_m);
+      const bool past = back_dist + x.own_width_m < 0.0;
+      const bool in_the_way = !past && dist_to_crossing > 0.0 && back_dist < w.length_m;
+      if (ignore_green_cont && !in_the_way) return;
+      if (dist_to_crossing < -kPositionEps_m && !in_the_way) return;
+      double gap = -1.0;  // a foe before its waiting point always blocks
+      if (!x.foe_blocks) {
+        if (past) return;
+        gap = dist_to_crossing - e.min_gap_m - back_dist - x.own_width_m;
+      }
+      // A foe still on the stretch that always blocks must be stopped for before the junction.
+      const bool stop_asap = x.foe_blocks && w.lane == x.foe_via && front <= x.to_m;
+      if (on_junction && !in_the_way && !foe_goes_first(e, w, x.foe_via)) return;
+      const double v_safe =
+          junction_leader_speed_mps(e.kp, e.speed_mps, gap, w.speed_mps, w.kp.apparent_decel_mps2, dist_to_entry,
+                                    stop_asap ? -1.0 : dist_to_crossing, e.min_gap_m, kDt);
+      least = std::min(least, v_safe);
+      v = std::min(v, v_safe);
+      if (!std::isnan(v_floor)) v = std::max(v, v_floor);
+      if (v < kHaltingSpeed_mps && w.trip.halted_s > kJunctionBlockage_s) request = false;
+    };
+    if (fl.partial >= 0) consider(fl.partial);
+    for (int s : fl.vehicles) consider(s);
+  }
+  return least;
+}
+
+bool Simulation::Impl::foe_goes_first(const RtVeh& e, const RtVeh& w, int foe_via) const {
+  if (w.lane != foe_via) return true;  // only partly inside the junction
+  // SUMO weighs right of way only to choose which entry time counts, the junction's or its
+  // conflict area's; without internal junctions a vehicle enters both in the same step, so the
+  // order of entering alone decides: the vehicle that entered first goes first.
+  if (e.junction_entry_step == w.junction_entry_step) {
+    if (e.speed_mps == w.speed_mps) return vehicle_id(e) < vehicle_id(w);
+    return e.speed_mps < w.speed_mps;  // the faster one keeps moving
+  }
+  return e.junction_entry_step > w.junction_entry_step;
 }
 
 /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
@@ -305,6 +432,10 @@ double Simulation::Impl::merge_speed(const RtVeh& e, int conn, double seen) cons
     const RtLane& pl = lanes[static_cast<std::size_t>(pc.from_lane)];
     for (int s : pl.vehicles) {
       const RtVeh& w = veh[static_cast<std::size_t>(s)];
+      // A vehicle that stopped for its line last step (a gap it has not found, a junction to
+      // keep clear) does not come on, nor does anyone behind it: zipping with it could hold the
+      // vehicle that it is waiting for.
+      if (w.waits_at_link) break;
       if (w.ri + 1 >= static_cast<int>(w.route.links.size())) continue;
       if (w.route.lanes[static_cast<std::size_t>(w.ri + 1)] != c.to_lane) continue;
       if (follow(w, pc.via >= 0 ? pl.length_m - w.pos_m + via_len : pl.length_m - w.pos_m)) break;

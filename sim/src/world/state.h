@@ -19,6 +19,7 @@
 #include "sim/depart_lane.h"
 #include "sim/fuel.h"
 #include "sim/junction_blocking.h"
+#include "sim/junction_conflict.h"
 #include "sim/krauss.h"
 #include "sim/lane_change.h"
 #include "sim/link_gap.h"
@@ -35,6 +36,19 @@ inline constexpr double kStopLineGap_m = 1.0;     // DIST_TO_STOPLINE_EXPECT_PRI
 inline constexpr double kLookAheadLengths = 5.0;  // CRLL_LOOK_AHEAD
 inline constexpr int kSumoLaneRngs = 64;          // --thread-rngs
 
+/// A crossing of this connection's via with a foe's (ViaCrossing), with what the check needs.
+struct RtCrossing {
+  int foe = -1;             // the foe connection
+  int foe_via = -1;         // its via lane
+  double behind_m = 0.0;    // own via beyond the crossing point
+  double foe_at_m = 0.0;    // from the start of the foe's stretch to the crossing point
+  double from_m = 0.0;      // the foe's stretch along its via (SUMO's one internal lane)
+  double to_m = 0.0;
+  bool foe_blocks = false;  // a stretch before the foe's waiting point: its vehicles always block
+  double foe_width_m = 0.0;  // SUMO's crossingWidth
+  double own_width_m = 0.0;  // SUMO's foeCrossingWidth
+};
+
 struct RtConn {
   int from_lane = -1;
   int to_lane = -1;
@@ -45,6 +59,7 @@ struct RtConn {
   int via = -1;                  // its internal lane, -1 when it has no length
   bool keep_clear = false;       // vehicles do not enter the via without room beyond (junction_blocking.h)
   bool waits_inside = false;     // SUMO's cont link: no foe-visibility stop at the line
+  std::vector<RtCrossing> crossings;  // where its via crosses foes' vias (junction_conflict.h)
 };
 
 struct RtLane {
@@ -144,6 +159,9 @@ struct RtVeh {
   bool teleporting = false;
   double teleport_proceed_s = -1.0;
   std::int64_t serial = 0;  // creation order (SUMO's numerical id)
+  // The step it last entered a junction (a via), SUMO's myJunctionEntryTime: inside a junction
+  // the vehicle that entered first goes first (MSVehicle::isLeader).
+  std::int64_t junction_entry_step = std::numeric_limits<std::int64_t>::max();
   double pos_m = 0.0;
   double speed_mps = 0.0;
   double prev_speed_mps = 0.0;
@@ -284,6 +302,25 @@ struct Simulation::Impl {
   /// look-ahead), and none may still be clearing its stop line. Start-of-step states only, so
   /// the order of evaluation does not matter.
   bool gap_available(int conn, const LinkWindow& own, Impatience imp) const;
+  /// Foes inside the junction at the exit of `via_conn`'s via, `seen` ahead of vehicle `slot`
+  /// (MSLink::getLeaderInfo, MSVehicle::checkLinkLeader): each foe vehicle short of a crossing
+  /// point limits the speed (junction_leader_speed_mps). `v` falls to the least limit, not below
+  /// `v_floor` (the wait speed before the junction, when the vehicle has not yet entered it;
+  /// NaN on the via); `request` is withdrawn when that leaves it halting for a foe that has
+  /// itself halted long. Returns the least limit (infinity without a foe), the leave speed the
+  /// vehicle can expect on its entry link.
+  double junction_leaders(int slot, int via_conn, double seen, double& v, double v_floor, bool& request) const;
+  /// MSVehicle::isLeader for vehicle `e` on its via: whether foe `w`, on or partly on via lane
+  /// `foe_via`, goes first.
+  bool foe_goes_first(const RtVeh& e, const RtVeh& w, int foe_via) const;
+  /// The window vehicle `slot` asks for at its link `conn`, `seen` ahead at planning speed `v` and
+  /// pass speed `v_pass`,
+  /// its leave speed lowered by the vehicle ahead on the via and the foes inside the junction.
+  LinkWindow own_window(int slot, int conn, double seen, double v, double v_pass) const;
+  /// The vehicle's id in outputs (the flow's id and its index in the flow, or the listed id).
+  std::string vehicle_id(const RtVeh& v) const;
+  /// Whether connection `conn`'s via has a crossing with foe connection `foe`.
+  bool crosses(int conn, int foe) const;
   /// Zipper merge: treat the nearest vehicle that is closer to the merge point on another lane
   /// feeding the same lane (and will go now) as a leader, at its distance along the merge.
   /// With vias the streams meet at the via end: `seen` is e's distance to that point.

@@ -1,6 +1,6 @@
 <routes>
-    <!-- deterministic drivers; the main road's headways grow from 3 s to 9 s (the run ends at
-         140 s, in the 7 s gaps: see validation/sumo_cases/README.md) and the side road's
+    <!-- deterministic drivers; the main road's headways grow from 3 s to 9 s (the runs end at
+         400 s, every flow through: see validation/sumo_cases/README.md) and the side road's
          vehicles reject the 3 s and 5 s gaps -->
     <vType id="det" sigma="0" speedDev="0"/>
     <flow id="m3" type="det" begin="0" end="60" period="3" departSpeed="max"><route edges="in out"/></flow>
