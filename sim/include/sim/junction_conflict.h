@@ -68,9 +68,9 @@ CrossingLengths crossing_lengths(const ViaGeometry& own, const ViaGeometry& foe)
 /// junction (`dist_to_entry_m` ahead). When the leader only crosses the path
 /// (`dist_to_crossing_m` >= 0), it may still drive up to the crossing point as fast as arriving
 /// there after the leader has left it allows, but not beyond stopping `min_gap_m` short of it.
-inline double junction_leader_speed_mps(const KraussParams& kp, double speed_mps, double gap_m,
-                                        double leader_speed_mps, double leader_decel_mps2, double dist_to_entry_m,
-                                        double dist_to_crossing_m, double min_gap_m, double dt_s) {
+inline double junction_leader_speed_mps(const KraussParams& kp, double speed_mps, double gap_m, double leader_speed_mps,
+                                        double leader_decel_mps2, double dist_to_entry_m, double dist_to_crossing_m,
+                                        double min_gap_m, double dt_s) {
   double v = 0.0;
   if (gap_m >= 0.0)
     v = follow_speed_mps(kp, speed_mps, gap_m, leader_speed_mps, leader_decel_mps2, dt_s);
@@ -81,8 +81,7 @@ inline double junction_leader_speed_mps(const KraussParams& kp, double speed_mps
     const double leader_dist_to_crossing = dist_to_crossing_m - gap_m;
     // When the leader will have passed the crossing point; arriving there no sooner.
     const double leader_past_s = leader_dist_to_crossing / std::max(leader_speed_mps, kHaltingSpeed_mps);
-    const double v_final =
-        std::max(speed_mps, 2.0 * (dist_to_crossing_m - min_gap_m) / leader_past_s - speed_mps);
+    const double v_final = std::max(speed_mps, 2.0 * (dist_to_crossing_m - min_gap_m) / leader_past_s - speed_mps);
     const double v2 = speed_mps + (v_final - speed_mps) / leader_past_s * dt_s;
     v = std::max(v, std::min(v2, v_stop));
   }

@@ -200,6 +200,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
   // Crossings name their foe the same way; resolved with the yields.
   struct CrossingRef {
     std::size_t connection;
+    std::size_t crossing;
     std::string path;
     const toml::node* at;
     std::string foe;
@@ -251,7 +252,7 @@ Scenario parse(const toml::table& root, const std::string& file) {
             vc.foe_to_m = *to;
           }
         }
-        crossing_refs.push_back({s.connections.size(), q + ".foe", x, r.str(*x, q, "foe", "", true)});
+        crossing_refs.push_back({s.connections.size(), c.crossings.size(), q + ".foe", x, r.str(*x, q, "foe", "", true)});
         c.crossings.push_back(vc);
       }
     }
@@ -274,41 +275,30 @@ Scenario parse(const toml::table& root, const std::string& file) {
       index = std::stoi(lane.substr(us + 1));
       return true;
     };
-    for (const YieldRefs& y : yield_refs) {
-      for (const std::string& ref : y.refs) {
-        const auto gt = ref.rfind('>');
-        std::string from, to;
-        int from_lane = 0, to_lane = 0;
-        if (gt == std::string::npos || !split_lane(ref.substr(0, gt), from, from_lane) ||
-            !split_lane(ref.substr(gt + 1), to, to_lane)) {
-          r.issue(*y.at, y.path, "'" + ref + "' is not a movement <from link>_<lane>><to link>_<lane>");
-          continue;
-        }
-        auto it = by_lanes.find({from, from_lane, to, to_lane});
-        if (it == by_lanes.end()) {
-          r.issue(*y.at, y.path, "no connection '" + ref + "'");
-          continue;
-        }
-        s.connections[y.connection].yields_to.push_back(it->second);
-      }
-    }
-    std::map<std::size_t, std::size_t> next_crossing;  // per connection, the crossing to resolve next
-    for (const CrossingRef& x : crossing_refs) {
-      ViaCrossing& vc = s.connections[x.connection].crossings[next_crossing[x.connection]++];
-      const auto gt = x.foe.rfind('>');
+    // The connection a movement name refers to, or -1 with the problem recorded.
+    const auto movement = [&](const std::string& ref, const toml::node& at, const std::string& path) {
+      const auto gt = ref.rfind('>');
       std::string from, to;
       int from_lane = 0, to_lane = 0;
-      if (gt == std::string::npos || !split_lane(x.foe.substr(0, gt), from, from_lane) ||
-          !split_lane(x.foe.substr(gt + 1), to, to_lane)) {
-        if (!x.foe.empty()) r.issue(*x.at, x.path, "'" + x.foe + "' is not a movement <from link>_<lane>><to link>_<lane>");
-        continue;
+      if (gt == std::string::npos || !split_lane(ref.substr(0, gt), from, from_lane) ||
+          !split_lane(ref.substr(gt + 1), to, to_lane)) {
+        r.issue(at, path, "'" + ref + "' is not a movement <from link>_<lane>><to link>_<lane>");
+        return -1;
       }
       auto it = by_lanes.find({from, from_lane, to, to_lane});
       if (it == by_lanes.end()) {
-        r.issue(*x.at, x.path, "no connection '" + x.foe + "'");
-        continue;
+        r.issue(at, path, "no connection '" + ref + "'");
+        return -1;
       }
-      vc.foe = it->second;
+      return it->second;
+    };
+    for (const YieldRefs& y : yield_refs)
+      for (const std::string& ref : y.refs)
+        if (const int c = movement(ref, *y.at, y.path); c >= 0) s.connections[y.connection].yields_to.push_back(c);
+    for (const CrossingRef& x : crossing_refs) {
+      if (x.foe.empty()) continue;  // already reported as required
+      if (const int c = movement(x.foe, *x.at, x.path); c >= 0)
+        s.connections[x.connection].crossings[x.crossing].foe = c;
     }
   }
   r.each(root, "detectors", [&](const toml::table& t, const std::string& p) {

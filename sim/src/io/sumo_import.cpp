@@ -185,6 +185,12 @@ struct CfgIntersection {
   SourceLocation where;
 };
 
+/// One of SUMO's internal lanes: its geometry (for crossing points) and speed limit.
+struct InternalLane {
+  ViaGeometry geometry;
+  double speed_mps = 13.89;
+};
+
 struct JunctionData {
   std::vector<std::string> int_lanes;  // request index -> first internal lane SUMO lists for it
   std::vector<std::string> responses;  // request index -> response bits (rightmost: link 0)
@@ -244,30 +250,36 @@ class Importer {
   }
 
   // ------------------------------------------------------------------ network
+  /// The internal lanes of movement `c` in driving order (one, or two when it waits inside).
+  std::vector<std::string> via_parts(std::size_t c) const {
+    std::vector<std::string> parts;
+    for (std::string lane = conn_via_[c]; !lane.empty() && internal_lanes_.count(lane) && parts.size() < 16;) {
+      parts.push_back(lane);
+      auto next = internal_next_.find(lane);
+      lane = next == internal_next_.end() ? std::string() : next->second;
+    }
+    return parts;
+  }
+
   /// Each movement's via from its internal lanes: a movement split at an internal junction
   /// (a left turn waiting inside the junction) has several, summed in length; the lowest speed
   /// limit stands for all of them.
   void read_vias() {
     int with_via = 0, several = 0;
     for (std::size_t i = 0; i < out_.scenario.connections.size(); ++i) {
-      std::string lane = conn_via_[i];
       double length = 0.0, speed = std::numeric_limits<double>::infinity();
-      int parts = 0;
-      while (!lane.empty() && parts < 16) {
-        auto it = internal_lanes_.find(lane);
-        if (it == internal_lanes_.end()) break;
-        length += it->second.first;
-        speed = std::min(speed, it->second.second);
-        ++parts;
-        auto next = internal_next_.find(lane);
-        lane = next == internal_next_.end() ? std::string() : next->second;
+      const std::vector<std::string> parts = via_parts(i);
+      for (const std::string& lane : parts) {
+        const InternalLane& il = internal_lanes_.at(lane);
+        length += il.geometry.length_m;
+        speed = std::min(speed, il.speed_mps);
       }
-      if (parts == 0 || !(length > 0) || !(speed > 0)) continue;
+      if (parts.empty() || !(length > 0) || !(speed > 0)) continue;
       ConnectionSpec& c = out_.scenario.connections[i];
       c.via_length_m = length;
       c.via_speed_mps = speed;
       ++with_via;
-      several += parts > 1;
+      several += parts.size() > 1;
     }
     note(std::to_string(internal_edges_) + " internal edges read as the vias of " + std::to_string(with_via) +
          " movements (length and speed limit of SUMO's internal lanes; " + std::to_string(several) +
@@ -311,11 +323,11 @@ class Importer {
         if (function == "internal") {
           ++internal_edges_;
           for (const pugi::xml_node& ln : n.children("lane")) {
-            internal_lanes_[ln.attribute("id").as_string()] = {attr_d(ln, "length", 0), attr_d(ln, "speed", 13.89)};
-            ViaGeometry& g = internal_geometry_[ln.attribute("id").as_string()];
-            g.length_m = attr_d(ln, "length", 0);
-            g.width_m = attr_d(ln, "width", kDefaultLaneWidth_m);
-            g.shape = shape_points(ln.attribute("shape").as_string());
+            InternalLane& il = internal_lanes_[ln.attribute("id").as_string()];
+            il.geometry.length_m = attr_d(ln, "length", 0);
+            il.geometry.width_m = attr_d(ln, "width", kDefaultLaneWidth_m);
+            il.geometry.shape = shape_points(ln.attribute("shape").as_string());
+            il.speed_mps = attr_d(ln, "speed", 13.89);
           }
           continue;
         }
@@ -1148,30 +1160,25 @@ class Importer {
     std::map<std::string, std::pair<std::string, std::size_t>> request_of_lane;  // internal lane -> (junction, request)
     for (const auto& [jid, j] : junctions_)
       for (std::size_t i = 0; i < j.int_lanes.size(); ++i) request_of_lane[j.int_lanes[i]] = {jid, i};
-    std::map<std::pair<std::string, std::size_t>, int>& conn_of_request = conn_of_request_;
-    std::vector<std::pair<std::string, std::size_t>>& request_of_conn = request_of_conn_;
-    request_of_conn.assign(s.connections.size(), {"", 0});
+    request_of_conn_.assign(s.connections.size(), {"", 0});
     int unmapped = 0;
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
-      std::string lane = conn_via_[c];
-      // Follow the movement's internal lanes until one is a request's lane.
-      for (int guard = 0; !lane.empty() && guard < 8; ++guard) {
+      // The first of the movement's internal lanes that is a request's lane.
+      for (const std::string& lane : via_parts(c)) {
         if (auto it = request_of_lane.find(lane); it != request_of_lane.end()) {
-          request_of_conn[c] = it->second;
-          conn_of_request[it->second] = static_cast<int>(c);
+          request_of_conn_[c] = it->second;
+          conn_of_request_[it->second] = static_cast<int>(c);
           break;
         }
-        auto next = internal_next_.find(lane);
-        lane = next == internal_next_.end() ? std::string() : next->second;
       }
-      if (request_of_conn[c].first.empty() && !conn_via_[c].empty()) ++unmapped;
+      if (request_of_conn_[c].first.empty() && !conn_via_[c].empty()) ++unmapped;
     }
     std::map<std::string, const SignalSpec*> sig;
     for (const SignalSpec& g : s.signals) sig[g.id] = &g;
     int with_yields = 0, no_internal = 0, kept_clear = 0, waiting_inside = 0;
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
       ConnectionSpec& cs = s.connections[c];
-      const auto& [jid, req] = request_of_conn[c];
+      const auto& [jid, req] = request_of_conn_[c];
       if (jid.empty()) {
         no_internal += conn_via_[c].empty();
         continue;
@@ -1199,8 +1206,8 @@ class Importer {
       const std::size_t n = resp.size();
       for (std::size_t k = 0; k < n; ++k) {
         if (resp[n - 1 - k] != '1') continue;
-        auto it = conn_of_request.find({jid, k});
-        if (it != conn_of_request.end()) cs.yields_to.push_back(it->second);
+        auto it = conn_of_request_.find({jid, k});
+        if (it != conn_of_request_.end()) cs.yields_to.push_back(it->second);
       }
       std::sort(cs.yields_to.begin(), cs.yields_to.end());
       with_yields += !cs.yields_to.empty();
@@ -1225,17 +1232,6 @@ class Importer {
            "matrices");
   }
 
-  /// The internal lanes of movement `c` in driving order (one, or two when it waits inside).
-  std::vector<std::string> via_parts(std::size_t c) const {
-    std::vector<std::string> parts;
-    for (std::string lane = conn_via_[c]; !lane.empty() && internal_geometry_.count(lane) && parts.size() < 16;) {
-      parts.push_back(lane);
-      auto next = internal_next_.find(lane);
-      lane = next == internal_next_.end() ? std::string() : next->second;
-    }
-    return parts;
-  }
-
   /// Where each movement's via crosses the internal lanes of its foes, as SUMO's exit links hold
   /// it (MSRightOfWayJunction::postloadInit gives an exit link the internal lanes of the
   /// junction's foes matrix, and the first part of a foe it yields to that waits inside;
@@ -1248,12 +1244,12 @@ class Importer {
     for (std::size_t c = 0; c < s.connections.size(); ++c) {
       ConnectionSpec& cs = s.connections[c];
       const std::vector<std::string> own_parts = via_parts(c);
-      if (!own_parts.empty()) cs.via_width_m = internal_geometry_.at(own_parts.front()).width_m;
+      if (!own_parts.empty()) cs.via_width_m = internal_lanes_.at(own_parts.front()).geometry.width_m;
       const auto& [jid, req] = request_of_conn_[c];
       if (jid.empty() || own_parts.size() != 1 || cs.waits_inside) continue;
       const JunctionData& j = junctions_.at(jid);
       if (req >= j.foes.size()) continue;
-      const ViaGeometry& own = internal_geometry_.at(own_parts.front());
+      const ViaGeometry& own = internal_lanes_.at(own_parts.front()).geometry;
       const std::string& foes = j.foes[req];
       const std::string response = req < j.responses.size() ? j.responses[req] : std::string();
       for (std::size_t k = 0; k < foes.size(); ++k) {
@@ -1270,7 +1266,7 @@ class Importer {
         std::vector<std::size_t> stretches{static_cast<std::size_t>(lane_at - parts.begin())};
         if (yields && lane_at != parts.begin()) stretches.push_back(static_cast<std::size_t>(lane_at - parts.begin()) - 1);
         for (std::size_t part : stretches) {
-          const ViaGeometry& foe = internal_geometry_.at(parts[part]);
+          const ViaGeometry& foe = internal_lanes_.at(parts[part]).geometry;
           const CrossingLengths x = crossing_lengths(own, foe);
           if (!x.crosses) continue;
           ViaCrossing vc;
@@ -1279,7 +1275,7 @@ class Importer {
           vc.foe_at_m = foe.length_m - x.foe_behind_m;
           if (parts.size() > 1) {
             double from = 0.0;
-            for (std::size_t q = 0; q < part; ++q) from += internal_geometry_.at(parts[q]).length_m;
+            for (std::size_t q = 0; q < part; ++q) from += internal_lanes_.at(parts[q]).geometry.length_m;
             vc.foe_from_m = from;
             vc.foe_to_m = from + foe.length_m;
           }
@@ -1654,8 +1650,7 @@ class Importer {
   std::map<std::string, std::vector<int>> lane_map_;
   std::map<std::string, JunctionData> junctions_;
   std::map<std::string, std::string> internal_next_;
-  std::map<std::string, std::pair<double, double>> internal_lanes_;  // internal lane -> (length, speed)
-  std::map<std::string, ViaGeometry> internal_geometry_;             // internal lane -> shape, length, width
+  std::map<std::string, InternalLane> internal_lanes_;
   std::map<std::pair<std::string, std::size_t>, int> conn_of_request_;  // (junction, request) -> movement
   std::vector<std::pair<std::string, std::size_t>> request_of_conn_;    // movement -> (junction, request)
   std::map<std::string, std::vector<std::string>> successor_order_;
