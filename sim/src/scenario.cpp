@@ -181,7 +181,8 @@ class Checker {
     if (!(c.via_width_m > 0) || !finite(c.via_width_m))
       add(c.where, base + ".via_width_m", "must be positive and finite; got " + num(c.via_width_m));
     if (c.crossings.empty()) return;
-    if (!c.via_length_m) add(c.where, base + ".crossings", "a crossing lies on the via: give via_length_m and via_speed_mps");
+    if (!c.via_length_m)
+      add(c.where, base + ".crossings", "a crossing lies on the via: give via_length_m and via_speed_mps");
     if (c.waits_inside)
       add(c.where, base + ".crossings",
           "a movement that waits inside its junction meets its foes at its waiting point, which sasim does not model: "

@@ -350,20 +350,19 @@ TEST(ScenarioErrors, WaitsInsideWithoutVia) {
 
 TEST(ScenarioErrors, CrossingWithAFoeThatHasNoVia) {
   // Connection 0 (WC > CE) gets a via crossing connection 2 (SC > CN), which has none.
-  const std::string text =
-      with(kBase, "link_index = 0\n",
-           "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
-           "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 6, foe_at_m = 5 }]\n");
+  const std::string text = with(kBase, "link_index = 0\n",
+                                "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
+                                "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 6, foe_at_m = 5 }]\n");
   const int line = line_of(text, "crossings = [");
-  check_error(text, {"connections[0].crossings[0].foe", {line, header_before(text, line)}, "the foe has no via to cross"});
+  check_error(text,
+              {"connections[0].crossings[0].foe", {line, header_before(text, line)}, "the foe has no via to cross"});
 }
 
 TEST(ScenarioErrors, CrossingPointOffTheVia) {
-  const std::string text =
-      with(with(kBase, "link_index = 0\n",
-                "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
-                "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 14, foe_at_m = 5 }]\n"),
-           "link_index = 2\n", "link_index = 2\nvia_length_m = 10\nvia_speed_mps = 8\n");
+  const std::string text = with(with(kBase, "link_index = 0\n",
+                                     "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
+                                     "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 14, foe_at_m = 5 }]\n"),
+                                "link_index = 2\n", "link_index = 2\nvia_length_m = 10\nvia_speed_mps = 8\n");
   const int line = line_of(text, "crossings = [");
   check_error(text, {"connections[0].crossings[0].behind_m",
                      {line, header_before(text, line)},
@@ -371,19 +370,17 @@ TEST(ScenarioErrors, CrossingPointOffTheVia) {
 }
 
 TEST(ScenarioErrors, CrossingWithAnUnknownMovement) {
-  const std::string text =
-      with(kBase, "link_index = 0\n",
-           "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
-           "crossings = [{ foe = \"SC_0>CE_0\", behind_m = 6, foe_at_m = 5 }]\n");
+  const std::string text = with(kBase, "link_index = 0\n",
+                                "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\n"
+                                "crossings = [{ foe = \"SC_0>CE_0\", behind_m = 6, foe_at_m = 5 }]\n");
   check_error(text, {"connections[0].crossings[0].foe", {line_of(text, "crossings = [")}, "no connection 'SC_0>CE_0'"});
 }
 
 TEST(ScenarioErrors, CrossingsOfAMovementThatWaitsInside) {
-  const std::string text =
-      with(with(kBase, "link_index = 0\n",
-                "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\nwaits_inside = true\n"
-                "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 6, foe_at_m = 5 }]\n"),
-           "link_index = 2\n", "link_index = 2\nvia_length_m = 10\nvia_speed_mps = 8\n");
+  const std::string text = with(with(kBase, "link_index = 0\n",
+                                     "link_index = 0\nvia_length_m = 12\nvia_speed_mps = 8\nwaits_inside = true\n"
+                                     "crossings = [{ foe = \"SC_0>CN_0\", behind_m = 6, foe_at_m = 5 }]\n"),
+                                "link_index = 2\n", "link_index = 2\nvia_length_m = 10\nvia_speed_mps = 8\n");
   const int line = line_of(text, "crossings = [");
   check_error(text, {"connections[0].crossings", {line, header_before(text, line)}, "waits inside its junction"});
 }

@@ -158,8 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"yellow_pass_leader", "run"}, Case{"via_priority", "run"}, Case{"via_priority", "signal"},
                       Case{"lc_overtake", "overtake"}, Case{"lc_lane_drop", "drop"}, Case{"lc_lane_drop", "stuck"},
                       Case{"lc_turn_lanes", "turns"}, Case{"lc_dawdle", "dawdle"}, Case{"keep_clear", "run"},
-                      Case{"minor_gap", "run"}, Case{"minor_gap", "impatient"}, Case{"teleport", "run"}, Case{"minor_visibility", "run"},
-                      Case{"crossing_leaders", "run"}),
+                      Case{"minor_gap", "run"}, Case{"minor_gap", "impatient"}, Case{"teleport", "run"},
+                      Case{"minor_visibility", "run"}, Case{"crossing_leaders", "run"}),
     [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.dir) + "_" + i.param.run; });
 
 }  // namespace

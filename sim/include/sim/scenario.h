@@ -45,9 +45,9 @@ struct LinkSpec {
 /// (MSLink::setRequestInformation, sim/junction_conflict.h). A vehicle approaching the crossing
 /// treats a foe that has not yet passed it as a leader (MSLink::getLeaderInfo).
 struct ViaCrossing {
-  int foe = -1;            ///< index into Scenario::connections: the movement crossed
-  double behind_m = 0.0;   ///< the own via's length beyond the crossing point
-  double foe_at_m = 0.0;   ///< distance from the start of the foe's stretch (below) to the crossing point
+  int foe = -1;           ///< index into Scenario::connections: the movement crossed
+  double behind_m = 0.0;  ///< the own via's length beyond the crossing point
+  double foe_at_m = 0.0;  ///< distance from the start of the foe's stretch (below) to the crossing point
   /// The stretch of the foe's via that SUMO holds as one internal lane: all of it, unless the foe
   /// waits inside its junction (its via then has a part before and a part after the waiting
   /// point). A stretch that ends before the via's end is one whose vehicles always block.

@@ -252,7 +252,8 @@ Scenario parse(const toml::table& root, const std::string& file) {
             vc.foe_to_m = *to;
           }
         }
-        crossing_refs.push_back({s.connections.size(), c.crossings.size(), q + ".foe", x, r.str(*x, q, "foe", "", true)});
+        crossing_refs.push_back(
+            {s.connections.size(), c.crossings.size(), q + ".foe", x, r.str(*x, q, "foe", "", true)});
         c.crossings.push_back(vc);
       }
     }

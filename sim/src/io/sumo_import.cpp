@@ -82,8 +82,10 @@ std::vector<Point2> shape_points(const std::string& text) {
     const auto comma = p.find(',');
     if (comma == std::string::npos) continue;
     const auto second = p.find(',', comma + 1);
-    out.push_back({std::strtod(p.substr(0, comma).c_str(), nullptr),
-                   std::strtod(p.substr(comma + 1, second == std::string::npos ? std::string::npos : second - comma - 1).c_str(), nullptr)});
+    out.push_back(
+        {std::strtod(p.substr(0, comma).c_str(), nullptr),
+         std::strtod(p.substr(comma + 1, second == std::string::npos ? std::string::npos : second - comma - 1).c_str(),
+                     nullptr)});
   }
   return out;
 }
@@ -1264,7 +1266,8 @@ class Importer {
         if (lane_at == parts.end()) continue;
         const bool yields = k < response.size() && response[response.size() - 1 - k] == '1';
         std::vector<std::size_t> stretches{static_cast<std::size_t>(lane_at - parts.begin())};
-        if (yields && lane_at != parts.begin()) stretches.push_back(static_cast<std::size_t>(lane_at - parts.begin()) - 1);
+        if (yields && lane_at != parts.begin())
+          stretches.push_back(static_cast<std::size_t>(lane_at - parts.begin()) - 1);
         for (std::size_t part : stretches) {
           const ViaGeometry& foe = internal_lanes_.at(parts[part]).geometry;
           const CrossingLengths x = crossing_lengths(own, foe);

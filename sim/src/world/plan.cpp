@@ -118,7 +118,8 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
       double v_wait = wait_speed(v, true);
       if (!conns[static_cast<std::size_t>(via_conn)].crossings.empty()) {
         // Before the junction the vehicle can at least drive up to its entry and wait there.
-        const double floor = first || ahead.empty() ? std::numeric_limits<double>::quiet_NaN() : ahead.back().v_wait_mps;
+        const double floor =
+            first || ahead.empty() ? std::numeric_limits<double>::quiet_NaN() : ahead.back().v_wait_mps;
         v_link_pass = std::min(v_link_pass, junction_leaders(slot, via_conn, seen, v, floor, request));
         v_wait = std::min(v_wait, v);
       }
@@ -181,12 +182,11 @@ double Simulation::Impl::plan(int slot, int leader, double lengths_in_front_m) {
     const RtConn& cn = conns[static_cast<std::size_t>(conn)];
     const bool minor_green = (state == 'g' || cn.signal < 0) && !has_priority(conn);
     const bool sees_foes = cn.waits_inside || seen <= kFoeVisibility_m;
-    if (minor_green &&
-        ((!cn.yields_to.empty() && can_brake_before_stop_line &&
-          !gap_available(conn, own_window(slot, conn, seen, v, v_link_pass),
-                         Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
-                                    static_cast<double>(step - 1) * kDt})) ||
-         !sees_foes)) {
+    if (minor_green && ((!cn.yields_to.empty() && can_brake_before_stop_line &&
+                         !gap_available(conn, own_window(slot, conn, seen, v, v_link_pass),
+                                        Impatience{impatience(e.trip.halted_s, opt.time_to_impatience_s),
+                                                   static_cast<double>(step - 1) * kDt})) ||
+                        !sees_foes)) {
       // Like SUMO's minor links, it stops just POSITION_EPS short of the line.
       const double v_stop = std::min(v, stop_speed_mps(kp, v_old, std::max(0.0, seen - kPositionEps_m), kDt));
       e.scratch.closed_at_lane_end = false;

@@ -38,13 +38,13 @@ inline constexpr int kSumoLaneRngs = 64;          // --thread-rngs
 
 /// A crossing of this connection's via with a foe's (ViaCrossing), with what the check needs.
 struct RtCrossing {
-  int foe = -1;             // the foe connection
-  int foe_via = -1;         // its via lane
-  double behind_m = 0.0;    // own via beyond the crossing point
-  double foe_at_m = 0.0;    // from the start of the foe's stretch to the crossing point
-  double from_m = 0.0;      // the foe's stretch along its via (SUMO's one internal lane)
+  int foe = -1;           // the foe connection
+  int foe_via = -1;       // its via lane
+  double behind_m = 0.0;  // own via beyond the crossing point
+  double foe_at_m = 0.0;  // from the start of the foe's stretch to the crossing point
+  double from_m = 0.0;    // the foe's stretch along its via (SUMO's one internal lane)
   double to_m = 0.0;
-  bool foe_blocks = false;  // a stretch before the foe's waiting point: its vehicles always block
+  bool foe_blocks = false;   // a stretch before the foe's waiting point: its vehicles always block
   double foe_width_m = 0.0;  // SUMO's crossingWidth
   double own_width_m = 0.0;  // SUMO's foeCrossingWidth
 };
